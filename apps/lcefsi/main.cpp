@@ -1,0 +1,142 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// The lcefsi command line: check, run and analyse scenes.
+#include "common/Runtime.h"
+#include "common/error.h"
+#include "common/log.h"
+#include "scene/Scene.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+struct Options
+{
+  std::string scene_file;
+  std::vector<std::string> overrides;
+  std::string out_dir;
+  bool json = false;
+  int verbosity = 0;
+};
+
+void add_scene_options(CLI::App* cmd, Options& o)
+{
+  cmd->add_option("scene", o.scene_file, "Scene file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", o.overrides,
+                  "Override a scene key, e.g. --set film.thickness=25e-6 "
+                  "--set plate.elements=[16,16] (repeatable; validated like "
+                  "the file)")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
+/// Print on rank 0 only.
+void print(const std::string& s)
+{
+  if (lcefsi::Runtime::rank() == 0)
+  {
+    std::fputs(s.c_str(), stdout);
+    std::fflush(stdout);
+  }
+}
+
+int cmd_check(const Options& o)
+{
+  const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
+  print(lcefsi::scene::describe(scene));
+  return 0;
+}
+
+int cmd_run(const Options& o)
+{
+  const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
+  print(lcefsi::scene::describe(scene));
+  throw lcefsi::Error("lcefsi run: no solver for this scene is available "
+                      "in this version yet (the scene is valid)");
+}
+
+int cmd_modes(const Options& o)
+{
+  const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
+  (void)scene;
+  throw lcefsi::Error("lcefsi modes: the plate solver is not available in "
+                      "this version yet (the scene is valid)");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"lcefsi: light-driven liquid-crystal-elastomer films in a gas, "
+               "as a fluid-structure interaction problem.\n"
+               "A scene file (TOML, SI units) names the film, the light, the "
+               "gas, the numerics and the outputs."};
+  app.require_subcommand(1);
+  Options o;
+  app.add_flag("-v,--verbose", o.verbosity, "More log output (repeatable)");
+  app.set_version_flag("--version", "lcefsi 0.1.0");
+
+  auto* check = app.add_subcommand(
+      "check", "Validate a scene and print it resolved: every key with its "
+               "value, unit and source, the effects that will run and the "
+               "solvers they need. Does no computation.");
+  add_scene_options(check, o);
+
+  auto* run = app.add_subcommand(
+      "run", "Run a scene; write results.json, probes.csv and fields to the "
+             "output folder.");
+  add_scene_options(run, o);
+  run->add_option("--out", o.out_dir,
+                  "Output folder (overrides output.dir of the scene)");
+
+  auto* modes = app.add_subcommand(
+      "modes", "Natural frequencies and mode shapes of the scene's film.");
+  add_scene_options(modes, o);
+  modes->add_flag("--json", o.json, "Print {\"modes_hz\": [...]} as JSON");
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    return app.exit(e);
+  }
+
+  lcefsi::Runtime runtime(argc, argv, o.verbosity);
+  try
+  {
+    if (*check)
+      return cmd_check(o);
+    if (*run)
+      return cmd_run(o);
+    if (*modes)
+      return cmd_modes(o);
+  }
+  catch (const lcefsi::Error& e)
+  {
+    if (lcefsi::Runtime::rank() == 0)
+      fmt::print(stderr, "error: {}\n", e.what());
+    if (!e.where().empty())
+      lcefsi::log::debug("raised at {}", e.where());
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    fmt::print(stderr, "error on rank {}: {}\n", lcefsi::Runtime::rank(),
+               e.what());
+    if (lcefsi::Runtime::size() > 1)
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,1 @@
+# One executable per geometry; each runs with no arguments.

@@ -1,0 +1,32 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "photo/schedule.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace lcefsi::photo
+{
+
+double LightSchedule::value(double t) const
+{
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  switch (kind)
+  {
+  case ScheduleKind::Off:
+    return 0.0;
+  case ScheduleKind::Constant:
+    return 1.0;
+  case ScheduleKind::Sine:
+    return mean + amplitude * std::sin(two_pi * frequency * t + phase);
+  case ScheduleKind::Pulse:
+  {
+    const double cycles = frequency * t + phase / two_pi;
+    const double frac = cycles - std::floor(cycles);
+    return frac < duty_cycle ? 1.0 : 0.0;
+  }
+  }
+  return 0.0;
+}
+
+} // namespace lcefsi::photo

@@ -1,0 +1,198 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "photo/schedule.h"
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+/// Scenes: TOML files -> validated parameter structs -> effects -> solvers.
+/// All quantities in SI units. Only this module knows the file format.
+namespace lcefsi::scene
+{
+
+/// The LCE film, clamped along x = 0, free on its other edges.
+struct FilmParameters
+{
+  /// Length along x [m]
+  double length = 5.0e-3;
+  /// Width along y [m]
+  double width = 1.0e-3;
+  /// Thickness h [m]
+  double thickness = 50.0e-6;
+  /// Density rho_s [kg/m^3]
+  double density = 1000.0;
+  /// Young's modulus E [Pa]
+  double youngs_modulus = 2.0e9;
+  /// Poisson ratio nu [-]
+  double poisson_ratio = 0.33;
+  /// Kelvin-Voigt time constant [s]: c = damping * E, so Q = damping * K
+  double damping = 2.5e-4;
+};
+
+enum class PlateModel
+{
+  Spline, ///< cubic B-spline Galerkin (paper Eqs. 11-12)
+  Fe      ///< finite elements (UFL forms, DOLFINx)
+};
+
+struct PlateParameters
+{
+  PlateModel model = PlateModel::Spline;
+  /// spline: intervals (N_x, N_y); fe: divisions of the generated mesh
+  std::array<int, 2> elements = {8, 8};
+  /// fe only: polynomial degree of the Lagrange space
+  int degree = 2;
+  /// fe only: gmsh .msh file instead of a generated rectangle (absolute)
+  std::filesystem::path mesh;
+};
+
+struct LightParameters
+{
+  /// Time dependence; frequency unset means "resonance" (first mode)
+  photo::ScheduleKind schedule = photo::ScheduleKind::Sine;
+  /// Light frequency [Hz]; nullopt = the film's first bending mode
+  std::optional<double> frequency;
+  /// Phase of the sine or pulse [rad]
+  double phase = 0.0;
+  /// Sine mean [-]
+  double mean = 0.5;
+  /// Sine amplitude [-]
+  double amplitude = 0.5;
+  /// Pulse duty cycle [-]
+  double duty_cycle = 0.5;
+  /// eps_ps, photostrain at the lit surface at full intensity [-]
+  double surface_strain = 0.01;
+  /// d, Beer-Lambert absorption depth [m]
+  double absorption_depth = 10.0e-6;
+  /// theta, polarisation angle to the nematic axis [rad]
+  double polarization_angle = 0.0;
+};
+
+struct GasParameters
+{
+  /// Ambient pressure p_e [Pa]
+  double pressure = 101325.0;
+  /// Temperature T [K]
+  double temperature = 293.15;
+  /// Dynamic viscosity mu_f at ambient conditions [Pa s]
+  double viscosity = 1.82e-5;
+  /// Mean free path lambda_amb at 101325 Pa [m]
+  double mean_free_path = 65.3e-9;
+  /// Specific gas constant R [J/(kg K)]
+  double gas_constant = 287.055;
+};
+
+enum class MeshMotion
+{
+  None,
+  Algebraic,
+  Asmrm
+};
+
+enum class Coupling
+{
+  None, ///< no fluid-structure coupling (one field only)
+  OneWay,
+  Weak,
+  Strong
+};
+
+/// The effects a scene switches on (ARCHITECTURE.md Sec. 5).
+struct Effects
+{
+  bool light = true;
+  bool fluid = false;
+  bool structure = true;
+  bool rarefaction = false;
+  bool structural_damping = true;
+  MeshMotion mesh_motion = MeshMotion::None;
+  Coupling coupling = Coupling::None;
+};
+
+struct TimeParameters
+{
+  /// Physical time step [s]
+  double dt = 1.25e-4;
+  /// End time [s]
+  double end = 0.05;
+};
+
+struct OutputParameters
+{
+  /// Output folder (relative paths are relative to the working directory)
+  std::filesystem::path dir = "out";
+};
+
+/// Where a resolved key's value came from.
+enum class Source
+{
+  Default,
+  File,
+  CommandLine,
+  Derived
+};
+
+/// One key of the resolved scene, ready to print or to write out.
+struct ResolvedKey
+{
+  std::string key;
+  std::string value; ///< TOML spelling of the value
+  std::string unit;
+  std::string allowed;
+  std::string doc;
+  Source source = Source::Default;
+};
+
+/// A validated scene.
+struct Scene
+{
+  /// The scene file, as given
+  std::filesystem::path file;
+  FilmParameters film;
+  PlateParameters plate;
+  LightParameters light;
+  GasParameters gas;
+  Effects effects;
+  TimeParameters time;
+  OutputParameters output;
+  /// Every key in table order, with its value and where it came from
+  std::vector<ResolvedKey> resolved;
+};
+
+/// @brief Read, override and validate a scene. Every key is checked before
+/// anything else happens; all problems are reported together.
+/// @param[in] file TOML scene file
+/// @param[in] overrides "key=value" strings (from --set), applied in order
+/// @throws lcefsi::Error naming the file, each bad key, its value and what
+///         is allowed
+Scene load(const std::filesystem::path& file,
+           const std::vector<std::string>& overrides = {});
+
+/// @brief Same, from TOML text (tests); `name` stands in for the file name.
+Scene load_from_string(const std::string& toml_text, const std::string& name,
+                       const std::vector<std::string>& overrides = {});
+
+/// @return Human-readable resolved scene: every key with value, unit and
+///         source, then the effects and the solvers they need.
+std::string describe(const Scene& scene);
+
+/// @return The resolved scene as a TOML scene file: loading it gives the
+///         same scene (written next to the results of every run).
+std::string to_toml(const Scene& scene);
+
+/// @return Names of the enum values, as spelled in scene files
+std::string to_string(PlateModel m);
+std::string to_string(MeshMotion m);
+std::string to_string(Coupling c);
+std::string to_string(photo::ScheduleKind k);
+std::string to_string(Source s);
+
+/// @return The light schedule of the scene at a given light frequency [Hz]
+photo::LightSchedule light_schedule(const Scene& scene, double frequency);
+
+} // namespace lcefsi::scene

@@ -1,0 +1,985 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "scene/Scene.h"
+#include "common/error.h"
+#include "photo/photostrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace lcefsi::scene
+{
+namespace
+{
+
+//----------------------------------------------------------------------------
+// Key specifications: one entry per scene key, with unit, what is allowed,
+// a one-line description, a reader (TOML node -> Scene field, or a problem)
+// and a printer (Scene field -> TOML spelling).
+//----------------------------------------------------------------------------
+
+/// The effect switches as given; unset ones are derived from the scene.
+struct GivenEffects
+{
+  std::optional<bool> light, fluid, structure, rarefaction, structural_damping;
+  std::optional<MeshMotion> mesh_motion;
+  std::optional<Coupling> coupling;
+};
+
+/// What the readers fill: the scene plus the raw effect switches.
+struct Draft
+{
+  Scene scene;
+  GivenEffects given;
+};
+
+/// A reader returns an empty string on success, else what went wrong.
+using Reader = std::function<std::string(const toml::node&, Draft&)>;
+using Printer = std::function<std::string(const Draft&)>;
+
+struct KeySpec
+{
+  std::string key;
+  std::string unit;
+  std::string allowed;
+  std::string doc;
+  Reader read;
+  Printer print;
+};
+
+std::string node_text(const toml::node& n)
+{
+  // Shortest round-trip spelling of reals, as the user would write them.
+  if (n.is_floating_point())
+    return fmt::format("{}", n.as_floating_point()->get());
+  std::ostringstream os;
+  n.visit([&os](auto&& v) { os << v; });
+  std::string s = os.str();
+  // Tables and arrays print across lines; keep messages on one line.
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+std::string real_text(double v)
+{
+  return fmt::format("{}", v);
+}
+
+/// Numeric bounds for a real key.
+struct Bounds
+{
+  enum class Kind
+  {
+    Any,
+    Positive,
+    NonNegative,
+    Open,    ///< lo < v < hi
+    HalfOpen ///< lo < v <= hi
+  } kind
+      = Kind::Any;
+  double lo = 0.0, hi = 0.0;
+
+  bool contains(double v) const
+  {
+    switch (kind)
+    {
+    case Kind::Any:
+      return true;
+    case Kind::Positive:
+      return v > 0.0;
+    case Kind::NonNegative:
+      return v >= 0.0;
+    case Kind::Open:
+      return v > lo && v < hi;
+    case Kind::HalfOpen:
+      return v > lo && v <= hi;
+    }
+    return false;
+  }
+
+  std::string text() const
+  {
+    switch (kind)
+    {
+    case Kind::Any:
+      return "a finite number";
+    case Kind::Positive:
+      return "a number > 0";
+    case Kind::NonNegative:
+      return "a number >= 0";
+    case Kind::Open:
+      return fmt::format("a number in ({}, {})", lo, hi);
+    case Kind::HalfOpen:
+      return fmt::format("a number in ({}, {}]", lo, hi);
+    }
+    return {};
+  }
+};
+
+constexpr Bounds positive{Bounds::Kind::Positive};
+constexpr Bounds non_negative{Bounds::Kind::NonNegative};
+constexpr Bounds any_real{Bounds::Kind::Any};
+
+std::optional<double> as_real(const toml::node& n)
+{
+  if (n.is_floating_point())
+    return n.as_floating_point()->get();
+  if (n.is_integer())
+    return static_cast<double>(n.as_integer()->get());
+  return std::nullopt;
+}
+
+template <typename Ref>
+KeySpec real_key(std::string key, Ref ref, std::string unit, Bounds b,
+                 std::string doc)
+{
+  std::string allowed = b.text() + (unit.empty() ? "" : " [" + unit + "]");
+  return {key,
+          unit,
+          allowed,
+          doc,
+          [ref, b, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            auto v = as_real(n);
+            if (!v)
+              return "expected " + allowed;
+            if (!std::isfinite(*v) || !b.contains(*v))
+              return "must be " + allowed;
+            ref(d.scene) = *v;
+            return {};
+          },
+          [ref](const Draft& d)
+          { return real_text(ref(const_cast<Scene&>(d.scene))); }};
+}
+
+template <typename Ref>
+KeySpec int_key(std::string key, Ref ref, int lo, int hi, std::string doc)
+{
+  std::string allowed = fmt::format("an integer in [{}, {}]", lo, hi);
+  return {key,
+          "",
+          allowed,
+          doc,
+          [ref, lo, hi, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            if (!n.is_integer())
+              return "expected " + allowed;
+            const auto v = n.as_integer()->get();
+            if (v < lo || v > hi)
+              return "must be " + allowed;
+            ref(d.scene) = static_cast<int>(v);
+            return {};
+          },
+          [ref](const Draft& d)
+          { return fmt::format("{}", ref(const_cast<Scene&>(d.scene))); }};
+}
+
+template <typename Ref>
+KeySpec int_pair_key(std::string key, Ref ref, int lo, int hi, std::string doc)
+{
+  std::string allowed
+      = fmt::format("an array of two integers in [{}, {}]", lo, hi);
+  return {key,
+          "",
+          allowed,
+          doc,
+          [ref, lo, hi, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            const auto* a = n.as_array();
+            if (!a || a->size() != 2)
+              return "expected " + allowed;
+            std::array<int, 2> out{};
+            for (std::size_t i = 0; i < 2; ++i)
+            {
+              const auto* e = a->get(i);
+              if (!e->is_integer())
+                return "expected " + allowed;
+              const auto v = e->as_integer()->get();
+              if (v < lo || v > hi)
+                return "must be " + allowed;
+              out[i] = static_cast<int>(v);
+            }
+            ref(d.scene) = out;
+            return {};
+          },
+          [ref](const Draft& d)
+          {
+            const auto& v = ref(const_cast<Scene&>(d.scene));
+            return fmt::format("[{}, {}]", v[0], v[1]);
+          }};
+}
+
+template <typename E>
+using Choices = std::vector<std::pair<std::string, E>>;
+
+template <typename E>
+std::string choices_text(const Choices<E>& c)
+{
+  std::string s = "one of";
+  for (std::size_t i = 0; i < c.size(); ++i)
+    s += fmt::format("{} \"{}\"", i == 0 ? "" : ",", c[i].first);
+  return s;
+}
+
+template <typename E>
+std::string choice_name(const Choices<E>& c, E e)
+{
+  for (auto& [name, value] : c)
+    if (value == e)
+      return name;
+  return "?";
+}
+
+/// An enumerated string key. The setter receives the parsed value.
+template <typename E, typename Set, typename Get>
+KeySpec enum_key(std::string key, Choices<E> choices, Set set, Get get,
+                 std::string doc)
+{
+  std::string allowed = choices_text(choices);
+  return {key,
+          "",
+          allowed,
+          doc,
+          [choices, set, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            if (!n.is_string())
+              return "expected " + allowed;
+            const std::string& s = n.as_string()->get();
+            for (auto& [name, value] : choices)
+              if (name == s)
+              {
+                set(d, value);
+                return {};
+              }
+            return "must be " + allowed;
+          },
+          [choices, get](const Draft& d)
+          { return "\"" + choice_name(choices, get(d)) + "\""; }};
+}
+
+template <typename Set, typename Get>
+KeySpec bool_key(std::string key, Set set, Get get, std::string doc)
+{
+  return {key,
+          "",
+          "true or false",
+          doc,
+          [set](const toml::node& n, Draft& d) -> std::string
+          {
+            if (!n.is_boolean())
+              return "expected true or false";
+            set(d, n.as_boolean()->get());
+            return {};
+          },
+          [get](const Draft& d) { return get(d) ? "true" : "false"; }};
+}
+
+const Choices<PlateModel> plate_models
+    = {{"spline", PlateModel::Spline}, {"fe", PlateModel::Fe}};
+const Choices<photo::ScheduleKind> schedules
+    = {{"off", photo::ScheduleKind::Off},
+       {"constant", photo::ScheduleKind::Constant},
+       {"sine", photo::ScheduleKind::Sine},
+       {"pulse", photo::ScheduleKind::Pulse}};
+const Choices<MeshMotion> mesh_motions = {{"asmrm", MeshMotion::Asmrm},
+                                          {"algebraic", MeshMotion::Algebraic},
+                                          {"none", MeshMotion::None}};
+const Choices<Coupling> couplings = {{"strong", Coupling::Strong},
+                                     {"weak", Coupling::Weak},
+                                     {"one_way", Coupling::OneWay},
+                                     {"none", Coupling::None}};
+
+#define LCEFSI_REF(member)                                                     \
+  [](Scene & s) -> auto&                                                       \
+  {                                                                            \
+    return s.member;                                                           \
+  }
+
+std::vector<KeySpec> make_specs()
+{
+  std::vector<KeySpec> k;
+  // [film]
+  k.push_back(real_key("film.length", LCEFSI_REF(film.length), "m", positive,
+                       "film length along x (clamped edge at x = 0)"));
+  k.push_back(real_key("film.width", LCEFSI_REF(film.width), "m", positive,
+                       "film width along y"));
+  k.push_back(real_key("film.thickness", LCEFSI_REF(film.thickness), "m",
+                       positive, "film thickness h"));
+  k.push_back(real_key("film.density", LCEFSI_REF(film.density), "kg/m^3",
+                       positive, "film density rho_s"));
+  k.push_back(real_key("film.youngs_modulus", LCEFSI_REF(film.youngs_modulus),
+                       "Pa", positive, "Young's modulus E"));
+  k.push_back(real_key("film.poisson_ratio", LCEFSI_REF(film.poisson_ratio), "",
+                       Bounds{Bounds::Kind::Open, -1.0, 0.5},
+                       "Poisson ratio nu"));
+  k.push_back(real_key("film.damping", LCEFSI_REF(film.damping), "s",
+                       non_negative,
+                       "Kelvin-Voigt time constant: c = damping * E, "
+                       "Q = damping * K"));
+  // [plate]
+  k.push_back(enum_key<PlateModel>(
+      "plate.model", plate_models,
+      [](Draft& d, PlateModel m) { d.scene.plate.model = m; },
+      [](const Draft& d) { return d.scene.plate.model; },
+      "plate discretisation: cubic B-splines or finite elements"));
+  k.push_back(int_pair_key("plate.elements", LCEFSI_REF(plate.elements), 1,
+                           4096,
+                           "spline: intervals (N_x, N_y); fe: mesh "
+                           "divisions along x and y"));
+  k.push_back(int_key("plate.degree", LCEFSI_REF(plate.degree), 2, 3,
+                      "fe only: Lagrange degree (C0 interior penalty)"));
+  k.push_back({"plate.mesh", "", "a path to an existing gmsh .msh file",
+               "fe only: film mesh file instead of a generated rectangle",
+               [](const toml::node& n, Draft& d) -> std::string
+               {
+                 if (!n.is_string())
+                   return "expected a path to an existing gmsh .msh file";
+                 d.scene.plate.mesh = n.as_string()->get();
+                 return {};
+               },
+               [](const Draft& d)
+               { return "\"" + d.scene.plate.mesh.string() + "\""; }});
+  // [light]
+  k.push_back(enum_key<photo::ScheduleKind>(
+      "light.schedule", schedules,
+      [](Draft& d, photo::ScheduleKind s) { d.scene.light.schedule = s; },
+      [](const Draft& d) { return d.scene.light.schedule; },
+      "time dependence of the light intensity"));
+  k.push_back({"light.frequency", "Hz", "a number > 0 [Hz] or \"resonance\"",
+               "light frequency; \"resonance\" = first bending mode",
+               [](const toml::node& n, Draft& d) -> std::string
+               {
+                 if (n.is_string() && n.as_string()->get() == "resonance")
+                 {
+                   d.scene.light.frequency.reset();
+                   return {};
+                 }
+                 auto v = as_real(n);
+                 if (!v)
+                   return "expected a number > 0 [Hz] or \"resonance\"";
+                 if (!std::isfinite(*v) || *v <= 0.0)
+                   return "must be a number > 0 [Hz] or \"resonance\"";
+                 d.scene.light.frequency = *v;
+                 return {};
+               },
+               [](const Draft& d)
+               {
+                 const auto& f = d.scene.light.frequency;
+                 return f ? real_text(*f) : std::string("\"resonance\"");
+               }});
+  k.push_back(real_key("light.phase", LCEFSI_REF(light.phase), "rad", any_real,
+                       "phase of the sine or pulse"));
+  k.push_back(real_key("light.mean", LCEFSI_REF(light.mean), "", non_negative,
+                       "sine: mean relative intensity"));
+  k.push_back(real_key("light.amplitude", LCEFSI_REF(light.amplitude), "",
+                       non_negative,
+                       "sine: amplitude; intensity = mean + amplitude sin(.)"));
+  k.push_back(real_key("light.duty_cycle", LCEFSI_REF(light.duty_cycle), "",
+                       Bounds{Bounds::Kind::HalfOpen, 0.0, 1.0},
+                       "pulse: fraction of each period the light is on"));
+  k.push_back(real_key("light.surface_strain", LCEFSI_REF(light.surface_strain),
+                       "", Bounds{Bounds::Kind::Open, -1.0, 1.0},
+                       "eps_ps: photostrain at the lit surface, full light"));
+  k.push_back(real_key("light.absorption_depth",
+                       LCEFSI_REF(light.absorption_depth), "m", positive,
+                       "d: Beer-Lambert absorption depth"));
+  k.push_back(real_key("light.polarization_angle",
+                       LCEFSI_REF(light.polarization_angle), "rad", any_real,
+                       "theta: polarisation angle to the nematic axis"));
+  // [gas]
+  k.push_back(real_key("gas.pressure", LCEFSI_REF(gas.pressure), "Pa", positive,
+                       "ambient pressure p_e"));
+  k.push_back(real_key("gas.temperature", LCEFSI_REF(gas.temperature), "K",
+                       positive, "gas temperature T"));
+  k.push_back(real_key("gas.viscosity", LCEFSI_REF(gas.viscosity), "Pa s",
+                       positive,
+                       "mu_f: dynamic viscosity at ambient pressure"));
+  k.push_back(real_key("gas.mean_free_path", LCEFSI_REF(gas.mean_free_path),
+                       "m", positive,
+                       "lambda_amb: mean free path at 101325 Pa"));
+  k.push_back(real_key("gas.gas_constant", LCEFSI_REF(gas.gas_constant),
+                       "J/(kg K)", positive, "R: specific gas constant"));
+  // [effects]
+  auto effect = [&k](const std::string& name, auto member, std::string doc)
+  {
+    k.push_back(bool_key(
+        "effects." + name, [member](Draft& d, bool v) { d.given.*member = v; },
+        [member](const Draft& d)
+        {
+          const auto& g = d.given.*member;
+          return g.value_or(false);
+        },
+        doc));
+  };
+  effect("light", &GivenEffects::light, "photo-moment load from the light");
+  effect("fluid", &GivenEffects::fluid,
+         "surrounding gas (off: a structural run in vacuum)");
+  effect("structure", &GivenEffects::structure,
+         "flexible film (off: rigid walls, a pure flow run)");
+  effect("rarefaction", &GivenEffects::rarefaction,
+         "Veijola's Knudsen-number viscosity correction");
+  effect("structural_damping", &GivenEffects::structural_damping,
+         "Kelvin-Voigt damping Q = damping * K");
+  k.push_back(enum_key<MeshMotion>(
+      "effects.mesh_motion", mesh_motions,
+      [](Draft& d, MeshMotion m) { d.given.mesh_motion = m; },
+      [](const Draft& d)
+      { return d.given.mesh_motion.value_or(MeshMotion::None); },
+      "fluid grid motion"));
+  k.push_back(enum_key<Coupling>(
+      "effects.coupling", couplings,
+      [](Draft& d, Coupling c) { d.given.coupling = c; },
+      [](const Draft& d) { return d.given.coupling.value_or(Coupling::None); },
+      "fluid-structure coupling"));
+  // [time]
+  k.push_back(real_key("time.dt", LCEFSI_REF(time.dt), "s", positive,
+                       "physical time step"));
+  k.push_back(
+      real_key("time.end", LCEFSI_REF(time.end), "s", positive, "end time"));
+  // [output]
+  k.push_back({"output.dir", "", "a non-empty path",
+               "output folder (--out overrides it)",
+               [](const toml::node& n, Draft& d) -> std::string
+               {
+                 if (!n.is_string() || n.as_string()->get().empty())
+                   return "expected a non-empty path";
+                 d.scene.output.dir = n.as_string()->get();
+                 return {};
+               },
+               [](const Draft& d)
+               { return "\"" + d.scene.output.dir.string() + "\""; }});
+  return k;
+}
+
+#undef LCEFSI_REF
+
+const std::vector<KeySpec>& specs()
+{
+  static const std::vector<KeySpec> s = make_specs();
+  return s;
+}
+
+const KeySpec* find_spec(const std::string& key)
+{
+  for (auto& s : specs())
+    if (s.key == key)
+      return &s;
+  return nullptr;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b)
+{
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+  {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
+                         prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string unknown_key_message(const std::string& where,
+                                const std::string& key)
+{
+  std::string best;
+  std::size_t best_d = 3; // suggest only close spellings
+  for (auto& s : specs())
+  {
+    const std::size_t d = edit_distance(key, s.key);
+    if (d < best_d)
+    {
+      best_d = d;
+      best = s.key;
+    }
+  }
+  const auto dot = key.rfind('.');
+  const std::string table = dot == std::string::npos ? "" : key.substr(0, dot);
+  std::string known;
+  for (auto& s : specs())
+    if (s.key.rfind(table + ".", 0) == 0)
+      known += (known.empty() ? "" : ", ") + s.key;
+  std::string msg = fmt::format("{}: unknown key '{}'", where, key);
+  if (!best.empty())
+    msg += fmt::format(" (did you mean '{}'?)", best);
+  if (!known.empty())
+    msg += fmt::format("; keys of [{}] are: {}", table, known);
+  else
+  {
+    std::set<std::string> tables;
+    for (auto& s : specs())
+      tables.insert(s.key.substr(0, s.key.find('.')));
+    std::string t;
+    for (auto& n : tables)
+      t += (t.empty() ? "[" : ", [") + n + "]";
+    msg += "; scene tables are: " + t;
+  }
+  return msg;
+}
+
+/// Parse the value of a --set override: TOML syntax, else a bare string.
+toml::table parse_override_value(const std::string& value)
+{
+  try
+  {
+    return toml::parse("v = " + value);
+  }
+  catch (const toml::parse_error&)
+  {
+  }
+  std::string escaped;
+  for (char c : value)
+  {
+    if (c == '"' || c == '\\')
+      escaped += '\\';
+    escaped += c;
+  }
+  return toml::parse("v = \"" + escaped + "\"");
+}
+
+/// Put a node at a dotted key, creating tables on the way.
+/// @return empty on success, else the problem
+std::string set_dotted(toml::table& root, const std::string& key,
+                       const toml::node& value)
+{
+  toml::table* t = &root;
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos;
+       dot = key.find('.', start))
+  {
+    const std::string part = key.substr(start, dot - start);
+    toml::node* n = t->get(part);
+    if (!n)
+      n = &t->insert_or_assign(part, toml::table{}).first->second;
+    if (!n->is_table())
+      return fmt::format("'{}' is not a table", key.substr(0, dot));
+    t = n->as_table();
+    start = dot + 1;
+  }
+  const std::string last = key.substr(start);
+  value.visit([&](auto&& v) { t->insert_or_assign(last, v); });
+  return {};
+}
+
+/// Collect the leaf keys of a table as dotted names, in document order.
+void leaves(const toml::table& t, const std::string& prefix,
+            std::vector<std::pair<std::string, const toml::node*>>& out)
+{
+  for (auto&& [k, v] : t)
+  {
+    const std::string name = prefix.empty()
+                                 ? std::string(k.str())
+                                 : prefix + "." + std::string(k.str());
+    if (v.is_table())
+      leaves(*v.as_table(), name, out);
+    else
+      out.emplace_back(name, &v);
+  }
+}
+
+/// Derive the effects from the given switches and the scene; report
+/// contradictions.
+void resolve_effects(Draft& d, const std::string& where,
+                     std::vector<std::string>& errors)
+{
+  Scene& s = d.scene;
+  const GivenEffects& g = d.given;
+  Effects& e = s.effects;
+
+  const bool light_possible = s.light.schedule != photo::ScheduleKind::Off
+                              && s.light.surface_strain != 0.0;
+  e.light = g.light.value_or(light_possible);
+  if (e.light && !light_possible)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.light' = true contradicts light.schedule = \"{}\" "
+        "and light.surface_strain = {}: a light load needs a schedule other "
+        "than \"off\" and a non-zero surface strain",
+        where, to_string(s.light.schedule), s.light.surface_strain));
+
+  e.fluid = g.fluid.value_or(false);
+  if (e.fluid)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.fluid' = true is not available: this version of "
+        "lcefsi has no fluid solver yet; allowed: false (a run in vacuum)",
+        where));
+  e.structure = g.structure.value_or(true);
+  if (!e.structure && !e.fluid)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.structure' = false with no fluid leaves nothing to "
+        "simulate; allowed: true, or false together with effects.fluid = true",
+        where));
+
+  e.rarefaction = g.rarefaction.value_or(e.fluid);
+  if (e.rarefaction && !e.fluid)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.rarefaction' = true needs effects.fluid = true",
+        where));
+
+  const bool damping_possible = s.film.damping > 0.0;
+  e.structural_damping = g.structural_damping.value_or(damping_possible);
+  if (e.structural_damping && !damping_possible)
+    errors.push_back(
+        fmt::format("{}: key 'effects.structural_damping' = true contradicts "
+                    "film.damping = 0: set film.damping > 0 [s]",
+                    where));
+
+  const bool fsi = e.fluid && e.structure;
+  e.mesh_motion
+      = g.mesh_motion.value_or(fsi ? MeshMotion::Asmrm : MeshMotion::None);
+  if (e.mesh_motion != MeshMotion::None && !fsi)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.mesh_motion' = \"{}\" needs a fluid and a flexible "
+        "structure; allowed here: \"none\"",
+        where, to_string(e.mesh_motion)));
+  e.coupling = g.coupling.value_or(fsi ? Coupling::Strong : Coupling::None);
+  if (e.coupling != Coupling::None && !fsi)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.coupling' = \"{}\" needs a fluid and a flexible "
+        "structure; allowed here: \"none\"",
+        where, to_string(e.coupling)));
+  if (e.coupling == Coupling::None && fsi)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.coupling' = \"none\" with a fluid and a flexible "
+        "structure; allowed: \"strong\", \"weak\", \"one_way\"",
+        where));
+}
+
+/// Checks between keys, after every key has been read.
+void cross_checks(Draft& d, const std::string& where,
+                  const std::set<std::string>& given,
+                  const std::filesystem::path& base,
+                  std::vector<std::string>& errors)
+{
+  Scene& s = d.scene;
+  if (s.light.mean - s.light.amplitude < 0.0)
+    errors.push_back(fmt::format(
+        "{}: keys 'light.mean' = {} and 'light.amplitude' = {} make the light "
+        "intensity negative; allowed: amplitude <= mean",
+        where, s.light.mean, s.light.amplitude));
+  if (s.time.dt > s.time.end)
+    errors.push_back(fmt::format(
+        "{}: key 'time.dt' = {} exceeds 'time.end' = {}; allowed: dt <= end",
+        where, s.time.dt, s.time.end));
+  if (!s.plate.mesh.empty())
+  {
+    if (s.plate.model != PlateModel::Fe)
+      errors.push_back(fmt::format(
+          "{}: key 'plate.mesh' = \"{}\" is used only with plate.model = "
+          "\"fe\" (plate.model is \"{}\")",
+          where, s.plate.mesh.string(), to_string(s.plate.model)));
+    std::filesystem::path p = s.plate.mesh;
+    if (p.is_relative())
+      p = base / p;
+    if (!std::filesystem::is_regular_file(p))
+      errors.push_back(fmt::format(
+          "{}: key 'plate.mesh' = \"{}\": no such file ({}); allowed: a path "
+          "to an existing gmsh .msh file, relative to the scene file",
+          where, s.plate.mesh.string(), p.string()));
+    else
+      s.plate.mesh = std::filesystem::absolute(p);
+  }
+  if (s.plate.model == PlateModel::Fe)
+    errors.push_back(fmt::format(
+        "{}: key 'plate.model' = \"fe\" is not available in this version of "
+        "lcefsi; allowed: \"spline\"",
+        where));
+  (void)given;
+}
+
+Scene load_table(toml::table root, const std::string& name,
+                 const std::filesystem::path& base,
+                 const std::vector<std::string>& overrides)
+{
+  std::vector<std::string> errors;
+  std::map<std::string, Source> source;
+
+  // Keys given in the file.
+  std::vector<std::pair<std::string, const toml::node*>> file_leaves;
+  leaves(root, "", file_leaves);
+  for (auto& [key, node] : file_leaves)
+  {
+    if (!find_spec(key))
+      errors.push_back(unknown_key_message(name, key));
+    source[key] = Source::File;
+  }
+
+  // --set overrides.
+  for (const std::string& o : overrides)
+  {
+    const auto eq = o.find('=');
+    const std::string where = fmt::format("--set {}", o);
+    if (eq == std::string::npos || eq == 0)
+    {
+      errors.push_back(fmt::format(
+          "{}: expected KEY=VALUE, for example film.thickness=25e-6", where));
+      continue;
+    }
+    const std::string key = o.substr(0, eq);
+    if (!find_spec(key))
+    {
+      errors.push_back(unknown_key_message(where, key));
+      continue;
+    }
+    const toml::table v = parse_override_value(o.substr(eq + 1));
+    if (auto problem = set_dotted(root, key, *v.get("v")); !problem.empty())
+    {
+      errors.push_back(fmt::format("{}: {}", where, problem));
+      continue;
+    }
+    source[key] = Source::CommandLine;
+  }
+
+  // Read every known key.
+  Draft d;
+  d.scene.file = name;
+  for (auto& spec : specs())
+  {
+    const toml::node* n = root.at_path(spec.key).node();
+    if (!n)
+      continue;
+    if (std::string problem = spec.read(*n, d); !problem.empty())
+    {
+      const std::string where = source[spec.key] == Source::CommandLine
+                                    ? fmt::format("--set {}", spec.key)
+                                    : name;
+      errors.push_back(fmt::format("{}: key '{}' = {}: {}", where, spec.key,
+                                   node_text(*n), problem));
+    }
+  }
+
+  std::set<std::string> given;
+  for (auto& [k, src] : source)
+    given.insert(k);
+  cross_checks(d, name, given, base, errors);
+  resolve_effects(d, name, errors);
+
+  if (!errors.empty())
+  {
+    std::string msg = fmt::format("invalid scene {} ({} problem{}):", name,
+                                  errors.size(), errors.size() == 1 ? "" : "s");
+    for (auto& e : errors)
+      msg += "\n  " + e;
+    throw Error(msg);
+  }
+
+  // The resolved view: effects print their derived values.
+  d.given.light = d.scene.effects.light;
+  d.given.fluid = d.scene.effects.fluid;
+  d.given.structure = d.scene.effects.structure;
+  d.given.rarefaction = d.scene.effects.rarefaction;
+  d.given.structural_damping = d.scene.effects.structural_damping;
+  d.given.mesh_motion = d.scene.effects.mesh_motion;
+  d.given.coupling = d.scene.effects.coupling;
+  for (auto& spec : specs())
+  {
+    Source src = Source::Default;
+    if (auto it = source.find(spec.key); it != source.end())
+      src = it->second;
+    else if (spec.key.rfind("effects.", 0) == 0)
+      src = Source::Derived;
+    d.scene.resolved.push_back(
+        {spec.key, spec.print(d), spec.unit, spec.allowed, spec.doc, src});
+  }
+  return d.scene;
+}
+
+} // namespace
+
+Scene load(const std::filesystem::path& file,
+           const std::vector<std::string>& overrides)
+{
+  const std::string name = file.string();
+  if (!std::filesystem::exists(file))
+    throw Error(fmt::format("scene file '{}' not found", name));
+  if (!std::filesystem::is_regular_file(file))
+    throw Error(fmt::format("scene file '{}' is not a regular file", name));
+  toml::table root;
+  try
+  {
+    root = toml::parse_file(name);
+  }
+  catch (const toml::parse_error& e)
+  {
+    throw Error(fmt::format("{}:{}:{}: TOML syntax error: {}", name,
+                            e.source().begin.line, e.source().begin.column,
+                            e.description()));
+  }
+  return load_table(std::move(root), name,
+                    std::filesystem::absolute(file).parent_path(), overrides);
+}
+
+Scene load_from_string(const std::string& toml_text, const std::string& name,
+                       const std::vector<std::string>& overrides)
+{
+  toml::table root;
+  try
+  {
+    root = toml::parse(toml_text, name);
+  }
+  catch (const toml::parse_error& e)
+  {
+    throw Error(fmt::format("{}:{}:{}: TOML syntax error: {}", name,
+                            e.source().begin.line, e.source().begin.column,
+                            e.description()));
+  }
+  return load_table(std::move(root), name, std::filesystem::current_path(),
+                    overrides);
+}
+
+std::string to_toml(const Scene& scene)
+{
+  std::string out
+      = fmt::format("# Resolved scene of {}\n", scene.file.string());
+  std::string table;
+  for (const ResolvedKey& k : scene.resolved)
+  {
+    const std::string t = k.key.substr(0, k.key.find('.'));
+    if (t != table)
+    {
+      out += fmt::format("\n[{}]\n", t);
+      table = t;
+    }
+    out += fmt::format("{} = {}  # {}{}{}\n", k.key.substr(t.size() + 1),
+                       k.value, k.unit.empty() ? "" : "[" + k.unit + "] ",
+                       to_string(k.source), ": " + k.doc);
+  }
+  return out;
+}
+
+std::string to_string(PlateModel m)
+{
+  return choice_name(plate_models, m);
+}
+std::string to_string(MeshMotion m)
+{
+  return choice_name(mesh_motions, m);
+}
+std::string to_string(Coupling c)
+{
+  return choice_name(couplings, c);
+}
+std::string to_string(photo::ScheduleKind k)
+{
+  return choice_name(schedules, k);
+}
+std::string to_string(Source s)
+{
+  switch (s)
+  {
+  case Source::Default:
+    return "default";
+  case Source::File:
+    return "given";
+  case Source::CommandLine:
+    return "--set";
+  case Source::Derived:
+    return "derived";
+  }
+  return "?";
+}
+
+photo::LightSchedule light_schedule(const Scene& scene, double frequency)
+{
+  const LightParameters& l = scene.light;
+  photo::LightSchedule s;
+  s.kind = scene.effects.light ? l.schedule : photo::ScheduleKind::Off;
+  s.frequency = frequency;
+  s.phase = l.phase;
+  s.mean = l.mean;
+  s.amplitude = l.amplitude;
+  s.duty_cycle = l.duty_cycle;
+  return s;
+}
+
+std::string describe(const Scene& scene)
+{
+  std::string out = fmt::format("scene {}\n", scene.file.string());
+  std::string table;
+  for (const ResolvedKey& k : scene.resolved)
+  {
+    const std::string t = k.key.substr(0, k.key.find('.'));
+    if (t != table)
+    {
+      out += fmt::format("[{}]\n", t);
+      table = t;
+    }
+    out += fmt::format("  {:<22} = {:<14} {:<9} {:<8} {}\n",
+                       k.key.substr(t.size() + 1), k.value, k.unit,
+                       to_string(k.source), k.doc);
+  }
+
+  const Effects& e = scene.effects;
+  auto on = [](bool b) { return b ? "on" : "off"; };
+  out += "effects\n";
+  out += fmt::format("  light                  {}\n", on(e.light));
+  out += fmt::format("  fluid                  {}{}\n", on(e.fluid),
+                     e.fluid ? "" : " (a structural run in vacuum)");
+  out += fmt::format("  structure              {}\n", on(e.structure));
+  out += fmt::format("  rarefaction            {}\n", on(e.rarefaction));
+  out += fmt::format("  structural_damping     {}\n", on(e.structural_damping));
+  out += fmt::format("  mesh_motion            {}\n", to_string(e.mesh_motion));
+  out += fmt::format("  coupling               {}\n", to_string(e.coupling));
+
+  // Derived film quantities.
+  const FilmParameters& f = scene.film;
+  const double nu = f.poisson_ratio;
+  const double D
+      = f.youngs_modulus * std::pow(f.thickness, 3) / (12.0 * (1.0 - nu * nu));
+  out += "derived\n";
+  out += fmt::format("  flexural rigidity D    = {:.6g} N m\n", D);
+  out += fmt::format("  areal density rho h    = {:.6g} kg/m^2\n",
+                     f.density * f.thickness);
+  if (e.light)
+  {
+    const LightParameters& l = scene.light;
+    const auto b = photo::dunn_bilayer(f.thickness, l.absorption_depth,
+                                       l.surface_strain);
+    const auto m = photo::resultants({f.youngs_modulus, nu},
+                                     photo::profile_moments(f.thickness,
+                                                            l.absorption_depth,
+                                                            l.surface_strain),
+                                     l.polarization_angle);
+    out += fmt::format("  bilayer eps_pl, h1     = {:.6g}, {:.6g} m\n",
+                       b.strain, b.h1);
+    out += fmt::format(
+        "  photo-moment M_ph      = ({:.6g}, {:.6g}, {:.6g}) N at full light\n",
+        m.moment[0], m.moment[1], m.moment[2]);
+  }
+  if (f.thickness > 0.1 * std::min(f.length, f.width))
+    out += fmt::format("  note: h / min(length, width) = {:.3g} > 0.1; the "
+                       "Kirchhoff plate model assumes a thin film\n",
+                       f.thickness / std::min(f.length, f.width));
+
+  out += "solvers\n";
+  if (e.structure)
+  {
+    const auto& n = scene.plate.elements;
+    if (scene.plate.model == PlateModel::Spline)
+      out += fmt::format("  plate                  cubic B-spline, {} x {} "
+                         "intervals, {} unknowns\n",
+                         n[0], n[1], (n[0] + 1) * (n[1] + 3));
+    else
+      out += fmt::format(
+          "  plate                  finite elements P{}, {} x {} "
+          "divisions\n",
+          scene.plate.degree, n[0], n[1]);
+    out += "  time                   Newmark (average acceleration)\n";
+  }
+  out += fmt::format(
+      "  steps                  {} of {:.6g} s to {:.6g} s\n",
+      static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9)),
+      scene.time.dt, scene.time.end);
+  return out;
+}
+
+} // namespace lcefsi::scene

@@ -1,0 +1,218 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [scene] Parsing, overrides, validation and effects of scene files.
+#include "common/error.h"
+#include "scene/Scene.h"
+
+#include <gtest/gtest.h>
+#include <string>
+
+using namespace lcefsi;
+using namespace lcefsi::scene;
+
+namespace
+{
+const std::string film = R"(
+[film]
+length = 5.0e-3
+width = 1.0e-3
+thickness = 50.0e-6
+poisson_ratio = 0.33
+
+[plate]
+model = "spline"
+elements = [8, 8]
+
+[light]
+schedule = "sine"
+frequency = "resonance"
+
+[time]
+dt = 2.0e-5
+end = 0.02
+)";
+
+/// The message of the Error that loading throws, or "" if it loads.
+std::string error_of(const std::string& text,
+                     const std::vector<std::string>& set = {})
+{
+  try
+  {
+    load_from_string(text, "test.toml", set);
+  }
+  catch (const Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with(const std::string& text, const std::string& from,
+                 const std::string& to)
+{
+  std::string s = text;
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+const ResolvedKey& key(const Scene& s, const std::string& k)
+{
+  for (auto& r : s.resolved)
+    if (r.key == k)
+      return r;
+  throw std::runtime_error("no key " + k);
+}
+} // namespace
+
+TEST(Scene, DefaultsAndGivenValues)
+{
+  const Scene s = load_from_string(film, "test.toml");
+  EXPECT_DOUBLE_EQ(s.film.thickness, 50e-6);
+  EXPECT_DOUBLE_EQ(s.film.density, 1000.0); // default
+  EXPECT_DOUBLE_EQ(s.film.damping, 2.5e-4); // default
+  EXPECT_EQ(s.plate.model, PlateModel::Spline);
+  EXPECT_FALSE(s.light.frequency.has_value()); // "resonance"
+  EXPECT_EQ(key(s, "film.thickness").source, Source::File);
+  EXPECT_EQ(key(s, "film.density").source, Source::Default);
+  EXPECT_EQ(key(s, "film.thickness").unit, "m");
+  EXPECT_EQ(key(s, "light.frequency").value, "\"resonance\"");
+}
+
+TEST(Scene, UnknownKeyIsNamedWithASuggestion)
+{
+  const auto e = error_of(with(film, "thickness", "thicknes"));
+  EXPECT_NE(e.find("test.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("'film.thicknes'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'film.thickness'"), std::string::npos) << e;
+  const auto t = error_of(film + "\n[flim]\nx = 1\n");
+  EXPECT_NE(t.find("'flim.x'"), std::string::npos) << t;
+}
+
+TEST(Scene, BadValuesNameKeyValueAndAllowed)
+{
+  auto e = error_of(with(film, "thickness = 50.0e-6", "thickness = -5e-05"));
+  EXPECT_NE(e.find("'film.thickness' = -5e-05"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0 [m]"), std::string::npos) << e;
+
+  e = error_of(with(film, "poisson_ratio = 0.33", "poisson_ratio = 0.5"));
+  EXPECT_NE(e.find("film.poisson_ratio"), std::string::npos) << e;
+  EXPECT_NE(e.find("(-1, 0.5)"), std::string::npos) << e;
+  EXPECT_EQ(
+      error_of(with(film, "poisson_ratio = 0.33", "poisson_ratio = 0.49")), "");
+  EXPECT_NE(
+      error_of(with(film, "poisson_ratio = 0.33", "poisson_ratio = -1.0")), "");
+
+  e = error_of(with(film, "length = 5.0e-3", "length = \"5 mm\""));
+  EXPECT_NE(e.find("film.length"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+
+  e = error_of(with(film, "elements = [8, 8]", "elements = [8]"));
+  EXPECT_NE(e.find("plate.elements"), std::string::npos) << e;
+  e = error_of(with(film, "elements = [8, 8]", "elements = [8.5, 8]"));
+  EXPECT_NE(e.find("plate.elements"), std::string::npos) << e;
+  e = error_of(with(film, "model = \"spline\"", "model = \"splines\""));
+  EXPECT_NE(e.find("\"spline\", \"fe\""), std::string::npos) << e;
+}
+
+TEST(Scene, IntegersAreAcceptedForReals)
+{
+  const Scene s = load_from_string(with(film, "length = 5.0e-3", "length = 5"),
+                                   "test.toml");
+  EXPECT_DOUBLE_EQ(s.film.length, 5.0);
+}
+
+TEST(Scene, AllProblemsAreReportedTogether)
+{
+  std::string t = with(film, "thickness = 50.0e-6", "thickness = 0.0");
+  t = with(t, "dt = 2.0e-5", "dt = -1.0");
+  const auto e = error_of(t);
+  EXPECT_NE(e.find("2 problems"), std::string::npos) << e;
+  EXPECT_NE(e.find("film.thickness"), std::string::npos) << e;
+  EXPECT_NE(e.find("time.dt"), std::string::npos) << e;
+}
+
+TEST(Scene, CrossKeyChecks)
+{
+  auto e = error_of(with(film, "dt = 2.0e-5", "dt = 1.0"));
+  EXPECT_NE(e.find("time.dt"), std::string::npos) << e;
+  e = error_of(film, {"light.mean=0.2", "light.amplitude=0.5"});
+  EXPECT_NE(e.find("light.mean"), std::string::npos) << e;
+  EXPECT_NE(e.find("negative"), std::string::npos) << e;
+  e = error_of(film, {"plate.model=fe", "plate.mesh=no_such.msh"});
+  EXPECT_NE(e.find("plate.mesh"), std::string::npos) << e;
+  EXPECT_NE(e.find("no such file"), std::string::npos) << e;
+}
+
+TEST(Scene, OverridesAreAppliedAndValidated)
+{
+  const Scene s = load_from_string(
+      film, "test.toml",
+      {"film.thickness=25e-6", "plate.elements=[16,16]", "plate.model=spline",
+       "light.frequency=120.5", "gas.pressure=1000"});
+  EXPECT_DOUBLE_EQ(s.film.thickness, 25e-6);
+  EXPECT_EQ(s.plate.elements[0], 16);
+  EXPECT_EQ(s.plate.elements[1], 16);
+  EXPECT_DOUBLE_EQ(*s.light.frequency, 120.5);
+  EXPECT_DOUBLE_EQ(s.gas.pressure, 1000.0);
+  EXPECT_EQ(key(s, "film.thickness").source, Source::CommandLine);
+  EXPECT_EQ(key(s, "gas.pressure").source, Source::CommandLine);
+
+  auto e = error_of(film, {"film.thickness=-1"});
+  EXPECT_NE(e.find("--set film.thickness"), std::string::npos) << e;
+  e = error_of(film, {"film.thicknes=1e-5"});
+  EXPECT_NE(e.find("'film.thicknes'"), std::string::npos) << e;
+  e = error_of(film, {"film.thickness"});
+  EXPECT_NE(e.find("KEY=VALUE"), std::string::npos) << e;
+}
+
+TEST(Scene, EffectsFollowTheScene)
+{
+  Scene s = load_from_string(film, "test.toml");
+  EXPECT_TRUE(s.effects.light);
+  EXPECT_FALSE(s.effects.fluid);
+  EXPECT_TRUE(s.effects.structural_damping);
+  EXPECT_EQ(s.effects.coupling, Coupling::None);
+  EXPECT_EQ(key(s, "effects.light").source, Source::Derived);
+
+  s = load_from_string(film, "test.toml",
+                       {"light.schedule=off", "film.damping=0"});
+  EXPECT_FALSE(s.effects.light);
+  EXPECT_FALSE(s.effects.structural_damping);
+
+  s = load_from_string(film, "test.toml", {"effects.structural_damping=false"});
+  EXPECT_FALSE(s.effects.structural_damping);
+  EXPECT_EQ(key(s, "effects.structural_damping").source, Source::CommandLine);
+
+  auto e = error_of(film, {"light.schedule=off", "effects.light=true"});
+  EXPECT_NE(e.find("effects.light"), std::string::npos) << e;
+  e = error_of(film, {"effects.fluid=true"});
+  EXPECT_NE(e.find("effects.fluid"), std::string::npos) << e;
+  e = error_of(film, {"effects.coupling=strong"});
+  EXPECT_NE(e.find("effects.coupling"), std::string::npos) << e;
+}
+
+TEST(Scene, ResolvedSceneRoundTrips)
+{
+  const Scene a = load_from_string(
+      film, "test.toml", {"film.thickness=25e-6", "light.frequency=99.5"});
+  const Scene b = load_from_string(to_toml(a), "resolved.toml");
+  ASSERT_EQ(a.resolved.size(), b.resolved.size());
+  for (std::size_t i = 0; i < a.resolved.size(); ++i)
+  {
+    EXPECT_EQ(a.resolved[i].key, b.resolved[i].key);
+    EXPECT_EQ(a.resolved[i].value, b.resolved[i].value) << a.resolved[i].key;
+  }
+  EXPECT_DOUBLE_EQ(b.film.thickness, 25e-6);
+}
+
+TEST(Scene, DescribeNamesEveryKey)
+{
+  const Scene s = load_from_string(film, "test.toml");
+  const std::string d = describe(s);
+  for (auto& k : s.resolved)
+    EXPECT_NE(d.find(k.key.substr(k.key.find('.') + 1)), std::string::npos)
+        << k.key;
+  EXPECT_NE(d.find("99 unknowns"), std::string::npos) << d;
+}

@@ -1,0 +1,51 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [photo] Light schedules at their defining points.
+#include "photo/schedule.h"
+
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace lcefsi::photo;
+
+TEST(Schedule, OffAndConstant)
+{
+  LightSchedule s;
+  s.kind = ScheduleKind::Off;
+  EXPECT_EQ(s.value(0.3), 0.0);
+  s.kind = ScheduleKind::Constant;
+  EXPECT_EQ(s.value(0.3), 1.0);
+}
+
+TEST(Schedule, SineIsHalfWaveByDefaultAndNeverNegative)
+{
+  LightSchedule s;
+  s.kind = ScheduleKind::Sine;
+  s.frequency = 250.0;
+  const double T = 1.0 / s.frequency;
+  EXPECT_NEAR(s.value(0.0), 0.5, 1e-15);
+  EXPECT_NEAR(s.value(T / 4), 1.0, 1e-14);
+  EXPECT_NEAR(s.value(T / 2), 0.5, 1e-14);
+  EXPECT_NEAR(s.value(3 * T / 4), 0.0, 1e-14);
+  for (int i = 0; i < 1000; ++i)
+    EXPECT_GE(s.value(i * T / 97.0), -1e-15);
+  s.phase = std::numbers::pi / 2;
+  EXPECT_NEAR(s.value(0.0), 1.0, 1e-15);
+}
+
+TEST(Schedule, PulseDutyCycle)
+{
+  LightSchedule s;
+  s.kind = ScheduleKind::Pulse;
+  s.frequency = 100.0;
+  s.duty_cycle = 0.25;
+  const double T = 0.01;
+  EXPECT_EQ(s.value(0.0), 1.0);
+  EXPECT_EQ(s.value(0.24 * T), 1.0);
+  EXPECT_EQ(s.value(0.26 * T), 0.0);
+  EXPECT_EQ(s.value(0.99 * T), 0.0);
+  EXPECT_EQ(s.value(1.01 * T), 1.0);
+  EXPECT_EQ(s.value(7.1 * T), 1.0);
+  EXPECT_EQ(s.value(7.3 * T), 0.0);
+}
