@@ -12,4 +12,7 @@ target_compile_definitions(lcefsi_lib PUBLIC
 
 add_subdirectory(common)
 add_subdirectory(photo)
+add_subdirectory(plate)
+add_subdirectory(time)
 add_subdirectory(scene)
+add_subdirectory(io)

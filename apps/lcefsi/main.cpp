@@ -5,7 +5,9 @@
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "io/output.h"
 #include "scene/Scene.h"
+#include "scene/run.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -59,17 +61,57 @@ int cmd_check(const Options& o)
 int cmd_run(const Options& o)
 {
   const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
-  print(lcefsi::scene::describe(scene));
-  throw lcefsi::Error("lcefsi run: no solver for this scene is available "
-                      "in this version yet (the scene is valid)");
+  const std::filesystem::path out
+      = o.out_dir.empty() ? scene.output.dir : std::filesystem::path(o.out_dir);
+  lcefsi::log::info("scene {}: film {} x {} x {} m, plate {} {} x {}, "
+                    "dt {} s to {} s, output {}",
+                    scene.file.string(), scene.film.length, scene.film.width,
+                    scene.film.thickness,
+                    lcefsi::scene::to_string(scene.plate.model),
+                    scene.plate.elements[0], scene.plate.elements[1],
+                    scene.time.dt, scene.time.end, out.string());
+  const auto r = lcefsi::scene::run(scene);
+  if (lcefsi::Runtime::rank() == 0)
+    lcefsi::io::write_run(out, scene, r);
+  std::string modes;
+  for (double f : r.modes_hz)
+    modes += fmt::format("{}{:.6g}", modes.empty() ? "" : ", ", f);
+  print(fmt::format(
+      "modes [Hz]            {}\n"
+      "light frequency       {:.6g} Hz\n"
+      "tip amplitude         {:.6g} m (static under full light {:.6g} m)\n"
+      "period                {} s\n"
+      "phase lag             {} rad\n"
+      "photo work per cycle  {} J\n"
+      "cost                  {} unknowns, {} steps, {:.3f} s wall\n"
+      "written               {}/results.json, probes.csv, scene.toml\n",
+      modes, r.light_frequency_hz, r.tip_amplitude_m, r.tip_static_m,
+      r.period_s ? fmt::format("{:.6g}", *r.period_s) : "-",
+      r.phase_lag_rad ? fmt::format("{:.4f}", *r.phase_lag_rad) : "-",
+      r.photo_work_per_cycle_j
+          ? fmt::format("{:.6g}", *r.photo_work_per_cycle_j)
+          : "-",
+      r.plate_unknowns, r.steps, r.wall_time_s.at("total"), out.string()));
+  return 0;
 }
 
 int cmd_modes(const Options& o)
 {
   const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
-  (void)scene;
-  throw lcefsi::Error("lcefsi modes: the plate solver is not available in "
-                      "this version yet (the scene is valid)");
+  const auto hz = lcefsi::scene::film_modes_hz(scene);
+  if (o.json)
+  {
+    print(lcefsi::io::modes_json(hz));
+    return 0;
+  }
+  std::string s = fmt::format("natural frequencies of {} ({} plate, {} x {})\n",
+                              scene.file.string(),
+                              lcefsi::scene::to_string(scene.plate.model),
+                              scene.plate.elements[0], scene.plate.elements[1]);
+  for (std::size_t i = 0; i < hz.size(); ++i)
+    s += fmt::format("  mode {:2d}  {:14.6f} Hz\n", i + 1, hz[i]);
+  print(s);
+  return 0;
 }
 
 } // namespace

@@ -49,6 +49,8 @@ struct PlateParameters
   int degree = 2;
   /// fe only: gmsh .msh file instead of a generated rectangle (absolute)
   std::filesystem::path mesh;
+  /// Number of natural modes computed and reported
+  int modes = 5;
 };
 
 struct LightParameters
@@ -120,6 +122,10 @@ struct TimeParameters
   double dt = 1.25e-4;
   /// End time [s]
   double end = 0.05;
+  /// Newmark beta [-] (1/4: average acceleration)
+  double newmark_beta = 0.25;
+  /// Newmark gamma [-]
+  double newmark_gamma = 0.5;
 };
 
 struct OutputParameters

@@ -79,8 +79,9 @@ struct Bounds
     Any,
     Positive,
     NonNegative,
-    Open,    ///< lo < v < hi
-    HalfOpen ///< lo < v <= hi
+    Open,     ///< lo < v < hi
+    HalfOpen, ///< lo < v <= hi
+    Closed    ///< lo <= v <= hi
   } kind
       = Kind::Any;
   double lo = 0.0, hi = 0.0;
@@ -99,6 +100,8 @@ struct Bounds
       return v > lo && v < hi;
     case Kind::HalfOpen:
       return v > lo && v <= hi;
+    case Kind::Closed:
+      return v >= lo && v <= hi;
     }
     return false;
   }
@@ -117,6 +120,8 @@ struct Bounds
       return fmt::format("a number in ({}, {})", lo, hi);
     case Kind::HalfOpen:
       return fmt::format("a number in ({}, {}]", lo, hi);
+    case Kind::Closed:
+      return fmt::format("a number in [{}, {}]", lo, hi);
     }
     return {};
   }
@@ -345,6 +350,8 @@ std::vector<KeySpec> make_specs()
                },
                [](const Draft& d)
                { return "\"" + d.scene.plate.mesh.string() + "\""; }});
+  k.push_back(int_key("plate.modes", LCEFSI_REF(plate.modes), 1, 50,
+                      "number of natural modes computed and reported"));
   // [light]
   k.push_back(enum_key<photo::ScheduleKind>(
       "light.schedule", schedules,
@@ -442,6 +449,12 @@ std::vector<KeySpec> make_specs()
                        "physical time step"));
   k.push_back(
       real_key("time.end", LCEFSI_REF(time.end), "s", positive, "end time"));
+  k.push_back(real_key("time.newmark_beta", LCEFSI_REF(time.newmark_beta), "",
+                       Bounds{Bounds::Kind::HalfOpen, 0.0, 0.5},
+                       "Newmark beta (0.25: average acceleration)"));
+  k.push_back(real_key("time.newmark_gamma", LCEFSI_REF(time.newmark_gamma), "",
+                       Bounds{Bounds::Kind::Closed, 0.5, 1.0},
+                       "Newmark gamma (0.5: no numerical damping)"));
   // [output]
   k.push_back({"output.dir", "", "a non-empty path",
                "output folder (--out overrides it)",

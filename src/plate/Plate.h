@@ -1,0 +1,74 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <functional>
+#include <mpi.h>
+#include <petscmat.h>
+#include <petscvec.h>
+#include <span>
+
+namespace lcefsi::plate
+{
+
+/// Mid-surface point (x, y) [m] of the film.
+using Point = std::array<double, 2>;
+
+/// @brief The Kirchhoff photoplate M w'' + Q w' + K w = f (paper Eqs. 6-13),
+/// as seen by time integrators, modal analysis and the fluid coupling.
+///
+/// Sign convention: w is the displacement along +z; the lit surface is
+/// z = -h/2. The photo-moment M_ph = int C eps_ph z dz enters the moment
+/// resultant as M = -D kappa(w) - M_ph, so its load is f = -int M_ph :
+/// grad grad phi dA (a uniform photo-moment bends the film with no point
+/// loads).
+///
+/// @note The returned Mat and Vec handles are owned by the plate (or, for
+/// created ones, by the caller as stated); they live as long as the plate.
+class Plate
+{
+public:
+  virtual ~Plate() = default;
+
+  /// @return Communicator of the plate's matrices and vectors
+  virtual MPI_Comm comm() const = 0;
+  /// @return Number of unknowns (global)
+  virtual std::int64_t size() const = 0;
+
+  /// @return Mass matrix M [kg] (owned by the plate)
+  virtual Mat mass() const = 0;
+  /// @return Stiffness matrix K [N/m] (owned by the plate)
+  virtual Mat stiffness() const = 0;
+  /// @return Damping matrix Q [N s/m], or nullptr when undamped
+  virtual Mat damping() const = 0;
+
+  /// @return A new zero vector of the plate's layout; the caller destroys it
+  virtual Vec create_vector() const = 0;
+
+  /// @brief Load vector of a uniform photo-moment field, f = -int M_ph :
+  /// grad grad phi dA.
+  /// @param[in] moment (M_xx, M_yy, M_xy) per unit width [N], tensor
+  ///            components
+  /// @param[out] f Load vector [N]
+  virtual void photo_moment_load(std::array<double, 3> moment, Vec f) const = 0;
+
+  /// @brief Load vector of a surface pressure p(x, y) acting along +z,
+  /// f = int p phi dA.
+  /// @param[in] pressure Pressure [Pa] at a mid-surface point
+  /// @param[out] f Load vector [N]
+  virtual void pressure_load(const std::function<double(Point)>& pressure,
+                             Vec f) const = 0;
+
+  /// @brief H: w at the given mid-surface points, w(points) = H w.
+  /// @return A new (n_points x size) matrix; the caller destroys it
+  virtual Mat evaluation_matrix(std::span<const Point> points) const = 0;
+
+  /// @return w(x, y) [m] of a plate vector w
+  virtual double evaluate(Vec w, Point p) const = 0;
+
+  /// @return Film length [m] (x, clamped at x = 0) and width [m] (y)
+  virtual std::array<double, 2> extent() const = 0;
+};
+
+} // namespace lcefsi::plate

@@ -1,0 +1,94 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "plate/modes.h"
+#include "common/error.h"
+#include "common/petsc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <slepceps.h>
+
+namespace lcefsi::plate
+{
+
+std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
+{
+  LCEFSI_CHECK(n_modes >= 1 && n_modes <= plate.size(),
+               "natural_modes: asked for {} modes of a plate with {} unknowns",
+               n_modes, plate.size());
+  EPS eps;
+  LCEFSI_PETSC_CHECK(EPSCreate(plate.comm(), &eps));
+  LCEFSI_PETSC_CHECK(EPSSetOperators(eps, plate.stiffness(), plate.mass()));
+  LCEFSI_PETSC_CHECK(EPSSetProblemType(eps, EPS_GHEP));
+  LCEFSI_PETSC_CHECK(
+      EPSSetDimensions(eps, n_modes, PETSC_DEFAULT, PETSC_DEFAULT));
+  LCEFSI_PETSC_CHECK(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
+  LCEFSI_PETSC_CHECK(EPSSetTarget(eps, 0.0));
+  // Relative eigenvalue tolerance: far below any discretisation error.
+  constexpr PetscReal eigen_rtol = 1e-12;
+  LCEFSI_PETSC_CHECK(EPSSetTolerances(eps, eigen_rtol, 1000));
+  ST st;
+  LCEFSI_PETSC_CHECK(EPSGetST(eps, &st));
+  LCEFSI_PETSC_CHECK(STSetType(st, STSINVERT));
+  KSP ksp;
+  LCEFSI_PETSC_CHECK(STGetKSP(st, &ksp));
+  LCEFSI_PETSC_CHECK(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
+  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  LCEFSI_PETSC_CHECK(EPSSetOptionsPrefix(eps, "plate_modes_"));
+  LCEFSI_PETSC_CHECK(EPSSetFromOptions(eps));
+  LCEFSI_PETSC_CHECK(EPSSolve(eps));
+
+  PetscInt n_conv = 0;
+  LCEFSI_PETSC_CHECK(EPSGetConverged(eps, &n_conv));
+  if (n_conv < n_modes)
+  {
+    EPSDestroy(&eps);
+    throw Divergence(fmt::format(
+        "natural_modes: SLEPc converged {} of {} modes", n_conv, n_modes));
+  }
+
+  // Free-edge points used to fix the sign of each shape.
+  const auto [length, width] = plate.extent();
+  std::vector<Point> edge;
+  for (int i = 0; i <= 8; ++i)
+    edge.push_back({length, width * i / 8.0});
+
+  std::vector<Mode> modes;
+  Mat mass = plate.mass();
+  for (PetscInt i = 0; i < n_conv; ++i)
+  {
+    PetscScalar kr, ki;
+    Vec x = plate.create_vector();
+    LCEFSI_PETSC_CHECK(EPSGetEigenpair(eps, i, &kr, &ki, x, nullptr));
+    // x^T M x = 1
+    Vec mx;
+    LCEFSI_PETSC_CHECK(VecDuplicate(x, &mx));
+    LCEFSI_PETSC_CHECK(MatMult(mass, x, mx));
+    PetscScalar xmx;
+    LCEFSI_PETSC_CHECK(VecDot(x, mx, &xmx));
+    VecDestroy(&mx);
+    LCEFSI_PETSC_CHECK(VecScale(x, 1.0 / std::sqrt(xmx)));
+    double big = 0.0;
+    for (const Point& p : edge)
+    {
+      const double w = plate.evaluate(x, p);
+      if (std::abs(w) > std::abs(big))
+        big = w;
+    }
+    if (big < 0.0)
+      LCEFSI_PETSC_CHECK(VecScale(x, -1.0));
+    const double omega = std::sqrt(std::max(kr, 0.0));
+    modes.push_back({omega, omega / (2.0 * std::numbers::pi),
+                     dolfinx::la::petsc::Vector(x, false)});
+  }
+  EPSDestroy(&eps);
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& a, const Mode& b) { return a.omega < b.omega; });
+  modes.erase(modes.begin() + n_modes, modes.end());
+  return modes;
+}
+
+} // namespace lcefsi::plate

@@ -1,0 +1,33 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "plate/Plate.h"
+
+#include <dolfinx/la/petsc.h>
+#include <vector>
+
+namespace lcefsi::plate
+{
+
+/// One natural mode of the undamped plate, K x = omega^2 M x.
+struct Mode
+{
+  /// Angular frequency omega [rad/s]
+  double omega;
+  /// Frequency omega / (2 pi) [Hz]
+  double frequency;
+  /// Mode shape, mass-normalised (x^T M x = 1 [kg]) and signed so that the
+  /// largest |w| at the free edge x = length is positive
+  dolfinx::la::petsc::Vector shape;
+};
+
+/// @brief The lowest natural modes of a plate, ascending, by SLEPc
+/// (generalised Hermitian problem, shift-and-invert about 0, direct LU).
+/// @param[in] plate The plate
+/// @param[in] n_modes Number of modes, >= 1
+/// @note Collective on plate.comm()
+/// @throws lcefsi::Divergence when SLEPc converges fewer than n_modes
+std::vector<Mode> natural_modes(const Plate& plate, int n_modes);
+
+} // namespace lcefsi::plate

@@ -1,0 +1,82 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "scene/Scene.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lcefsi::plate
+{
+class Plate;
+}
+
+namespace lcefsi::scene
+{
+
+/// Time series at the tip probe (free-edge midpoint x = length, y = width/2).
+struct Probes
+{
+  std::vector<double> time;             ///< [s]
+  std::vector<double> tip_displacement; ///< w [m]
+  std::vector<double> tip_velocity;     ///< dw/dt [m/s]
+  std::vector<double> light;            ///< relative intensity [-]
+  std::vector<double> photo_moment_x;   ///< M_ph,xx [N]
+  std::vector<double> photo_work;       ///< cumulative photo work [J]
+};
+
+/// Headline numbers and cost of a run (results.json).
+struct RunResult
+{
+  /// Natural frequencies [Hz], ascending
+  std::vector<double> modes_hz;
+  /// Light frequency used [Hz]
+  double light_frequency_hz = 0.0;
+  /// Steady tip amplitude [m]: first harmonic at the light frequency for a
+  /// sine light, half the peak-to-peak swing otherwise
+  double tip_amplitude_m = 0.0;
+  /// Half the peak-to-peak tip swing in the steady window [m]
+  double tip_half_swing_m = 0.0;
+  /// Mean tip displacement in the steady window [m]
+  double tip_mean_m = 0.0;
+  /// Tip displacement of the static film under full light [m]
+  double tip_static_m = 0.0;
+  /// Mean period of the tip oscillation [s]
+  std::optional<double> period_s;
+  /// Phase lag of the tip behind the light [rad], the tip measured along its
+  /// static photo-bending direction: 0 quasi-static, pi/2 at resonance
+  std::optional<double> phase_lag_rad;
+  /// Modal damping ratio of mode 1, zeta = damping * omega_1 / 2 [-]
+  double damping_ratio_mode1 = 0.0;
+  /// Photomechanical work done on the film per light cycle [J]
+  std::optional<double> photo_work_per_cycle_j;
+  /// Steady window [s, s] used for the numbers above
+  std::array<double, 2> steady_window_s = {0.0, 0.0};
+  /// Steps taken, largest Newton iterations in a step, largest residual
+  long steps = 0;
+  int newton_iterations_max = 0;
+  double newton_residual_max = 0.0;
+  /// Plate unknowns
+  std::int64_t plate_unknowns = 0;
+  /// Wall time per component [s]
+  std::map<std::string, double> wall_time_s;
+  /// Tip probe series
+  Probes probes;
+};
+
+/// @brief The plate the scene asks for.
+std::unique_ptr<plate::Plate> make_plate(const Scene& scene);
+
+/// @brief Natural frequencies of the scene's film [Hz], ascending.
+/// @note Collective on MPI_COMM_WORLD
+std::vector<double> film_modes_hz(const Scene& scene);
+
+/// @brief Run a scene (this version: the film in vacuum under its light).
+/// @note Collective on MPI_COMM_WORLD
+RunResult run(const Scene& scene);
+
+} // namespace lcefsi::scene

@@ -1,0 +1,168 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "time/Newmark.h"
+#include "common/error.h"
+#include "common/petsc.h"
+
+#include <cmath>
+
+namespace lcefsi::time
+{
+namespace
+{
+dolfinx::la::petsc::Vector duplicate(Mat a)
+{
+  Vec v;
+  LCEFSI_PETSC_CHECK(MatCreateVecs(a, &v, nullptr));
+  LCEFSI_PETSC_CHECK(VecSet(v, 0.0));
+  return dolfinx::la::petsc::Vector(v, false);
+}
+double norm(Vec v)
+{
+  PetscReal n;
+  LCEFSI_PETSC_CHECK(VecNorm(v, NORM_INFINITY, &n));
+  return n;
+}
+double norm(Mat a)
+{
+  PetscReal n = 0.0;
+  if (a)
+    LCEFSI_PETSC_CHECK(MatNorm(a, NORM_INFINITY, &n));
+  return n;
+}
+} // namespace
+
+Newmark::Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p)
+    : _m(mass), _q(damping), _k(stiffness), _p(p), _u(duplicate(mass)),
+      _v(duplicate(mass)), _a(duplicate(mass)), _u_pred(duplicate(mass)),
+      _v_pred(duplicate(mass)), _r(duplicate(mass)), _w(duplicate(mass))
+{
+  LCEFSI_CHECK(p.beta > 0.0 && p.beta <= 0.5 && p.gamma >= 0.5
+                   && p.gamma <= 1.0,
+               "Newmark: beta = {} must be in (0, 0.5] and gamma = {} in "
+               "[0.5, 1]",
+               p.beta, p.gamma);
+  _norm_m = norm(mass);
+  _norm_q = norm(damping);
+  _norm_k = norm(stiffness);
+}
+
+void Newmark::factorize(double dt)
+{
+  // S = M + gamma dt Q + beta dt^2 K; the plate's matrices share a pattern.
+  Mat s;
+  LCEFSI_PETSC_CHECK(MatDuplicate(_k, MAT_COPY_VALUES, &s));
+  LCEFSI_PETSC_CHECK(MatScale(s, _p.beta * dt * dt));
+  LCEFSI_PETSC_CHECK(MatAXPY(s, 1.0, _m, SUBSET_NONZERO_PATTERN));
+  if (_q)
+    LCEFSI_PETSC_CHECK(MatAXPY(s, _p.gamma * dt, _q, SUBSET_NONZERO_PATTERN));
+  _s.emplace(s, false);
+  MPI_Comm comm;
+  LCEFSI_PETSC_CHECK(
+      PetscObjectGetComm(reinterpret_cast<PetscObject>(s), &comm));
+  _solver.emplace(comm);
+  KSP ksp = _solver->ksp();
+  LCEFSI_PETSC_CHECK(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
+  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  LCEFSI_PETSC_CHECK(KSPSetOptionsPrefix(ksp, "newmark_"));
+  LCEFSI_PETSC_CHECK(KSPSetFromOptions(ksp));
+  LCEFSI_PETSC_CHECK(KSPSetOperators(ksp, s, s));
+  LCEFSI_PETSC_CHECK(KSPSetUp(ksp));
+  _dt = dt;
+}
+
+void Newmark::initialize(Vec u0, Vec v0, Vec f0)
+{
+  LCEFSI_PETSC_CHECK(VecCopy(u0, _u.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(v0, _v.vec()));
+  // M a0 = f0 - Q v0 - K u0, by LU of M
+  Vec rhs = _r.vec();
+  LCEFSI_PETSC_CHECK(MatMult(_k, u0, rhs));
+  LCEFSI_PETSC_CHECK(VecAYPX(rhs, -1.0, f0));
+  if (_q)
+  {
+    LCEFSI_PETSC_CHECK(MatMult(_q, v0, _w.vec()));
+    LCEFSI_PETSC_CHECK(VecAXPY(rhs, -1.0, _w.vec()));
+  }
+  MPI_Comm comm;
+  LCEFSI_PETSC_CHECK(
+      PetscObjectGetComm(reinterpret_cast<PetscObject>(_m), &comm));
+  dolfinx::la::petsc::KrylovSolver lu(comm);
+  LCEFSI_PETSC_CHECK(KSPSetType(lu.ksp(), KSPPREONLY));
+  PC pc;
+  LCEFSI_PETSC_CHECK(KSPGetPC(lu.ksp(), &pc));
+  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  LCEFSI_PETSC_CHECK(KSPSetOperators(lu.ksp(), _m, _m));
+  LCEFSI_PETSC_CHECK(KSPSolve(lu.ksp(), rhs, _a.vec()));
+  _steps = 0;
+}
+
+double Newmark::residual(Vec a, Vec u, Vec v, Vec f, Vec r)
+{
+  // r = M a + Q v + K u - f; returns the normwise backward error
+  // |r| / (|M| |a| + |Q| |v| + |K| |u| + |f|)
+  Vec w = _w.vec();
+  LCEFSI_PETSC_CHECK(MatMult(_m, a, r));
+  LCEFSI_PETSC_CHECK(MatMult(_k, u, w));
+  LCEFSI_PETSC_CHECK(VecAXPY(r, 1.0, w));
+  if (_q)
+  {
+    LCEFSI_PETSC_CHECK(MatMult(_q, v, w));
+    LCEFSI_PETSC_CHECK(VecAXPY(r, 1.0, w));
+  }
+  LCEFSI_PETSC_CHECK(VecAXPY(r, -1.0, f));
+  const double scale
+      = _norm_m * norm(a) + _norm_q * norm(v) + _norm_k * norm(u) + norm(f);
+  const double rn = norm(r);
+  return scale > 0.0 ? rn / scale : rn;
+}
+
+int Newmark::step(double dt, Vec f_next)
+{
+  LCEFSI_CHECK(dt > 0.0, "Newmark: time step {} s must be > 0", dt);
+  if (!_solver || dt != _dt)
+    factorize(dt);
+  const double b = _p.beta * dt * dt, g = _p.gamma * dt;
+  Vec u = _u.vec(), v = _v.vec(), a = _a.vec();
+  Vec up = _u_pred.vec(), vp = _v_pred.vec(), r = _r.vec();
+  // Predictors: up = u + dt v + dt^2 (1/2 - beta) a, vp = v + dt (1 - gamma) a
+  LCEFSI_PETSC_CHECK(VecCopy(u, up));
+  LCEFSI_PETSC_CHECK(VecAXPBYPCZ(up, dt, dt * dt * (0.5 - _p.beta), 1.0, v, a));
+  LCEFSI_PETSC_CHECK(VecCopy(v, vp));
+  LCEFSI_PETSC_CHECK(VecAXPY(vp, dt * (1.0 - _p.gamma), a));
+  // Newton on a_{n+1}, starting from a_n: a <- a - S^{-1} R(a). For the
+  // linear plate the first iteration is exact up to round-off.
+  auto update = [&]()
+  {
+    LCEFSI_PETSC_CHECK(VecWAXPY(u, b, a, up));
+    LCEFSI_PETSC_CHECK(VecWAXPY(v, g, a, vp));
+    return residual(a, u, v, f_next, r);
+  };
+  double rel = update();
+  int it = 0;
+  while (true)
+  {
+    if (!std::isfinite(rel))
+      throw Divergence(
+          fmt::format("Newmark: non-finite residual at step {} (dt = {} s)",
+                      _steps + 1, dt));
+    if (it > 0 && rel <= _p.rtol)
+      break;
+    if (it == _p.max_iterations)
+      throw Divergence(fmt::format(
+          "Newmark: Newton-Raphson did not converge at step {}: backward "
+          "error {:.3e} > {:.1e} after {} iterations",
+          _steps + 1, rel, _p.rtol, it));
+    LCEFSI_PETSC_CHECK(KSPSolve(_solver->ksp(), r, _w.vec()));
+    LCEFSI_PETSC_CHECK(VecAXPY(a, -1.0, _w.vec()));
+    rel = update();
+    ++it;
+  }
+  ++_steps;
+  _last_residual = rel;
+  return it;
+}
+
+} // namespace lcefsi::time

@@ -1,0 +1,88 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <dolfinx/la/petsc.h>
+#include <optional>
+#include <petscksp.h>
+
+namespace lcefsi::time
+{
+
+/// Newmark parameters; average acceleration (beta = 1/4, gamma = 1/2) is
+/// second-order, unconditionally stable and conserves the energy of a free
+/// undamped linear system.
+struct NewmarkParameters
+{
+  /// beta [-]
+  double beta = 0.25;
+  /// gamma [-]
+  double gamma = 0.5;
+  /// Newton-Raphson: tolerance on the normwise backward error of the step,
+  /// |R| / (|M| |a| + |Q| |v| + |K| |u| + |f|) (infinity norms); a direct
+  /// solve reaches ~1e-16 whatever the conditioning
+  double rtol = 1e-10;
+  /// Newton-Raphson iteration limit per step
+  int max_iterations = 10;
+};
+
+/// @brief Newmark time integration of M a + Q v + K u = f(t), with a
+/// Newton-Raphson loop on the residual in each step.
+///
+/// Step n -> n+1 with unknown a_{n+1}:
+///   u_{n+1} = u_n + dt v_n + dt^2 [(1/2 - beta) a_n + beta a_{n+1}],
+///   v_{n+1} = v_n + dt [(1 - gamma) a_n + gamma a_{n+1}],
+///   R(a_{n+1}) = M a_{n+1} + Q v_{n+1} + K u_{n+1} - f_{n+1} = 0,
+/// solved by a <- a - S^{-1} R with S = M + gamma dt Q + beta dt^2 K (the
+/// exact Jacobian: one iteration for a linear plate; the loop stays for
+/// nonlinear extensions). S is factorised by LU (KSP prefix "newmark_") once
+/// per step size.
+///
+/// @note The matrices are not owned; they must outlive the integrator.
+class Newmark
+{
+public:
+  /// @param[in] mass M
+  /// @param[in] damping Q, or nullptr
+  /// @param[in] stiffness K
+  Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p = {});
+
+  /// @brief Set u_0, v_0 and a_0 = M^{-1} (f_0 - Q v_0 - K u_0).
+  /// @note Collective
+  void initialize(Vec u0, Vec v0, Vec f0);
+
+  /// @brief Advance one step to the load f_{n+1}.
+  /// @pre initialize() was called
+  /// @post u(), v(), a() hold level n+1
+  /// @throws lcefsi::Divergence naming the step and residual when Newton
+  ///         does not converge or the state is not finite
+  /// @return Newton iterations used
+  int step(double dt, Vec f_next);
+
+  /// @return Displacement u_n
+  Vec u() const { return _u.vec(); }
+  /// @return Velocity v_n
+  Vec v() const { return _v.vec(); }
+  /// @return Acceleration a_n
+  Vec a() const { return _a.vec(); }
+  /// @return Steps taken
+  long steps() const { return _steps; }
+  /// @return Relative residual at the end of the last step
+  double last_residual() const { return _last_residual; }
+
+private:
+  void factorize(double dt);
+  double residual(Vec a, Vec u, Vec v, Vec f, Vec r);
+
+  Mat _m, _q, _k;
+  double _norm_m = 0.0, _norm_q = 0.0, _norm_k = 0.0;
+  NewmarkParameters _p;
+  dolfinx::la::petsc::Vector _u, _v, _a, _u_pred, _v_pred, _r, _w;
+  std::optional<dolfinx::la::petsc::Matrix> _s;
+  std::optional<dolfinx::la::petsc::KrylovSolver> _solver;
+  double _dt = 0.0;
+  long _steps = 0;
+  double _last_residual = 0.0;
+};
+
+} // namespace lcefsi::time
