@@ -26,3 +26,5 @@ function(lcefsi_add_test)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(verification)
+add_subdirectory(stability)

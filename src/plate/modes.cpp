@@ -3,6 +3,7 @@
 #include "plate/modes.h"
 #include "common/error.h"
 #include "common/petsc.h"
+#include "common/solver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,10 +34,7 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
   LCEFSI_PETSC_CHECK(STSetType(st, STSINVERT));
   KSP ksp;
   LCEFSI_PETSC_CHECK(STGetKSP(st, &ksp));
-  LCEFSI_PETSC_CHECK(KSPSetType(ksp, KSPPREONLY));
-  PC pc;
-  LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
-  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  petsc::make_direct(ksp, "");
   LCEFSI_PETSC_CHECK(EPSSetOptionsPrefix(eps, "plate_modes_"));
   LCEFSI_PETSC_CHECK(EPSSetFromOptions(eps));
   LCEFSI_PETSC_CHECK(EPSSolve(eps));

@@ -7,6 +7,7 @@
 #include "common/log.h"
 #include "common/petsc.h"
 #include "common/signal.h"
+#include "common/solver.h"
 #include "photo/photostrain.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
@@ -51,12 +52,9 @@ double static_tip(const plate::Plate& p, Vec f, plate::Point tip)
 {
   Vector u = wrap(p.create_vector());
   dolfinx::la::petsc::KrylovSolver lu(p.comm());
-  LCEFSI_PETSC_CHECK(KSPSetType(lu.ksp(), KSPPREONLY));
-  PC pc;
-  LCEFSI_PETSC_CHECK(KSPGetPC(lu.ksp(), &pc));
-  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  petsc::make_direct(lu.ksp(), "plate_static_");
   LCEFSI_PETSC_CHECK(KSPSetOperators(lu.ksp(), p.stiffness(), p.stiffness()));
-  LCEFSI_PETSC_CHECK(KSPSolve(lu.ksp(), f, u.vec()));
+  petsc::solve_checked(lu.ksp(), f, u.vec(), "static photo-bending K u = f");
   return p.evaluate(u.vec(), tip);
 }
 

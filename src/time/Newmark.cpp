@@ -3,6 +3,7 @@
 #include "time/Newmark.h"
 #include "common/error.h"
 #include "common/petsc.h"
+#include "common/solver.h"
 
 #include <cmath>
 
@@ -62,12 +63,7 @@ void Newmark::factorize(double dt)
       PetscObjectGetComm(reinterpret_cast<PetscObject>(s), &comm));
   _solver.emplace(comm);
   KSP ksp = _solver->ksp();
-  LCEFSI_PETSC_CHECK(KSPSetType(ksp, KSPPREONLY));
-  PC pc;
-  LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
-  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
-  LCEFSI_PETSC_CHECK(KSPSetOptionsPrefix(ksp, "newmark_"));
-  LCEFSI_PETSC_CHECK(KSPSetFromOptions(ksp));
+  petsc::make_direct(ksp, "newmark_");
   LCEFSI_PETSC_CHECK(KSPSetOperators(ksp, s, s));
   LCEFSI_PETSC_CHECK(KSPSetUp(ksp));
   _dt = dt;
@@ -90,12 +86,10 @@ void Newmark::initialize(Vec u0, Vec v0, Vec f0)
   LCEFSI_PETSC_CHECK(
       PetscObjectGetComm(reinterpret_cast<PetscObject>(_m), &comm));
   dolfinx::la::petsc::KrylovSolver lu(comm);
-  LCEFSI_PETSC_CHECK(KSPSetType(lu.ksp(), KSPPREONLY));
-  PC pc;
-  LCEFSI_PETSC_CHECK(KSPGetPC(lu.ksp(), &pc));
-  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  petsc::make_direct(lu.ksp(), "newmark_mass_");
   LCEFSI_PETSC_CHECK(KSPSetOperators(lu.ksp(), _m, _m));
-  LCEFSI_PETSC_CHECK(KSPSolve(lu.ksp(), rhs, _a.vec()));
+  petsc::solve_checked(lu.ksp(), rhs, _a.vec(),
+                       "Newmark: initial acceleration M a0 = f0 - Q v0 - K u0");
   _steps = 0;
 }
 
@@ -155,7 +149,8 @@ int Newmark::step(double dt, Vec f_next)
           "Newmark: Newton-Raphson did not converge at step {}: backward "
           "error {:.3e} > {:.1e} after {} iterations",
           _steps + 1, rel, _p.rtol, it));
-    LCEFSI_PETSC_CHECK(KSPSolve(_solver->ksp(), r, _w.vec()));
+    petsc::solve_checked(_solver->ksp(), r, _w.vec(),
+                         fmt::format("Newmark step {}", _steps + 1));
     LCEFSI_PETSC_CHECK(VecAXPY(a, -1.0, _w.vec()));
     rel = update();
     ++it;

@@ -3,14 +3,16 @@ add_executable(unit_tests
   main.cpp
   test_photo.cpp
   test_schedule.cpp
-  test_scene.cpp)
+  test_scene.cpp
+  test_bspline.cpp
+  test_signal.cpp)
 target_link_libraries(unit_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   LCEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 lcefsi_add_test(NAME unit_photo LABELS unit
-  COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Photo*:Schedule*)
+  COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Photo*:Schedule*:PlateBasis*:Signal*)
 lcefsi_add_test(NAME unit_scene LABELS unit
   COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Scene* NP 2)
 

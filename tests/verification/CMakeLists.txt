@@ -1,0 +1,17 @@
+# Verification: solvers against analytic values, published tables and
+# observed convergence orders.
+add_executable(verification_tests
+  ../unit/main.cpp
+  test_plate.cpp
+  test_newmark.cpp
+  test_film.cpp)
+target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
+target_compile_definitions(verification_tests PRIVATE
+  LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+lcefsi_add_test(NAME verification_plate LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateSpline.*)
+lcefsi_add_test(NAME verification_newmark LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Newmark.*)
+lcefsi_add_test(NAME verification_film_vacuum LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FilmVacuum.* NP 2)

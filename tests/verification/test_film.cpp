@@ -1,0 +1,107 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [plate] The lit film in vacuum, run as a scene: a sine light at the first
+// natural frequency, against the steady-state harmonic solution of the same
+// discrete system and against the one-mode estimate.
+#include "../common/petsc_eigen.h"
+#include "photo/photostrain.h"
+#include "plate/Plate.h"
+#include "plate/modes.h"
+#include "scene/Scene.h"
+#include "scene/run.h"
+
+#include <complex>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace lcefsi;
+
+namespace
+{
+// The default scene: a 5 mm x 1 mm x 50 um film of the paper's material.
+const std::string film = R"(
+[film]
+length = 5.0e-3
+width = 1.0e-3
+thickness = 50.0e-6
+[plate]
+elements = [8, 8]
+[light]
+schedule = "sine"
+frequency = "resonance"
+[time]
+dt = 2.0e-5
+end = 0.02
+)";
+} // namespace
+
+TEST(FilmVacuum, ResonantDriveMatchesHarmonicSolution)
+{
+  const scene::Scene s = scene::load_from_string(film, "film.toml");
+  const scene::RunResult r = scene::run(s);
+
+  // The same discrete system in the frequency domain:
+  // (K - omega^2 M + i omega Q) X = F_h, F_h = amplitude * F_ph.
+  auto plate = scene::make_plate(s);
+  const auto modes = plate::natural_modes(*plate, 1);
+  const double omega = modes[0].omega;
+  ASSERT_NEAR(r.light_frequency_hz, modes[0].frequency, 1e-9);
+  const auto m = photo::resultants(
+      {s.film.youngs_modulus, s.film.poisson_ratio},
+      photo::profile_moments(s.film.thickness, s.light.absorption_depth,
+                             s.light.surface_strain),
+      0.0);
+  Vec fv = plate->create_vector();
+  plate->photo_moment_load(m.moment, fv);
+  const Eigen::VectorXd F = s.light.amplitude * test::dense(fv);
+  VecDestroy(&fv);
+  const Eigen::MatrixXd M = test::dense(plate->mass());
+  const Eigen::MatrixXd K = test::dense(plate->stiffness());
+  const Eigen::MatrixXd Q = test::dense(plate->damping());
+  const Eigen::MatrixXcd A
+      = (K - omega * omega * M).cast<std::complex<double>>()
+        + std::complex<double>(0, omega) * Q;
+  const Eigen::VectorXcd X
+      = A.partialPivLu().solve(F.cast<std::complex<double>>());
+  const plate::Point tip = {s.film.length, 0.5 * s.film.width};
+  const std::vector<plate::Point> pts = {tip};
+  Mat H = plate->evaluation_matrix(pts);
+  const Eigen::RowVectorXd h = test::dense(H).row(0);
+  MatDestroy(&H);
+  const std::complex<double> x_tip = h.cast<std::complex<double>>() * X;
+  const double harmonic = std::abs(x_tip);
+
+  // One-mode estimate: (phi_1^T F / omega_1^2) / (2 zeta) phi_1(tip).
+  const Eigen::VectorXd phi = test::dense(modes[0].shape.vec());
+  const double zeta = 0.5 * s.film.damping * omega;
+  const double one_mode
+      = std::abs(phi.dot(F) / (omega * omega) / (2 * zeta) * h.dot(phi));
+
+  std::printf("tip amplitude: run %.6e m, harmonic %.6e m (%+.3f %%), one mode "
+              "%.6e m (%+.2f %%)\n",
+              r.tip_amplitude_m, harmonic,
+              100 * (r.tip_amplitude_m / harmonic - 1), one_mode,
+              100 * (r.tip_amplitude_m / one_mode - 1));
+  EXPECT_NEAR(r.tip_amplitude_m / harmonic, 1.0, 0.01);
+  EXPECT_NEAR(r.tip_amplitude_m / one_mode, 1.0, 0.05);
+
+  // Phase lag along the static bending direction: -arg(sign(w_static) X).
+  const double sigma = r.tip_static_m < 0 ? -1.0 : 1.0;
+  const double lag = -std::arg(sigma * x_tip);
+  ASSERT_TRUE(r.phase_lag_rad.has_value());
+  std::printf("phase lag: run %.5f rad, harmonic %.5f rad\n", *r.phase_lag_rad,
+              lag);
+  EXPECT_NEAR(*r.phase_lag_rad, lag, 0.01);
+
+  // Period of the response = light period.
+  ASSERT_TRUE(r.period_s.has_value());
+  EXPECT_NEAR(*r.period_s * r.light_frequency_hz, 1.0, 5e-3);
+
+  // Photo work per cycle = dissipated energy = -pi F_h^T Im X.
+  const double work = -std::numbers::pi * F.dot(X.imag());
+  ASSERT_TRUE(r.photo_work_per_cycle_j.has_value());
+  std::printf("photo work per cycle: run %.6e J, harmonic %.6e J\n",
+              *r.photo_work_per_cycle_j, work);
+  EXPECT_NEAR(*r.photo_work_per_cycle_j / work, 1.0, 0.01);
+}

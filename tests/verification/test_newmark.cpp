@@ -1,0 +1,155 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [time] Newmark (average acceleration) on the spline plate: energy
+// conservation, second order in dt, modal damping decay.
+#include "../common/ConvergenceTable.h"
+#include "../common/petsc_eigen.h"
+#include "plate/SplinePlate.h"
+#include "plate/modes.h"
+#include "time/Newmark.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace lcefsi;
+using namespace lcefsi::plate;
+using dolfinx::la::petsc::Vector;
+
+namespace
+{
+PlateGeometry film(double damping)
+{
+  return {5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.33, damping};
+}
+
+double energy(const Plate& p, Vec u, Vec v)
+{
+  const Eigen::MatrixXd M = test::dense(p.mass());
+  const Eigen::MatrixXd K = test::dense(p.stiffness());
+  const Eigen::VectorXd uu = test::dense(u), vv = test::dense(v);
+  return 0.5 * vv.dot(M * vv) + 0.5 * uu.dot(K * uu);
+}
+} // namespace
+
+TEST(Newmark, UndampedEnergyIsConserved)
+{
+  // Free vibration from the static shape under a tip-heavy pressure (all
+  // modes excited): average acceleration conserves E = v^T M v/2 + u^T K u/2
+  // exactly in exact arithmetic; round-off only.
+  SplinePlate p(film(0.0), {8, 8});
+  const auto modes = natural_modes(p, 1);
+  Vector f(p.create_vector(), false), u0(p.create_vector(), false),
+      v0(p.create_vector(), false), zero(p.create_vector(), false);
+  p.pressure_load([](Point x) { return 1.0 + 1e3 * x[0]; }, f.vec());
+  KSP ksp;
+  KSPCreate(PETSC_COMM_SELF, &ksp);
+  KSPSetType(ksp, KSPPREONLY);
+  PC pc;
+  KSPGetPC(ksp, &pc);
+  PCSetType(pc, PCLU);
+  KSPSetOperators(ksp, p.stiffness(), p.stiffness());
+  KSPSolve(ksp, f.vec(), u0.vec());
+  KSPDestroy(&ksp);
+
+  time::Newmark nm(p.mass(), nullptr, p.stiffness());
+  nm.initialize(u0.vec(), v0.vec(), zero.vec());
+  const double e0 = energy(p, u0.vec(), v0.vec());
+  const double dt = 2 * std::numbers::pi / modes[0].omega / 40;
+  double worst = 0.0;
+  for (int n = 0; n < 1000; ++n)
+  {
+    nm.step(dt, zero.vec());
+    if (n % 50 == 49)
+      worst = std::max(worst, std::abs(energy(p, nm.u(), nm.v()) / e0 - 1.0));
+  }
+  worst = std::max(worst, std::abs(energy(p, nm.u(), nm.v()) / e0 - 1.0));
+  std::printf("energy drift over 1000 steps: %.2e\n", worst);
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(Newmark, SecondOrderInTime)
+{
+  // u0 = phi_1 + 0.3 phi_2, v0 = 0, no load: the exact semi-discrete tip
+  // history is sum_i c_i phi_i(tip) cos(omega_i t). Modes from a dense
+  // generalised eigensolver, so the start holds no other modes to round-off.
+  SplinePlate p(film(0.0), {8, 4});
+  const Eigen::MatrixXd M = test::dense(p.mass()),
+                        K = test::dense(p.stiffness());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M);
+  const Eigen::VectorXd phi1 = es.eigenvectors().col(0),
+                        phi2 = es.eigenvectors().col(1);
+  const double om1 = std::sqrt(es.eigenvalues()[0]),
+               om2 = std::sqrt(es.eigenvalues()[1]);
+  const Point tip = {5e-3, 0.5e-3};
+  Vector u0(p.create_vector(), false), v0(p.create_vector(), false),
+      zero(p.create_vector(), false), s1(p.create_vector(), false),
+      s2(p.create_vector(), false);
+  test::assign(u0.vec(), phi1 + 0.3 * phi2);
+  test::assign(s1.vec(), phi1);
+  test::assign(s2.vec(), phi2);
+  const double w1 = p.evaluate(s1.vec(), tip), w2 = p.evaluate(s2.vec(), tip);
+  const double T1 = 2 * std::numbers::pi / om1;
+  // An end time where neither mode sits at a phase that hides the
+  // leading-order phase error (sin(omega t) far from 0).
+  const double t_end = 1.37 * T1;
+  const double exact
+      = w1 * std::cos(om1 * t_end) + 0.3 * w2 * std::cos(om2 * t_end);
+  const double scale = std::abs(w1) + 0.3 * std::abs(w2);
+  test::ConvergenceTable t("Newmark tip error at t = 1.37 T_1, relative");
+  for (int steps_per_t1 : {400, 800, 1600, 3200})
+  {
+    time::Newmark nm(p.mass(), nullptr, p.stiffness());
+    nm.initialize(u0.vec(), v0.vec(), zero.vec());
+    const int n = static_cast<int>(std::lround(1.37 * steps_per_t1));
+    for (int k = 0; k < n; ++k)
+      nm.step(t_end / n, zero.vec());
+    t.add(steps_per_t1, std::abs(p.evaluate(nm.u(), tip) - exact) / scale);
+  }
+  t.print();
+  EXPECT_GT(t.fitted_order(), 1.8);
+  EXPECT_LT(t.fitted_order(), 2.2);
+}
+
+TEST(Newmark, DampedDecayMatchesModalDampingRatio)
+{
+  // Q = c K: mode 1 decays with zeta = c omega_1 / 2. Start in mode 1 and
+  // measure the logarithmic decrement of the tip peaks.
+  const double zeta_target = 0.02;
+  SplinePlate p0(film(0.0), {8, 4});
+  const double omega1 = natural_modes(p0, 1)[0].omega;
+  const double c = 2 * zeta_target / omega1;
+  SplinePlate p(film(c), {8, 4});
+  const auto modes = natural_modes(p, 1);
+  Vector v0(p.create_vector(), false), zero(p.create_vector(), false);
+  time::Newmark nm(p.mass(), p.damping(), p.stiffness());
+  nm.initialize(modes[0].shape.vec(), v0.vec(), zero.vec());
+  const Point tip = {5e-3, 0.5e-3};
+  const double T = 2 * std::numbers::pi / omega1;
+  const int per = 400;
+  std::vector<double> w = {p.evaluate(nm.u(), tip)};
+  for (int k = 0; k < 8 * per; ++k)
+  {
+    nm.step(T / per, zero.vec());
+    w.push_back(p.evaluate(nm.u(), tip));
+  }
+  // Peaks with parabolic refinement.
+  std::vector<double> peaks;
+  for (std::size_t i = 1; i + 1 < w.size(); ++i)
+    if (w[i] > w[i - 1] && w[i] >= w[i + 1] && w[i] > 0)
+    {
+      const double a = w[i - 1], b = w[i], cc = w[i + 1];
+      const double s = 0.5 * (a - cc) / (a - 2 * b + cc);
+      peaks.push_back(b - 0.25 * (a - cc) * s);
+    }
+  ASSERT_GE(peaks.size(), 6u);
+  const double delta = std::log(peaks[1] / peaks.back()) / (peaks.size() - 2);
+  const double zeta
+      = delta
+        / std::sqrt(4 * std::numbers::pi * std::numbers::pi + delta * delta);
+  std::printf("damped decay: zeta measured %.6f, c omega_1 / 2 = %.6f\n", zeta,
+              0.5 * c * modes[0].omega);
+  EXPECT_NEAR(zeta / (0.5 * c * modes[0].omega), 1.0, 0.01);
+}
