@@ -13,6 +13,8 @@ include(LcefsiCompilerFlags)
 
 option(BUILD_TESTING "Build the test suite" ON)
 option(LCEFSI_BUILD_DEMOS "Build the demo executables" ON)
+option(LCEFSI_BUILD_BENCH "Build the benchmarks in bench/" ON)
+add_feature_info(LCEFSI_BUILD_BENCH LCEFSI_BUILD_BENCH "accuracy-versus-cost benchmarks")
 option(LCEFSI_RELEASE_WITH_ASSERTIONS "Keep internal assertions in Release" OFF)
 add_feature_info(BUILD_TESTING BUILD_TESTING "unit, verification, regression and stability tests")
 add_feature_info(LCEFSI_BUILD_DEMOS LCEFSI_BUILD_DEMOS "one executable per geometry in demos/")
@@ -50,6 +52,13 @@ find_program(FFCX_EXECUTABLE ffcx PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(FFCX_EXECUTABLE ffcx REQUIRED)
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
+# Open MPI refuses root without these; CI runs as root. Used by every test.
+set(LCEFSI_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+if(BUILD_TESTING)
+  enable_testing()
+endif()
+
 # --- Library ---------------------------------------------------------------
 add_subdirectory(forms)
 add_subdirectory(src)
@@ -58,8 +67,10 @@ if(LCEFSI_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()
 
+if(LCEFSI_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(BUILD_TESTING)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

@@ -1,1 +1,15 @@
-# One executable per geometry; each runs with no arguments.
+# One executable per geometry; each runs with no arguments and is smoke-tested.
+function(lcefsi_add_demo name)
+  add_executable(demo_${name} ${name}/main.cpp)
+  target_link_libraries(demo_${name} PRIVATE lcefsi::lcefsi CLI11::CLI11)
+  target_compile_definitions(demo_${name} PRIVATE
+    LCEFSI_DEMO_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.toml")
+  if(BUILD_TESTING)
+    add_test(NAME demo_${name}_smoke
+      COMMAND demo_${name} --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_${name})
+    set_tests_properties(demo_${name}_smoke PROPERTIES LABELS "regression;smoke"
+      ENVIRONMENT "${LCEFSI_MPI_ENV}")
+  endif()
+endfunction()
+
+lcefsi_add_demo(film_vacuum)

@@ -3,8 +3,6 @@
 find_package(GTest REQUIRED)
 
 find_program(MPIEXEC_BIN NAMES mpirun mpiexec REQUIRED)
-# Open MPI refuses root without these; CI runs as root.
-set(LCEFSI_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 # lcefsi_add_test(NAME name COMMAND exe args... LABELS l... [NP n...] [TIMEOUT s])
 # Registers name (serial) and name_np<n> for each n in NP.
@@ -28,3 +26,4 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(verification)
 add_subdirectory(stability)
+add_subdirectory(regression)

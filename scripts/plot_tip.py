@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Plot the tip history of an lcefsi run: probes.csv -> tip.png.
+
+Usage: /usr/bin/python3 scripts/plot_tip.py OUT_DIR
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+out = sys.argv[1] if len(sys.argv) > 1 else "out"
+with open(os.path.join(out, "probes.csv")) as f:
+    rows = list(csv.DictReader(f))
+t = [float(r["time_s"]) * 1e3 for r in rows]
+w = [float(r["tip_displacement_m"]) * 1e3 for r in rows]
+light = [float(r["light_intensity"]) for r in rows]
+res = json.load(open(os.path.join(out, "results.json")))
+
+fig, ax = plt.subplots(figsize=(8, 4))
+ax.plot(t, w, color="C0", label="tip displacement w")
+ax.set_xlabel("time [ms]")
+ax.set_ylabel("tip displacement [mm]", color="C0")
+lo, hi = (x * 1e3 for x in res["steady_window_s"])
+ax.axvspan(lo, hi, color="0.92", label="steady window")
+ax2 = ax.twinx()
+ax2.plot(t, light, color="C1", lw=0.8, alpha=0.7, label="light")
+ax2.set_ylabel("relative light intensity", color="C1")
+ax2.set_ylim(-0.05, 1.05)
+amp = res["tip_amplitude_m"] * 1e3
+lag = res.get("phase_lag_rad")
+title = f"f_light = {res['light_frequency_hz']:.1f} Hz, tip amplitude {amp:.3g} mm"
+if lag is not None:
+    title += f", lag {lag:.3f} rad"
+ax.set_title(title)
+ax.legend(loc="lower left")
+fig.tight_layout()
+png = os.path.join(out, "tip.png")
+fig.savefig(png, dpi=120)
+print(f"plot: {png}")
