@@ -5,7 +5,8 @@ add_executable(unit_tests
   test_schedule.cpp
   test_scene.cpp
   test_bspline.cpp
-  test_signal.cpp)
+  test_signal.cpp
+  test_fluid.cpp)
 target_link_libraries(unit_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
@@ -13,6 +14,8 @@ target_compile_definitions(unit_tests PRIVATE
 
 lcefsi_add_test(NAME unit_photo LABELS unit
   COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Photo*:Schedule*:PlateBasis*:Signal*)
+lcefsi_add_test(NAME unit_fluid LABELS unit
+  COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Fluid* NP 2)
 lcefsi_add_test(NAME unit_scene LABELS unit
   COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Scene* NP 2)
 

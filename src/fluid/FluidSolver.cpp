@@ -1,0 +1,665 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "fluid/FluidSolver.h"
+#include "common/Timer.h"
+#include "common/error.h"
+#include "common/log.h"
+#include "common/petsc.h"
+
+#include <cmath>
+#include <limits>
+#include <petscdmda.h>
+
+namespace lcefsi::fluid
+{
+namespace
+{
+using ac::Block;
+using ac::State;
+using ac::Vec3d;
+using Idx = std::array<std::int32_t, 3>;
+
+Vec3d v3(const Vec3& a)
+{
+  return {a[0], a[1], a[2]};
+}
+
+Idx shifted(Idx c, int d, int by)
+{
+  c[d] += by;
+  return c;
+}
+
+/// Direct-flux boundaries: the inviscid flux is imposed, not upwinded.
+bool direct(BoundaryType t)
+{
+  return t == BoundaryType::Wall || t == BoundaryType::Symmetry;
+}
+
+/// Line-solve block data of one face.
+struct FaceBlocks
+{
+  Block ap, am; ///< split Jacobians
+  double nv;    ///< viscous diagonal nu |S|^2 / V_f
+};
+
+/// Block Thomas algorithm: a_t x_{t-1} + b_t x_t + c_t x_{t+1} = r_t.
+void block_thomas(std::vector<Block>& a, std::vector<Block>& b,
+                  std::vector<Block>& c, std::vector<State>& r)
+{
+  const std::size_t n = b.size();
+  // forward: b_t <- b_t - a_t C'_{t-1}, C'_t = b_t^-1 c_t, r'_t likewise
+  Block inv = b[0].inverse();
+  c[0] = inv * c[0];
+  r[0] = inv * r[0];
+  for (std::size_t t = 1; t < n; ++t)
+  {
+    const Block m = b[t] - a[t] * c[t - 1];
+    inv = m.inverse();
+    c[t] = inv * c[t];
+    r[t] = inv * (r[t] - a[t] * r[t - 1]);
+  }
+  for (std::size_t t = n - 1; t-- > 0;)
+    r[t] -= c[t] * r[t + 1];
+}
+} // namespace
+
+FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
+                         const FluidParameters& p)
+    : _grid(std::move(grid)), _p(p), _nu(p.viscosity / p.density)
+{
+  LCEFSI_CHECK(p.beta > 0.0, "fluid: beta = {} m^2/s^2 must be > 0", p.beta);
+  LCEFSI_CHECK(p.density > 0.0 && p.viscosity > 0.0,
+               "fluid: density {} kg/m^3 and viscosity {} Pa s must be > 0",
+               p.density, p.viscosity);
+  LCEFSI_CHECK(p.cfl > 0.0, "fluid: cfl = {} must be > 0", p.cfl);
+  for (int d = 0; d < 3; ++d)
+  {
+    const bool per = _grid->periodic()[d];
+    for (int s = 0; s < 2; ++s)
+      LCEFSI_CHECK(per == (bc(d, s).type == BoundaryType::Periodic),
+                   "fluid: boundary {} of direction {} is {}periodic but the "
+                   "grid is {}periodic there",
+                   s == 0 ? "min" : "max", d, per ? "not " : "",
+                   per ? "" : "not ");
+    _skip[d] = _grid->n_cells()[d] == 1
+               && bc(d, 0).type == BoundaryType::Symmetry
+               && bc(d, 1).type == BoundaryType::Symmetry;
+  }
+  LCEFSI_PETSC_CHECK(DMCreateGlobalVector(_grid->cell_dm(), &_q));
+  LCEFSI_PETSC_CHECK(DMCreateLocalVector(_grid->cell_dm(), &_q_local));
+  const auto n = _grid->owned().size();
+  _r.assign(4 * n, 0.0);
+  _dtau.assign(n, 0.0);
+  _x1.assign(4 * n, 0.0);
+  _x2.assign(4 * n, 0.0);
+  _dq.assign(4 * n, 0.0);
+  set_uniform(p.initial_pressure, p.initial_velocity);
+}
+
+FluidSolver::~FluidSolver()
+{
+  if (_q)
+    VecDestroy(&_q);
+  if (_q_local)
+    VecDestroy(&_q_local);
+}
+
+void FluidSolver::set_uniform(double pressure, const Vec3& u)
+{
+  set(
+      [&](const Vec3&) -> std::array<double, 4> {
+        return {pressure, u[0], u[1], u[2]};
+      });
+}
+
+void FluidSolver::set(
+    const std::function<std::array<double, 4>(const Vec3&)>& f)
+{
+  PetscScalar* a;
+  LCEFSI_PETSC_CHECK(VecGetArray(_q, &a));
+  const Box& o = _grid->owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto v = f(_grid->centre(i, j, k));
+        const auto id = 4 * o(i, j, k);
+        a[id] = v[0] / _p.density;
+        for (int c = 1; c < 4; ++c)
+          a[id + c] = v[c];
+      }
+  LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &a));
+}
+
+ac::State FluidSolver::cell_state(std::int32_t i, std::int32_t j,
+                                  std::int32_t k) const
+{
+  const PetscScalar* a;
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &a));
+  const auto id = 4 * _grid->owned()(i, j, k);
+  State s(a[id], a[id + 1], a[id + 2], a[id + 3]);
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &a));
+  return s;
+}
+
+void FluidSolver::update_ghosts()
+{
+  // Neighbour and periodic ghosts from PETSc, then boundary ghosts (two
+  // layers, mirrored; direction by direction so edges and corners are set).
+  LCEFSI_PETSC_CHECK(
+      DMGlobalToLocal(_grid->cell_dm(), _q, INSERT_VALUES, _q_local));
+  PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArray(_q_local, &q));
+  const Box& g = _grid->ghosted();
+  const Box& o = _grid->owned();
+  const auto& n = _grid->n_cells();
+  for (int d = 0; d < 3; ++d)
+  {
+    if (_grid->periodic()[d])
+      continue;
+    for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
+      for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
+        for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
+        {
+          const Idx c = {i, j, k};
+          if (c[d] >= 0 && c[d] < n[d])
+            continue;
+          const int side = c[d] < 0 ? 0 : 1;
+          const int layer = side == 0 ? -c[d] : c[d] - n[d] + 1; // 1 or 2
+          Idx m = c;
+          m[d] = side == 0 ? layer - 1 : n[d] - layer;
+          m[d] = std::clamp(m[d], 0, n[d] - 1);
+          const auto im = 4 * g(m[0], m[1], m[2]);
+          const auto ig = 4 * g(i, j, k);
+          const BoundaryCondition& b = bc(d, side);
+          const double pm = q[im];
+          const Vec3d um(q[im + 1], q[im + 2], q[im + 3]);
+          // boundary face of this column (transverse index clamped to the
+          // owned range where the ghost lies beyond it)
+          Idx f = c;
+          f[d] = side == 0 ? 0 : n[d];
+          for (int e = 0; e < 3; ++e)
+            if (e != d)
+              f[e] = std::clamp(f[e], o.lo[e], o.lo[e] + o.n[e] - 1);
+          // second interior cell, for quadratic/linear extrapolation
+          Idx m2 = c;
+          m2[d] = side == 0 ? 1 : n[d] - 2;
+          const bool have2 = n[d] >= 2;
+          const auto i2 = have2 ? 4 * g(m2[0], m2[1], m2[2]) : im;
+          double pg = pm;
+          Vec3d ug = um;
+          auto boundary_velocity = [&]()
+          {
+            return b.profile
+                       ? v3(b.profile(_grid->face_centre(d, f[0], f[1], f[2])))
+                       : v3(b.velocity);
+          };
+          switch (b.type)
+          {
+          case BoundaryType::Wall:
+          {
+            // layer 1: quadratic extrapolation through the wall value and
+            // the first two cells, so the wall shear is second order (notes
+            // Eq. 37); layer 2: mirror
+            const Vec3d uw = boundary_velocity();
+            if (layer == 1 && have2)
+              ug = (8.0 * uw - 6.0 * um
+                    + Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]))
+                   / 3.0;
+            else
+              ug = 2.0 * uw - um;
+            break;
+          }
+          case BoundaryType::Inflow:
+            ug = 2.0 * boundary_velocity() - um;
+            // pressure extrapolated linearly from the interior
+            if (layer == 1 && have2)
+              pg = 2.0 * pm - q[i2];
+            break;
+          case BoundaryType::Outflow:
+            pg = 2.0 * b.pressure / _p.density - pm;
+            break;
+          case BoundaryType::Extrapolation:
+          {
+            Idx f0 = c;
+            f0[d] = side == 0 ? 0 : n[d] - 1;
+            const auto i0 = 4 * g(f0[0], f0[1], f0[2]);
+            pg = q[i0];
+            ug = Vec3d(q[i0 + 1], q[i0 + 2], q[i0 + 3]);
+            break;
+          }
+          case BoundaryType::Symmetry:
+          {
+            const Vec3d s = v3(_grid->face(d, f[0], f[1], f[2])).normalized();
+            ug = um - 2.0 * s.dot(um) * s;
+            break;
+          }
+          case BoundaryType::Periodic:
+            break;
+          }
+          q[ig] = pg;
+          for (int e = 0; e < 3; ++e)
+            q[ig + 1 + e] = ug[e];
+        }
+  }
+  LCEFSI_PETSC_CHECK(VecRestoreArray(_q_local, &q));
+}
+
+ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
+                                         std::int32_t k) const
+{
+  // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u from
+  // the same differences of centres and velocities (notes Eq. 17), exact for
+  // linear fields on any grid; flux nu S . grad u on the momentum rows.
+  const Idx cn = {i, j, k};
+  const Idx cp = shifted(cn, d, -1);
+  const Grid& gr = *_grid;
+  Eigen::Matrix3d x, du;
+  auto centre = [&](const Idx& c) { return v3(gr.centre(c[0], c[1], c[2])); };
+  auto vel = [&](const Idx& c)
+  { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); };
+  for (int l = 0; l < 3; ++l)
+  {
+    Vec3d dx, dv;
+    if (l == d)
+    {
+      dx = centre(cn) - centre(cp);
+      dv = vel(cn) - vel(cp);
+    }
+    else
+    {
+      const Idx pp = shifted(cp, l, 1), pm = shifted(cp, l, -1),
+                np = shifted(cn, l, 1), nm = shifted(cn, l, -1);
+      dx = 0.25 * (centre(pp) + centre(np) - centre(pm) - centre(nm));
+      dv = 0.25 * (vel(pp) + vel(np) - vel(pm) - vel(nm));
+    }
+    x.row(l) = dx.transpose();
+    du.row(l) = dv.transpose();
+  }
+  // grad u (rows x_m, columns components) = X^-1 dU
+  const Eigen::Matrix3d grad = x.partialPivLu().solve(du);
+  const Vec3d s = v3(gr.face(d, i, j, k));
+  State f;
+  f[0] = 0.0;
+  f.tail<3>() = _nu * (grad.transpose() * s);
+  return f;
+}
+
+void FluidSolver::compute_residual()
+{
+  std::fill(_r.begin(), _r.end(), 0.0);
+  const Grid& gr = *_grid;
+  const Box& o = gr.owned();
+  const auto& n = gr.n_cells();
+  const double beta = _p.beta;
+  const double eps_u = std::pow(1e-3 * _p.velocity_scale, 2);
+  const double eps_p
+      = std::pow(1e-3 * _p.velocity_scale * _p.velocity_scale, 2);
+  for (int d = 0; d < 3; ++d)
+  {
+    if (_skip[d])
+      continue;
+    const bool per = gr.periodic()[d];
+    std::array<std::int32_t, 3> hi
+        = {o.lo[0] + o.n[0], o.lo[1] + o.n[1], o.lo[2] + o.n[2]};
+    hi[d] += 1; // faces: one more than cells along d
+    for (std::int32_t k = o.lo[2]; k < hi[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < hi[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < hi[0]; ++i)
+        {
+          const Idx cn = {i, j, k};
+          const Idx cp = shifted(cn, d, -1);
+          const int f = cn[d];
+          const Vec3d s = v3(gr.face(d, i, j, k));
+          const bool lower = !per && f == 0, upper = !per && f == n[d];
+          State flux;
+          if (lower || upper)
+          {
+            const BoundaryCondition& b = bc(d, lower ? 0 : 1);
+            const Idx ci = lower ? cn : cp; // interior cell
+            const State qi = local_state(ci[0], ci[1], ci[2]);
+            if (direct(b.type))
+            {
+              // Imposed inviscid flux: U = S.u_b, p_b = p of the interior cell
+              const Vec3d ub = b.type == BoundaryType::Wall ? v3(b.velocity)
+                                                            : Vec3d::Zero();
+              const double theta = s.dot(ub);
+              flux[0] = beta * theta;
+              flux.tail<3>() = ub * theta + qi[0] * s;
+            }
+            else
+            {
+              const State qp = local_state(cp[0], cp[1], cp[2]);
+              const State qn = local_state(cn[0], cn[1], cn[2]);
+              flux = ac::roe_flux(qp, qn, s, 0.0, beta);
+            }
+          }
+          else
+          {
+            // MUSCL states either side of the face
+            const State qpp = local_state(cp[0] - (d == 0), cp[1] - (d == 1),
+                                          cp[2] - (d == 2));
+            const State qp = local_state(cp[0], cp[1], cp[2]);
+            const State qn = local_state(cn[0], cn[1], cn[2]);
+            const State qnn = local_state(cn[0] + (d == 0), cn[1] + (d == 1),
+                                          cn[2] + (d == 2));
+            State ql = qp, qr = qn;
+            for (int c = 0; c < 4; ++c)
+            {
+              const double eps = c == 0 ? eps_p : eps_u;
+              ql[c] += ac::increment(_p.reconstruction, qp[c] - qpp[c],
+                                     qn[c] - qp[c], _p.kappa, eps);
+              qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
+                                     qn[c] - qp[c], _p.kappa, eps);
+            }
+            flux = ac::roe_flux(ql, qr, s, 0.0, beta);
+          }
+          flux -= face_viscous_flux(d, i, j, k);
+          if (o.contains(cp[0], cp[1], cp[2]))
+          {
+            const auto id = 4 * o(cp[0], cp[1], cp[2]);
+            for (int c = 0; c < 4; ++c)
+              _r[id + c] += flux[c];
+          }
+          if (o.contains(cn[0], cn[1], cn[2]))
+          {
+            const auto id = 4 * o(cn[0], cn[1], cn[2]);
+            for (int c = 0; c < 4; ++c)
+              _r[id + c] -= flux[c];
+          }
+        }
+  }
+}
+
+void FluidSolver::compute_pseudo_time_steps()
+{
+  // dtau = CFL V / sum_k [ |S^k| (|mh| + ch) + 2 nu |S^k|^2 / V ]  (Eq. 21)
+  const Grid& gr = *_grid;
+  const Box& o = gr.owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const double v = gr.volume(i, j, k);
+        const State q = local_state(i, j, k);
+        double sum = 0.0;
+        for (int d = 0; d < 3; ++d)
+        {
+          if (_skip[d])
+            continue;
+          const Idx c = {i, j, k};
+          const Idx up = shifted(c, d, 1);
+          const Vec3d s = 0.5
+                          * (v3(gr.face(d, i, j, k))
+                             + v3(gr.face(d, up[0], up[1], up[2])));
+          const double area = s.norm();
+          const double mh = s.dot(q.tail<3>()) / area;
+          const double ch = std::sqrt(mh * mh + _p.beta);
+          sum += area * (std::abs(mh) + ch) + 2.0 * _nu * area * area / v;
+        }
+        _dtau[o(i, j, k)] = _p.cfl * v / sum;
+      }
+}
+
+void FluidSolver::sweep(int d, const std::vector<double>& rhs,
+                        std::vector<double>& x)
+{
+  // (D + L_d) x = rhs along every d-line of owned cells (Eq. 22-24).
+  const Grid& gr = *_grid;
+  const Box& o = gr.owned();
+  const auto& n = gr.n_cells();
+  const bool per = gr.periodic()[d];
+  const int len = o.n[d];
+  std::vector<Block> a(len), b(len), c(len);
+  std::vector<State> r(len);
+  std::vector<FaceBlocks> fb(len + 1);
+  const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  for (std::int32_t t2 = o.lo[e2]; t2 < o.lo[e2] + o.n[e2]; ++t2)
+    for (std::int32_t t1 = o.lo[e1]; t1 < o.lo[e1] + o.n[e1]; ++t1)
+    {
+      auto cell = [&](std::int32_t s)
+      {
+        Idx c;
+        c[d] = s;
+        c[e1] = t1;
+        c[e2] = t2;
+        return c;
+      };
+      // face blocks, faces lo .. lo + len
+      for (int f = 0; f <= len; ++f)
+      {
+        const Idx cn = cell(o.lo[d] + f), cp = cell(o.lo[d] + f - 1);
+        const Vec3d s = v3(gr.face(d, cn[0], cn[1], cn[2]));
+        const State qm = 0.5
+                         * (local_state(cp[0], cp[1], cp[2])
+                            + local_state(cn[0], cn[1], cn[2]));
+        ac::split_jacobians(ac::spectrum(qm, s, 0.0, _p.beta), fb[f].ap,
+                            fb[f].am);
+        const double vf = 0.5
+                          * (gr.volume(cp[0], cp[1], cp[2])
+                             + gr.volume(cn[0], cn[1], cn[2]));
+        fb[f].nv = _nu * s.squaredNorm() / vf;
+      }
+      Block ip = Block::Identity();
+      ip(0, 0) = 0.0;
+      for (int t = 0; t < len; ++t)
+      {
+        const Idx ci = cell(o.lo[d] + t);
+        const auto id = o(ci[0], ci[1], ci[2]);
+        const FaceBlocks& lo = fb[t];
+        const FaceBlocks& up = fb[t + 1];
+        a[t] = -lo.ap - lo.nv * ip;
+        b[t] = up.ap - lo.am + (up.nv + lo.nv) * ip;
+        c[t] = up.am - up.nv * ip;
+        b[t].diagonal().array() += gr.volume(ci[0], ci[1], ci[2]) / _dtau[id];
+        r[t] = State(rhs[4 * id], rhs[4 * id + 1], rhs[4 * id + 2],
+                     rhs[4 * id + 3]);
+      }
+      // Line ends: physical boundaries get their implicit closure; subdomain
+      // ends drop the coupling (neighbour correction lagged to zero).
+      for (int side = 0; side < 2; ++side)
+      {
+        const int t = side == 0 ? 0 : len - 1;
+        const std::int32_t face_index = side == 0 ? o.lo[d] : o.lo[d] + len;
+        const bool physical = !per && face_index == (side == 0 ? 0 : n[d]);
+        Block& off = side == 0 ? a[t] : c[t];
+        if (physical)
+        {
+          const BoundaryCondition& bcnd = bc(d, side);
+          const FaceBlocks& fbb = side == 0 ? fb[0] : fb[len];
+          const Idx cf = cell(face_index);
+          const Vec3d s = v3(gr.face(d, cf[0], cf[1], cf[2]));
+          // ghost = M_b interior (+ constant)
+          Block mb = Block::Identity();
+          switch (bcnd.type)
+          {
+          case BoundaryType::Wall:
+          case BoundaryType::Inflow:
+            mb.bottomRightCorner<3, 3>() = -Eigen::Matrix3d::Identity();
+            break;
+          case BoundaryType::Outflow:
+            mb(0, 0) = -1.0;
+            break;
+          case BoundaryType::Symmetry:
+          {
+            const Vec3d nn = s.normalized();
+            mb.bottomRightCorner<3, 3>()
+                = Eigen::Matrix3d::Identity() - 2.0 * nn * nn.transpose();
+            break;
+          }
+          default:
+            break;
+          }
+          if (direct(bcnd.type))
+          {
+            // remove the upwind inviscid part of this face, add the imposed
+            // flux's dependence on p of the interior cell, and the viscous
+            // ghost closure nu|S|^2/V (I - M_b) on the momentum rows
+            Block jd = Block::Zero();
+            jd.block<3, 1>(1, 0) = s;
+            Block vis = fbb.nv * ip * (Block::Identity() - mb);
+            if (side == 0)
+              b[t] += fbb.am - jd + vis - fbb.nv * ip;
+            else
+              b[t] += -fbb.ap + jd + vis - fbb.nv * ip;
+          }
+          else
+            b[t] += off * mb;
+        }
+        off.setZero();
+      }
+      block_thomas(a, b, c, r);
+      for (int t = 0; t < len; ++t)
+      {
+        const Idx ci = cell(o.lo[d] + t);
+        const auto id = 4 * o(ci[0], ci[1], ci[2]);
+        for (int q = 0; q < 4; ++q)
+          x[id + q] = r[t][q];
+      }
+    }
+}
+
+std::array<double, 4>
+FluidSolver::residual_norms(const std::vector<double>& r) const
+{
+  std::array<double, 4> s{0, 0, 0, 0};
+  const Box& o = _grid->owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto id = o(i, j, k);
+        const double v = _grid->volume(i, j, k);
+        for (int c = 0; c < 4; ++c)
+          s[c] += std::pow(r[4 * id + c] / v, 2);
+      }
+  std::array<double, 4> g;
+  MPI_Allreduce(s.data(), g.data(), 4, MPI_DOUBLE, MPI_SUM, _grid->comm());
+  for (auto& x : g)
+    x = std::sqrt(x / static_cast<double>(_grid->size()));
+  return g;
+}
+
+const std::vector<double>& FluidSolver::residual()
+{
+  update_ghosts();
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
+  compute_residual();
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+  _ql = nullptr;
+  return _r;
+}
+
+SteadyResult FluidSolver::solve_steady()
+{
+  SteadyResult res;
+  Timer timer;
+  timer.start();
+  std::array<double, 4> r0{};
+  const Box& o = _grid->owned();
+  for (int it = 0;; ++it)
+  {
+    update_ghosts();
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
+    compute_residual();
+    const auto norms = residual_norms(_r);
+    double worst = 0.0, worst_rel = 0.0;
+    bool finite = true;
+    for (int c = 0; c < 4; ++c)
+    {
+      if (it == 0)
+        r0[c] = norms[c];
+      finite &= std::isfinite(norms[c]);
+      worst = std::max(worst, norms[c]);
+      if (r0[c] > 0.0)
+        worst_rel = std::max(worst_rel, norms[c] / r0[c]);
+    }
+    res.residual = norms;
+    res.iterations = it;
+    res.history.emplace_back(it, worst);
+    if (!finite)
+    {
+      LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+      _ql = nullptr;
+      // name the worst cell (collectively)
+      struct
+      {
+        double v;
+        int rank;
+      } mine{0.0, 0}, all{};
+      MPI_Comm_rank(_grid->comm(), &mine.rank);
+      Idx where{0, 0, 0};
+      for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+        for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+          for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+            for (int c = 0; c < 4; ++c)
+            {
+              const double v = _r[4 * o(i, j, k) + c];
+              const double m = std::isfinite(v)
+                                   ? std::abs(v)
+                                   : std::numeric_limits<double>::max();
+              if (m > mine.v)
+              {
+                mine.v = m;
+                where = {i, j, k};
+              }
+            }
+      MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, _grid->comm());
+      MPI_Bcast(where.data(), 3, MPI_INT32_T, all.rank, _grid->comm());
+      throw Divergence(fmt::format(
+          "fluid: non-finite residual at pseudo-iteration {}, worst cell ({}, "
+          "{}, {}); residual norms (continuity, momentum) = ({:.3e}, {:.3e}, "
+          "{:.3e}, {:.3e})",
+          it, where[0], where[1], where[2], norms[0], norms[1], norms[2],
+          norms[3]));
+    }
+    if (worst_rel <= _p.rtol || worst <= _p.atol)
+    {
+      res.converged = true;
+      LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+      _ql = nullptr;
+      break;
+    }
+    if (it >= _p.max_iterations)
+    {
+      LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+      _ql = nullptr;
+      break;
+    }
+    compute_pseudo_time_steps();
+    // (D + L_xi) X1 = -R, (D + L_eta) X2 = D X1, (D + L_zeta) dQ = D X2
+    for (std::size_t m = 0; m < _r.size(); ++m)
+      _x2[m] = -_r[m];
+    int last = -1;
+    for (int d = 0; d < 3; ++d)
+    {
+      if (_skip[d])
+        continue;
+      if (last >= 0)
+        for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+          for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+            for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+            {
+              const auto id = o(i, j, k);
+              const double dv = _grid->volume(i, j, k) / _dtau[id];
+              for (int c = 0; c < 4; ++c)
+                _x2[4 * id + c] = dv * _x1[4 * id + c];
+            }
+      sweep(d, _x2, _x1);
+      last = d;
+    }
+    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+    _ql = nullptr;
+    PetscScalar* q;
+    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+    for (std::size_t m = 0; m < _x1.size(); ++m)
+      q[m] += _x1[m];
+    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+  }
+  timer.stop();
+  res.wall_time_s = timer.seconds();
+  return res;
+}
+
+} // namespace lcefsi::fluid

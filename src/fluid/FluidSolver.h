@@ -1,0 +1,171 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "fluid/Grid.h"
+#include "fluid/ac.h"
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <petscvec.h>
+#include <string>
+#include <vector>
+
+namespace lcefsi::fluid
+{
+
+/// Boundary condition types of a grid face (notes Sec. 6).
+enum class BoundaryType
+{
+  Wall,          ///< no slip, wall velocity given, dp/dn = 0
+  Inflow,        ///< velocity given, pressure extrapolated
+  Outflow,       ///< pressure given, velocity extrapolated
+  Extrapolation, ///< zero gradient of p and u (simple radiation)
+  Symmetry,      ///< slip plane: u.n = 0, zero tangential stress
+  Periodic       ///< set by the grid
+};
+
+/// A boundary condition on one of the six grid faces.
+struct BoundaryCondition
+{
+  BoundaryType type = BoundaryType::Wall;
+  /// Wall or inflow velocity [m/s]
+  Vec3 velocity = {0.0, 0.0, 0.0};
+  /// Optional inflow velocity profile u(x) [m/s] at boundary face centres
+  std::function<Vec3(const Vec3&)> profile;
+  /// Outflow pressure [Pa]
+  double pressure = 0.0;
+};
+
+/// Fluid solver parameters, SI units.
+struct FluidParameters
+{
+  /// Density rho [kg/m^3]
+  double density = 1.0;
+  /// Dynamic viscosity mu [Pa s]
+  double viscosity = 1e-2;
+  /// Artificial-compressibility parameter beta [m^2/s^2]
+  double beta = 4.0;
+  /// Pseudo-time CFL number [-]
+  double cfl = 3.0;
+  /// Stop when every equation's residual fell by this factor [-]
+  double rtol = 1e-10;
+  /// ... or when every residual is below this [m^2/s^2 per m]
+  double atol = 1e-14;
+  /// Pseudo-iteration limit
+  int max_iterations = 20000;
+  /// MUSCL reconstruction and kappa
+  ac::Reconstruction reconstruction = ac::Reconstruction::VanAlbada;
+  double kappa = 1.0 / 3.0;
+  /// Velocity scale [m/s] for the limiter's small number
+  double velocity_scale = 1.0;
+  /// Boundary conditions of the faces xi-, xi+, eta-, eta+, zeta-, zeta+
+  std::array<BoundaryCondition, 6> boundary{};
+  /// Initial velocity [m/s] and pressure [Pa]
+  Vec3 initial_velocity = {0.0, 0.0, 0.0};
+  double initial_pressure = 0.0;
+};
+
+/// Outcome of a steady solve.
+struct SteadyResult
+{
+  int iterations = 0;
+  bool converged = false;
+  /// Final residual norms per equation (continuity, momentum x, y, z)
+  std::array<double, 4> residual{};
+  /// Residual history: iteration and max over equations of the norm
+  std::vector<std::pair<int, double>> history;
+  double wall_time_s = 0.0;
+};
+
+/// @brief Artificial-compressibility finite-volume solver for incompressible
+/// Navier-Stokes on a curvilinear structured grid (paper Eqs. 14-17; notes
+/// Secs. 1-6).
+///
+/// Per pseudo-iteration (steady): (1) ghost exchange and boundary ghosts;
+/// (2) residual R = sum over faces of (upwind AC flux with MUSCL states,
+/// Eq. 10, minus the viscous flux with the full metric tensor, Eq. 17);
+/// (3) local pseudo-time steps from the CFL number (Eq. 21); (4) Beam-Warming
+/// approximate factorisation, three sweeps of 4x4 block-tridiagonal line
+/// solves (Eqs. 22-24) with first-order split Jacobians and the viscous
+/// diagonal in the factors; lines end at physical boundaries (with implicit
+/// closure) and at subdomain boundaries (neighbour correction lagged to 0),
+/// so the converged state does not depend on the decomposition.
+///
+/// A direction with one cell whose two faces are symmetry planes is a 2-D
+/// span: its fluxes cancel identically and it is skipped.
+///
+/// @note Collective on the grid's communicator.
+class FluidSolver
+{
+public:
+  FluidSolver(std::shared_ptr<const Grid> grid, const FluidParameters& p);
+  ~FluidSolver();
+  FluidSolver(const FluidSolver&) = delete;
+  FluidSolver& operator=(const FluidSolver&) = delete;
+  FluidSolver(FluidSolver&&) = delete;
+  FluidSolver& operator=(FluidSolver&&) = delete;
+
+  /// @brief Set Q = (p / rho, u) everywhere.
+  /// @param[in] pressure Pressure [Pa]
+  /// @param[in] velocity Velocity [m/s]
+  void set_uniform(double pressure, const Vec3& velocity);
+
+  /// @brief Set Q from a function of the cell centre: returns (p [Pa], u).
+  void set(const std::function<std::array<double, 4>(const Vec3&)>& f);
+
+  /// @brief Residual R (flux balance per cell, [m^5/s^3] and [m^4/s^2]) of
+  /// the current state for owned cells, ordered as grid().owned().
+  /// @note Collective
+  const std::vector<double>& residual();
+
+  /// @brief Iterate in pseudo-time to a steady state.
+  /// @throws lcefsi::Divergence naming iteration, cell and residual on NaN
+  SteadyResult solve_steady();
+
+  /// @return The grid
+  const Grid& grid() const { return *_grid; }
+  /// @return Parameters
+  const FluidParameters& parameters() const { return _p; }
+  /// @return Global state vector (dof 4: p / rho, u1, u2, u3)
+  Vec state() const { return _q; }
+  /// @return Kinematic viscosity nu [m^2/s]
+  double kinematic_viscosity() const { return _nu; }
+  /// @return Whether direction d is skipped (a 2-D span)
+  bool skipped(int d) const { return _skip[d]; }
+
+  /// @return Q of an owned cell (p / rho, u)
+  ac::State cell_state(std::int32_t i, std::int32_t j, std::int32_t k) const;
+
+  /// @brief Residual norms per equation: sqrt(mean over cells of (R/V)^2)
+  /// @note Collective
+  std::array<double, 4> residual_norms(const std::vector<double>& r) const;
+
+private:
+  void update_ghosts();
+  void compute_residual();
+  void compute_pseudo_time_steps();
+  void sweep(int d, const std::vector<double>& rhs, std::vector<double>& x);
+  const BoundaryCondition& bc(int d, int side) const
+  {
+    return _p.boundary[2 * d + side];
+  }
+  ac::State local_state(std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    const auto id = 4 * _grid->ghosted()(i, j, k);
+    return {_ql[id], _ql[id + 1], _ql[id + 2], _ql[id + 3]};
+  }
+  ac::State face_viscous_flux(int d, std::int32_t i, std::int32_t j,
+                              std::int32_t k) const;
+
+  std::shared_ptr<const Grid> _grid;
+  FluidParameters _p;
+  double _nu;
+  std::array<bool, 3> _skip{};
+  Vec _q = nullptr, _q_local = nullptr;
+  const PetscScalar* _ql = nullptr; ///< local array during an iteration
+  std::vector<double> _r, _dtau, _x1, _x2, _dq;
+};
+
+} // namespace lcefsi::fluid

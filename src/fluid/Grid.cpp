@@ -1,0 +1,401 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "fluid/Grid.h"
+#include "common/error.h"
+#include "common/petsc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <petscdmda.h>
+
+namespace lcefsi::fluid
+{
+namespace
+{
+Vec3 sub(const Vec3& a, const Vec3& b)
+{
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+          a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec3 half_cross(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1)
+{
+  const Vec3 c = cross(sub(a1, a0), sub(b1, b0));
+  return {0.5 * c[0], 0.5 * c[1], 0.5 * c[2]};
+}
+} // namespace
+
+Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
+           std::array<bool, 3> periodic, const NodeFunction& node)
+    : _comm(comm), _n(n_cells), _periodic(periodic)
+{
+  for (int d = 0; d < 3; ++d)
+    LCEFSI_CHECK(n_cells[d] >= (periodic[d] ? 2 : 1),
+                 "fluid grid: {} cells in direction {} (need >= {})",
+                 n_cells[d], d, periodic[d] ? 2 : 1);
+  auto bt = [&](int d)
+  { return periodic[d] ? DM_BOUNDARY_PERIODIC : DM_BOUNDARY_GHOSTED; };
+  // Two ghost layers: MUSCL reaches two cells on each side of a face.
+  constexpr PetscInt stencil_width = 2;
+  // Process grid: the least interface area such that every rank holds at
+  // least stencil_width cells in each split direction (PETSc's own choice
+  // may leave a rank thinner than the stencil and then fail on that rank
+  // alone). The decision is the same on every rank.
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  std::array<int, 3> procs = {0, 0, 0};
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 1; a <= size; ++a)
+    for (int b = 1; a * b <= size; ++b)
+    {
+      if (size % (a * b) != 0)
+        continue;
+      const std::array<int, 3> p = {a, b, size / (a * b)};
+      bool ok = true;
+      double area = 0.0;
+      for (int d = 0; d < 3; ++d)
+      {
+        ok &= p[d] == 1 || n_cells[d] >= stencil_width * p[d];
+        area += (p[d] - 1.0) * n_cells[(d + 1) % 3] * n_cells[(d + 2) % 3];
+      }
+      if (ok && area < best)
+      {
+        best = area;
+        procs = p;
+      }
+    }
+  if (procs[0] == 0)
+    throw Error(fmt::format(
+        "fluid grid: {} x {} x {} cells cannot be split over {} MPI ranks "
+        "with at least {} cells per rank in every split direction; use "
+        "fewer ranks or more cells",
+        n_cells[0], n_cells[1], n_cells[2], size, stencil_width));
+  std::array<std::vector<PetscInt>, 3> own;
+  for (int d = 0; d < 3; ++d)
+    for (int r = 0; r < procs[d]; ++r)
+      own[d].push_back(n_cells[d] / procs[d]
+                       + (r < n_cells[d] % procs[d] ? 1 : 0));
+  LCEFSI_PETSC_CHECK(DMDACreate3d(
+      comm, bt(0), bt(1), bt(2), DMDA_STENCIL_BOX, n_cells[0], n_cells[1],
+      n_cells[2], procs[0], procs[1], procs[2], 4, stencil_width, own[0].data(),
+      own[1].data(), own[2].data(), &_cell_dm));
+  LCEFSI_PETSC_CHECK(DMSetUp(_cell_dm));
+  PetscInt xs, ys, zs, xm, ym, zm, gxs, gys, gzs, gxm, gym, gzm;
+  LCEFSI_PETSC_CHECK(DMDAGetCorners(_cell_dm, &xs, &ys, &zs, &xm, &ym, &zm));
+  LCEFSI_PETSC_CHECK(
+      DMDAGetGhostCorners(_cell_dm, &gxs, &gys, &gzs, &gxm, &gym, &gzm));
+  _owned = {{static_cast<std::int32_t>(xs), static_cast<std::int32_t>(ys),
+             static_cast<std::int32_t>(zs)},
+            {static_cast<std::int32_t>(xm), static_cast<std::int32_t>(ym),
+             static_cast<std::int32_t>(zm)}};
+  _ghosted = {{static_cast<std::int32_t>(gxs), static_cast<std::int32_t>(gys),
+               static_cast<std::int32_t>(gzs)},
+              {static_cast<std::int32_t>(gxm), static_cast<std::int32_t>(gym),
+               static_cast<std::int32_t>(gzm)}};
+  compute_metrics(node);
+}
+
+Grid::~Grid()
+{
+  if (_cell_dm)
+    DMDestroy(&_cell_dm);
+}
+
+void Grid::compute_metrics(const NodeFunction& node)
+{
+  // Node positions for every node of the ghosted cell box, evaluated
+  // locally (no communication). In a periodic direction an index outside
+  // [0, n] is the periodic image of node (i mod n) shifted by the period
+  // node(n) - node(0) (zero for closed O-grids); in the other directions only
+  // nodes inside [0, n] exist.
+  const Box& gc = _ghosted;
+  Box nodes_box = gc;
+  for (int d = 0; d < 3; ++d)
+  {
+    nodes_box.n[d] += 1;
+    if (!_periodic[d])
+    {
+      const std::int32_t lo = std::max(gc.lo[d], 0);
+      const std::int32_t hi = std::min(gc.lo[d] + gc.n[d] + 1, _n[d] + 1);
+      nodes_box.lo[d] = lo;
+      nodes_box.n[d] = hi - lo;
+    }
+  }
+  std::vector<Vec3> xn(nodes_box.size());
+  for (std::int32_t k = nodes_box.lo[2]; k < nodes_box.lo[2] + nodes_box.n[2];
+       ++k)
+    for (std::int32_t j = nodes_box.lo[1]; j < nodes_box.lo[1] + nodes_box.n[1];
+         ++j)
+      for (std::int32_t i = nodes_box.lo[0];
+           i < nodes_box.lo[0] + nodes_box.n[0]; ++i)
+      {
+        std::array<std::int64_t, 3> c = {i, j, k}, w = c;
+        std::array<std::int64_t, 3> wraps = {0, 0, 0};
+        for (int d = 0; d < 3; ++d)
+          if (_periodic[d])
+          {
+            wraps[d] = (c[d] >= 0 ? c[d] : c[d] - _n[d] + 1) / _n[d];
+            w[d] = c[d] - wraps[d] * _n[d];
+          }
+        Vec3 x = node(w[0], w[1], w[2]);
+        for (int d = 0; d < 3; ++d)
+          if (wraps[d] != 0)
+          {
+            std::array<std::int64_t, 3> top = w, bot = w;
+            top[d] = _n[d];
+            bot[d] = 0;
+            const Vec3 per = sub(node(top[0], top[1], top[2]),
+                                 node(bot[0], bot[1], bot[2]));
+            for (int q = 0; q < 3; ++q)
+              x[q] += wraps[d] * per[q];
+          }
+        xn[nodes_box(i, j, k)] = x;
+      }
+  auto X = [&](std::int32_t i, std::int32_t j, std::int32_t k) -> Vec3
+  { return xn[nodes_box(i, j, k)]; };
+  auto have_nodes = [&](std::int32_t i, std::int32_t j, std::int32_t k,
+                        std::array<int, 3> extent)
+  {
+    return nodes_box.contains(i, j, k)
+           && nodes_box.contains(i + extent[0], j + extent[1], k + extent[2]);
+  };
+
+  const Box& gb = _ghosted;
+  const auto ng = gb.size();
+  for (int d = 0; d < 3; ++d)
+  {
+    _face[d].assign(ng, Vec3{0, 0, 0});
+    _face_centre[d].assign(ng, Vec3{0, 0, 0});
+  }
+  _volume.assign(ng, 0.0);
+  _centre.assign(ng, Vec3{0, 0, 0});
+  std::vector<char> known(ng, 0);
+
+  auto for_ghosted = [&](auto&& f)
+  {
+    for (std::int32_t k = gb.lo[2]; k < gb.lo[2] + gb.n[2]; ++k)
+      for (std::int32_t j = gb.lo[1]; j < gb.lo[1] + gb.n[1]; ++j)
+        for (std::int32_t i = gb.lo[0]; i < gb.lo[0] + gb.n[0]; ++i)
+          f(i, j, k);
+  };
+
+  // 1. Faces (Eq. 30) wherever their four nodes are local: every face of
+  //    every in-domain cell of the ghosted box, and the upper boundary faces.
+  for_ghosted(
+      [&](std::int32_t i, std::int32_t j, std::int32_t k)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          std::array<int, 3> ext = {1, 1, 1};
+          ext[d] = 0;
+          if (!have_nodes(i, j, k, ext))
+            continue;
+          Vec3 c00 = X(i, j, k), c11, c01, c10;
+          Vec3 s;
+          if (d == 0)
+          {
+            c11 = X(i, j + 1, k + 1), c01 = X(i, j, k + 1),
+            c10 = X(i, j + 1, k);
+            s = half_cross(c00, c11, c10, c01);
+          }
+          else if (d == 1)
+          {
+            c11 = X(i + 1, j, k + 1), c01 = X(i, j, k + 1),
+            c10 = X(i + 1, j, k);
+            s = half_cross(c00, c11, c01, c10);
+          }
+          else
+          {
+            c11 = X(i + 1, j + 1, k), c01 = X(i, j + 1, k),
+            c10 = X(i + 1, j, k);
+            s = half_cross(c00, c11, c10, c01);
+          }
+          const auto id = gb(i, j, k);
+          _face[d][id] = s;
+          for (int c = 0; c < 3; ++c)
+            _face_centre[d][id][c] = 0.25 * (c00[c] + c01[c] + c10[c] + c11[c]);
+        }
+      });
+
+  // 2. Volumes (Eq. 31, origin at the cell's first node) and centres of the
+  //    cells whose eight nodes are local.
+  for_ghosted(
+      [&](std::int32_t i, std::int32_t j, std::int32_t k)
+      {
+        if (!have_nodes(i, j, k, {1, 1, 1}))
+          return;
+        const Vec3 x0 = X(i, j, k);
+        double v = 0.0;
+        const std::array<std::int32_t, 3> c = {i, j, k};
+        for (int d = 0; d < 3; ++d)
+        {
+          std::array<std::int32_t, 3> up = c;
+          up[d] += 1;
+          const auto iu = gb(up[0], up[1], up[2]);
+          const auto il = gb(i, j, k);
+          if (gb.contains(up[0], up[1], up[2]))
+            v += dot(_face[d][iu], sub(_face_centre[d][iu], x0));
+          else
+          {
+            // upper face beyond the ghosted box: compute it on the fly
+            std::array<int, 3> ext = {1, 1, 1};
+            ext[d] = 0;
+            Vec3 a0 = X(up[0], up[1], up[2]), s, fc;
+            Vec3 a11, a01, a10;
+            if (d == 0)
+            {
+              a11 = X(up[0], j + 1, k + 1), a01 = X(up[0], j, k + 1),
+              a10 = X(up[0], j + 1, k);
+              s = half_cross(a0, a11, a10, a01);
+            }
+            else if (d == 1)
+            {
+              a11 = X(i + 1, up[1], k + 1), a01 = X(i, up[1], k + 1),
+              a10 = X(i + 1, up[1], k);
+              s = half_cross(a0, a11, a01, a10);
+            }
+            else
+            {
+              a11 = X(i + 1, j + 1, up[2]), a01 = X(i, j + 1, up[2]),
+              a10 = X(i + 1, j, up[2]);
+              s = half_cross(a0, a11, a10, a01);
+            }
+            for (int q = 0; q < 3; ++q)
+              fc[q] = 0.25 * (a0[q] + a11[q] + a01[q] + a10[q]);
+            v += dot(s, sub(fc, x0));
+          }
+          v -= dot(_face[d][il], sub(_face_centre[d][il], x0));
+        }
+        Vec3 ctr = {0, 0, 0};
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b)
+            for (int e = 0; e < 2; ++e)
+            {
+              const Vec3 p = X(i + a, j + b, k + e);
+              for (int q = 0; q < 3; ++q)
+                ctr[q] += 0.125 * p[q];
+            }
+        const auto id = gb(i, j, k);
+        _volume[id] = v / 3.0;
+        _centre[id] = ctr;
+        known[id] = 1;
+      });
+
+  // An inverted or degenerate cell is bad input: name it (collectively).
+  const Box& o = _owned;
+  double vmin = std::numeric_limits<double>::infinity();
+  std::array<std::int64_t, 3> worst = {0, 0, 0};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        if (volume(i, j, k) < vmin)
+        {
+          vmin = volume(i, j, k);
+          worst = {i, j, k};
+        }
+  struct
+  {
+    double v;
+    int rank;
+  } mine{vmin, 0}, all{};
+  MPI_Comm_rank(_comm, &mine.rank);
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MINLOC, _comm);
+  std::array<std::int64_t, 3> where = worst;
+  MPI_Bcast(where.data(), 3, MPI_INT64_T, all.rank, _comm);
+  if (!(all.v > 0.0))
+    throw Error(fmt::format(
+        "fluid grid: cell ({}, {}, {}) has volume {:.3e} m^3; every cell "
+        "must have a positive volume (an inverted or degenerate grid)",
+        where[0], where[1], where[2], all.v));
+
+  // 4. Ghosts outside the domain: mirror images of the interior cells across
+  //    the boundary face of their column (volume copied); ghosts outside in
+  //    two or three directions by the parallelogram rule from their mirrors.
+  for (int pass = 0; pass < 3; ++pass)
+    for_ghosted(
+        [&](std::int32_t i, std::int32_t j, std::int32_t k)
+        {
+          const auto id = gb(i, j, k);
+          if (known[id])
+            return;
+          const std::array<std::int32_t, 3> c = {i, j, k};
+          for (int d = 0; d < 3; ++d)
+          {
+            if (_periodic[d] || (c[d] >= 0 && c[d] < _n[d]))
+              continue;
+            std::array<std::int32_t, 3> m = c, f = c;
+            m[d] = c[d] < 0 ? -1 - c[d] : 2 * _n[d] - 1 - c[d];
+            f[d] = c[d] < 0 ? 0 : _n[d];
+            if (!gb.contains(m[0], m[1], m[2]) || !known[gb(m[0], m[1], m[2])])
+              continue;
+            const auto im = gb(m[0], m[1], m[2]);
+            if (gb.contains(f[0], f[1], f[2])
+                && dot(_face[d][gb(f[0], f[1], f[2])],
+                       _face[d][gb(f[0], f[1], f[2])])
+                       > 0.0)
+            {
+              const Vec3& fc = _face_centre[d][gb(f[0], f[1], f[2])];
+              for (int q = 0; q < 3; ++q)
+                _centre[id][q] = 2.0 * fc[q] - _centre[im][q];
+              _volume[id] = _volume[im];
+              known[id] = 1;
+              return;
+            }
+          }
+          // parallelogram rule: x(c) = x(c - e_a) + x(c - e_b) - x(c - e_a -
+          // e_b) towards the domain, for two outside directions a, b
+          for (int a = 0; a < 3; ++a)
+            for (int b = a + 1; b < 3; ++b)
+            {
+              auto inward = [&](std::array<std::int32_t, 3> p, int d)
+              {
+                p[d] += c[d] < 0 ? 1 : -1;
+                return p;
+              };
+              const bool oa = !_periodic[a] && (c[a] < 0 || c[a] >= _n[a]);
+              const bool ob = !_periodic[b] && (c[b] < 0 || c[b] >= _n[b]);
+              if (!oa || !ob)
+                continue;
+              const auto pa = inward(c, a), pb = inward(c, b),
+                         pab = inward(pa, b);
+              if (!gb.contains(pa[0], pa[1], pa[2])
+                  || !gb.contains(pb[0], pb[1], pb[2])
+                  || !gb.contains(pab[0], pab[1], pab[2]))
+                continue;
+              const auto ia = gb(pa[0], pa[1], pa[2]),
+                         ib = gb(pb[0], pb[1], pb[2]),
+                         iab = gb(pab[0], pab[1], pab[2]);
+              if (!known[ia] || !known[ib] || !known[iab])
+                continue;
+              for (int q = 0; q < 3; ++q)
+                _centre[id][q]
+                    = _centre[ia][q] + _centre[ib][q] - _centre[iab][q];
+              _volume[id] = _volume[iab];
+              known[id] = 1;
+              return;
+            }
+        });
+}
+
+double Grid::min_volume() const
+{
+  double v = std::numeric_limits<double>::infinity();
+  const Box& o = _owned;
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        v = std::min(v, volume(i, j, k));
+  double g;
+  MPI_Allreduce(&v, &g, 1, MPI_DOUBLE, MPI_MIN, _comm);
+  return g;
+}
+
+} // namespace lcefsi::fluid

@@ -1,0 +1,136 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <mpi.h>
+#include <petscdm.h>
+#include <vector>
+
+namespace lcefsi::fluid
+{
+
+using Vec3 = std::array<double, 3>;
+
+/// Grid node position [m] from its global node index (i, j, k).
+using NodeFunction
+    = std::function<Vec3(std::int64_t i, std::int64_t j, std::int64_t k)>;
+
+/// @brief Index helper for arrays laid out like a DMDA's ghosted local
+/// vector: i fastest, then j, then k (indices i, j, k follow xi, eta, zeta).
+struct Box
+{
+  std::array<std::int32_t, 3> lo{}; ///< first index per direction
+  std::array<std::int32_t, 3> n{};  ///< count per direction
+  std::int64_t size() const
+  {
+    return static_cast<std::int64_t>(n[0]) * n[1] * n[2];
+  }
+  std::int64_t operator()(std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return (static_cast<std::int64_t>(k - lo[2]) * n[1] + (j - lo[1])) * n[0]
+           + (i - lo[0]);
+  }
+  bool contains(std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return i >= lo[0] && i < lo[0] + n[0] && j >= lo[1] && j < lo[1] + n[1]
+           && k >= lo[2] && k < lo[2] + n[2];
+  }
+};
+
+/// @brief A 3-D structured curvilinear grid of hexahedral cells on PETSc
+/// DMDAs (finite-volume metrics of notes Sec. 7).
+///
+/// Cells (i, j, k), 0 <= i < n_cells[0] etc., hold the solution on a DMDA
+/// with two ghost layers (box stencil): periodic directions wrap, the others
+/// have ghost cells outside the domain for boundary conditions. Nodes live on
+/// a companion DMDA with one more point per direction and the same
+/// decomposition.
+///
+/// Metrics, per rank: the area vector S of every face bounding an owned cell
+/// (face i-1/2 of direction 0 is stored at cell index i, oriented along +xi),
+/// computed once from the four face nodes (Eq. 30) so that neighbours share
+/// it and every closed cell surface sums to zero (Eq. 32); cell volumes
+/// (Eq. 31) and centres for owned and ghost cells (ghosts outside the domain
+/// mirrored across the boundary face; periodic ghosts shifted by the period).
+///
+/// @note Collective on the communicator for construction.
+class Grid
+{
+public:
+  /// @param[in] comm Communicator
+  /// @param[in] n_cells Cells per direction (>= 1; >= 2 if periodic)
+  /// @param[in] periodic Periodic directions
+  /// @param[in] node Node position function
+  /// @throws lcefsi::Error on a cell with non-positive volume, naming it
+  Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
+       std::array<bool, 3> periodic, const NodeFunction& node);
+  ~Grid();
+
+  Grid(const Grid&) = delete;
+  Grid& operator=(const Grid&) = delete;
+  Grid(Grid&&) = delete;
+  Grid& operator=(Grid&&) = delete;
+
+  /// @return The cell DMDA (dof 4: p, u1, u2, u3)
+  DM cell_dm() const { return _cell_dm; }
+  /// @return Communicator
+  MPI_Comm comm() const { return _comm; }
+  /// @return Global cells per direction
+  const std::array<std::int32_t, 3>& n_cells() const { return _n; }
+  /// @return Total number of cells
+  std::int64_t size() const
+  {
+    return static_cast<std::int64_t>(_n[0]) * _n[1] * _n[2];
+  }
+  /// @return Periodic directions
+  const std::array<bool, 3>& periodic() const { return _periodic; }
+  /// @return Owned cells of this rank
+  const Box& owned() const { return _owned; }
+  /// @return Owned and ghost cells of this rank (the local vector layout)
+  const Box& ghosted() const { return _ghosted; }
+
+  /// @return Area vector [m^2] of face (i-1/2, j, k) in direction d (d = 0)
+  /// etc., along +xi^d; defined for the faces of owned cells
+  const Vec3& face(int d, std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return _face[d][_ghosted(i, j, k)];
+  }
+  /// @return Volume [m^3] of an owned or ghost cell
+  double volume(std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return _volume[_ghosted(i, j, k)];
+  }
+  /// @return Centre [m] of an owned or ghost cell
+  const Vec3& centre(std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return _centre[_ghosted(i, j, k)];
+  }
+  /// @return Centre [m] of face (i-1/2, j, k) of direction d (mean of its
+  /// four nodes)
+  const Vec3& face_centre(int d, std::int32_t i, std::int32_t j,
+                          std::int32_t k) const
+  {
+    return _face_centre[d][_ghosted(i, j, k)];
+  }
+
+  /// @return Smallest owned cell volume over all ranks [m^3]
+  /// @note Collective
+  double min_volume() const;
+
+private:
+  void compute_metrics(const NodeFunction& node);
+
+  MPI_Comm _comm;
+  std::array<std::int32_t, 3> _n;
+  std::array<bool, 3> _periodic;
+  DM _cell_dm = nullptr;
+  Box _owned, _ghosted;
+  std::array<std::vector<Vec3>, 3> _face, _face_centre;
+  std::vector<double> _volume;
+  std::vector<Vec3> _centre;
+};
+
+} // namespace lcefsi::fluid

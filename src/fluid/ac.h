@@ -1,0 +1,167 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+/// Artificial-compressibility kernels (notes Secs. 1-2): the flux of
+/// Eq. (14)-(16) through a face, its eigen-decomposition, the upwind
+/// (Roe-type) face flux and MUSCL reconstruction. Pure inline functions.
+namespace lcefsi::fluid::ac
+{
+
+/// Q = (p, u1, u2, u3): p is pressure over density [m^2/s^2], u [m/s].
+using State = Eigen::Vector4d;
+/// A 4 x 4 flux Jacobian block.
+using Block = Eigen::Matrix4d;
+using Vec3d = Eigen::Vector3d;
+
+/// @brief Inviscid flux E through a face with area vector S [m^2] and grid
+/// term kt = (xi_t / J)_f [m^3/s] (0 on a fixed grid): with theta = S.u and
+/// U = theta + kt, E = (beta theta, u U + p S)  [m^5/s^3, m^4/s^2].
+inline State flux(const State& q, const Vec3d& s, double kt, double beta)
+{
+  const Vec3d u = q.tail<3>();
+  const double theta = s.dot(u);
+  const double big_u = theta + kt;
+  State e;
+  e[0] = beta * theta;
+  e.tail<3>() = u * big_u + q[0] * s;
+  return e;
+}
+
+/// @brief Flux Jacobian A = dE/dQ = [0, beta S^T; S, U I + u S^T], Eq. (4).
+inline Block jacobian(const State& q, const Vec3d& s, double kt, double beta)
+{
+  const Vec3d u = q.tail<3>();
+  Block a = Block::Zero();
+  a.block<1, 3>(0, 1) = beta * s.transpose();
+  a.block<3, 1>(1, 0) = s;
+  a.block<3, 3>(1, 1)
+      = (s.dot(u) + kt) * Eigen::Matrix3d::Identity() + u * s.transpose();
+  return a;
+}
+
+/// Eigen-structure of A on a face, Eqs. (5)-(8), in normalised variables.
+struct Spectrum
+{
+  double area;                      ///< |S|
+  double u_hat;                     ///< U / |S|, the double eigenvalue
+  double l_plus;                    ///< (m + c') / |S|
+  double l_minus;                   ///< (m - c') / |S|
+  Block p_plus, p_minus, p_tangent; ///< spectral projectors
+};
+
+/// @brief Spectral projectors of A (notes Eq. 8): tangent-free, valid for
+/// every face orientation. @pre |S| > 0, beta > 0
+inline Spectrum spectrum(const State& q, const Vec3d& s, double kt, double beta)
+{
+  Spectrum r;
+  r.area = s.norm();
+  const Vec3d n = s / r.area;
+  const Vec3d u = q.tail<3>();
+  const double th = n.dot(u);
+  const double dh = 0.5 * kt / r.area;
+  r.u_hat = th + kt / r.area;
+  const double mh = r.u_hat - dh;
+  const double ch = std::sqrt(mh * mh + beta);
+  r.l_plus = mh + ch;
+  r.l_minus = mh - ch;
+  // right vectors r_+- = (l_+- - Uh, n + (l_+- / beta) u)
+  State rp, rm;
+  rp[0] = r.l_plus - r.u_hat;
+  rp.tail<3>() = n + (r.l_plus / beta) * u;
+  rm[0] = r.l_minus - r.u_hat;
+  rm.tail<3>() = n + (r.l_minus / beta) * u;
+  // left vectors l_+ = (-l_-, beta n) / (2 ch (ch - dh)), l_- likewise
+  Eigen::RowVector4d lp, lm;
+  lp[0] = -r.l_minus;
+  lp.tail<3>() = beta * n.transpose();
+  lp /= 2.0 * ch * (ch - dh);
+  lm[0] = -r.l_plus;
+  lm.tail<3>() = beta * n.transpose();
+  lm /= 2.0 * ch * (ch + dh);
+  r.p_plus = rp * lp;
+  r.p_minus = rm * lm;
+  r.p_tangent = Block::Identity() - r.p_plus - r.p_minus;
+  return r;
+}
+
+/// @return |A| = |S| (|Uh| P_t + l_+ P_+ - l_- P_-), Eq. (9)
+inline Block abs_jacobian(const Spectrum& sp)
+{
+  return sp.area
+         * (std::abs(sp.u_hat) * sp.p_tangent + sp.l_plus * sp.p_plus
+            - sp.l_minus * sp.p_minus);
+}
+
+/// @brief Split Jacobians A+ and A- of Eq. (9), for the implicit operator.
+inline void split_jacobians(const Spectrum& sp, Block& a_plus, Block& a_minus)
+{
+  a_plus = sp.area
+           * (std::max(sp.u_hat, 0.0) * sp.p_tangent + sp.l_plus * sp.p_plus);
+  a_minus
+      = sp.area
+        * (std::min(sp.u_hat, 0.0) * sp.p_tangent + sp.l_minus * sp.p_minus);
+}
+
+/// @brief Upwind face flux, Eq. (10): (E(QL) + E(QR))/2 - |A(Qm)| (QR - QL)/2
+/// with the exact Roe average Qm = (QL + QR)/2 (Eq. 11).
+inline State roe_flux(const State& ql, const State& qr, const Vec3d& s,
+                      double kt, double beta)
+{
+  const State qm = 0.5 * (ql + qr);
+  const Spectrum sp = spectrum(qm, s, kt, beta);
+  return 0.5 * (flux(ql, s, kt, beta) + flux(qr, s, kt, beta))
+         - 0.5 * (abs_jacobian(sp) * (qr - ql));
+}
+
+/// MUSCL reconstruction choices (notes Sec. 2).
+enum class Reconstruction
+{
+  FirstOrder, ///< Q_L = Q_i
+  VanAlbada,  ///< van Albada limiter, Eq. (14), differentiable
+  Minmod,     ///< minmod-limited kappa scheme, Eq. (13)
+  Unlimited   ///< the kappa scheme, Eq. (12)
+};
+
+inline double minmod(double a, double c)
+{
+  const double sgn = a >= 0.0 ? 1.0 : -1.0;
+  return sgn * std::max(0.0, std::min(std::abs(a), sgn * c));
+}
+
+/// @brief Increment from a cell value to its face value: Q_face = Q_i +
+/// increment(far, near), where near is the difference across the face
+/// (Q_{i+1} - Q_i for the left state) and far the one behind it.
+/// @param[in] eps van Albada's small number, (reference jump)^2 scale
+inline double increment(Reconstruction r, double far, double near, double kappa,
+                        double eps)
+{
+  switch (r)
+  {
+  case Reconstruction::FirstOrder:
+    return 0.0;
+  case Reconstruction::Unlimited:
+    return 0.25 * ((1.0 - kappa) * far + (1.0 + kappa) * near);
+  case Reconstruction::Minmod:
+  {
+    const double b = (3.0 - kappa) / (1.0 - kappa);
+    return 0.25
+           * ((1.0 - kappa) * minmod(far, b * near)
+              + (1.0 + kappa) * minmod(near, b * far));
+  }
+  case Reconstruction::VanAlbada:
+  {
+    const double s = std::max(0.0, (2.0 * far * near + eps)
+                                       / (far * far + near * near + eps));
+    return 0.25 * s * ((1.0 - kappa * s) * far + (1.0 + kappa * s) * near);
+  }
+  }
+  return 0.0;
+}
+
+} // namespace lcefsi::fluid::ac

@@ -1,0 +1,52 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "fluid/Grid.h"
+
+namespace lcefsi::fluid
+{
+
+/// A Cartesian box [origin, origin + length], optionally clustered.
+struct BoxGridParameters
+{
+  /// Cells per direction
+  std::array<std::int32_t, 3> cells = {32, 1, 32};
+  /// Lower corner [m]
+  Vec3 origin = {0.0, 0.0, 0.0};
+  /// Edge lengths [m]
+  Vec3 length = {1.0, 1.0, 1.0};
+  /// tanh clustering towards both ends per direction [-]: 0 = uniform,
+  /// larger = finer cells at the two ends (delta in x(s) = L/2 (1 +
+  /// tanh(delta (2 s - 1)) / tanh(delta)))
+  Vec3 clustering = {0.0, 0.0, 0.0};
+};
+
+/// @return Node function of a (clustered) box
+NodeFunction box_nodes(const BoxGridParameters& p);
+
+/// @return Node function of a box whose interior nodes are displaced by a
+/// fixed smooth field of amplitude `amplitude` times the edge length (the
+/// boundary planes stay planar), plus deterministic node noise of `jitter`
+/// times the spacing on interior nodes. For tests of curvilinear metrics.
+NodeFunction perturbed_box_nodes(const BoxGridParameters& p, double amplitude,
+                                 double jitter = 0.0);
+
+/// An O-grid around a circle (x-z plane, span along y), periodic in i.
+struct OGridParameters
+{
+  /// Cells (around, span, radial)
+  std::array<std::int32_t, 3> cells = {64, 1, 32};
+  /// Circle radius [m]
+  double radius = 0.5;
+  /// Outer radius [m]
+  double outer_radius = 10.0;
+  /// Span [m]
+  double span = 1.0;
+};
+
+/// @return Node function of the O-grid: i around (node n = node 0), j span,
+/// k radial with geometric growth; cells are right-handed
+NodeFunction o_grid_nodes(const OGridParameters& p);
+
+} // namespace lcefsi::fluid

@@ -1,0 +1,185 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [fluid] Grid metrics, artificial-compressibility kernels, free-stream
+// preservation.
+#include "common/error.h"
+#include "fluid/FluidSolver.h"
+#include "fluid/Grid.h"
+#include "fluid/ac.h"
+#include "fluid/generators.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <memory>
+#include <random>
+
+using namespace lcefsi;
+using namespace lcefsi::fluid;
+
+namespace
+{
+BoxGridParameters box(std::array<std::int32_t, 3> n)
+{
+  BoxGridParameters p;
+  p.cells = n;
+  p.origin = {-0.3, 0.1, 0.2};
+  p.length = {1.0, 0.7, 1.3};
+  p.clustering = {1.5, 0.0, 2.0};
+  return p;
+}
+
+double sum_volume(const Grid& g)
+{
+  double v = 0.0;
+  const Box& o = g.owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        v += g.volume(i, j, k);
+  double all;
+  MPI_Allreduce(&v, &all, 1, MPI_DOUBLE, MPI_SUM, g.comm());
+  return all;
+}
+} // namespace
+
+TEST(FluidGrid, ClosedCellsAndExactVolumeOnACurvedGrid)
+{
+  // Eq. (32): the outward face vectors of every cell sum to zero; the cells
+  // of a grid with planar boundary faces fill the box exactly (Eq. 31).
+  const auto p = box({9, 7, 8});
+  Grid g(MPI_COMM_WORLD, p.cells, {false, false, false},
+         perturbed_box_nodes(p, 0.04, 0.3));
+  const Box& o = g.owned();
+  double worst = 0.0;
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        Vec3 s{0, 0, 0};
+        double scale = 0.0;
+        const std::array<std::int32_t, 3> c = {i, j, k};
+        for (int d = 0; d < 3; ++d)
+        {
+          auto up = c;
+          up[d] += 1;
+          const Vec3& a = g.face(d, up[0], up[1], up[2]);
+          const Vec3& b = g.face(d, i, j, k);
+          for (int q = 0; q < 3; ++q)
+          {
+            s[q] += a[q] - b[q];
+            scale = std::max({scale, std::abs(a[q]), std::abs(b[q])});
+          }
+        }
+        worst = std::max(worst, std::hypot(s[0], s[1], s[2]) / scale);
+      }
+  EXPECT_LT(worst, 1e-14);
+  EXPECT_NEAR(sum_volume(g) / (1.0 * 0.7 * 1.3), 1.0, 1e-13);
+  EXPECT_GT(g.min_volume(), 0.0);
+}
+
+TEST(FluidGrid, InvertedCellIsNamed)
+{
+  auto p = box({6, 3, 4});
+  const NodeFunction good = box_nodes(p);
+  // swap two node planes: cells of layer i = 1 get a negative volume
+  const NodeFunction bad
+      = [good](std::int64_t i, std::int64_t j, std::int64_t k)
+  { return good(i == 1 ? 2 : (i == 2 ? 1 : i), j, k); };
+  try
+  {
+    Grid g(MPI_COMM_WORLD, p.cells, {false, false, false}, bad);
+    FAIL() << "an inverted grid was accepted";
+  }
+  catch (const Error& e)
+  {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cell (1, "), std::string::npos) << m;
+    EXPECT_NE(m.find("positive volume"), std::string::npos) << m;
+  }
+}
+
+TEST(FluidAc, ProjectorsRebuildTheJacobian)
+{
+  // A = |S| (Uh P_t + l+ P+ + l- P-) against the analytic Eq. (4); splits
+  // add up to A; A+ has no negative and A- no positive eigenvalue.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int t = 0; t < 200; ++t)
+  {
+    ac::State q(u(rng), u(rng), u(rng), u(rng));
+    ac::Vec3d s(u(rng), u(rng), u(rng));
+    if (t % 4 == 0)
+      s = ac::Vec3d(0.0, 0.0, 0.7); // axis-aligned faces are the common case
+    const double kt = 0.3 * u(rng), beta = 2.0 + u(rng);
+    const auto sp = ac::spectrum(q, s, kt, beta);
+    const ac::Block a = sp.area
+                        * (sp.u_hat * sp.p_tangent + sp.l_plus * sp.p_plus
+                           + sp.l_minus * sp.p_minus);
+    const ac::Block exact = ac::jacobian(q, s, kt, beta);
+    EXPECT_LT((a - exact).norm(), 1e-12 * exact.norm()) << t;
+    ac::Block ap, am;
+    ac::split_jacobians(sp, ap, am);
+    EXPECT_LT((ap + am - exact).norm(), 1e-12 * exact.norm()) << t;
+    const Eigen::Vector4cd ep = ap.eigenvalues(), em = am.eigenvalues();
+    for (int i = 0; i < 4; ++i)
+    {
+      EXPECT_GT(ep[i].real(), -1e-10 * exact.norm());
+      EXPECT_LT(em[i].real(), 1e-10 * exact.norm());
+    }
+  }
+}
+
+TEST(FluidAc, UpwindFluxIsConsistentAndPressureGaugeInvariant)
+{
+  const ac::State ql(0.3, 1.0, -0.2, 0.5), qr(0.1, 0.8, 0.1, 0.4);
+  const ac::Vec3d s(0.2, -0.1, 0.9);
+  // consistency: F(Q, Q) = E(Q)
+  EXPECT_LT(
+      (ac::roe_flux(ql, ql, s, 0.0, 3.0) - ac::flux(ql, s, 0.0, 3.0)).norm(),
+      1e-14);
+  // a constant added to p changes the flux by (0, c S) only
+  const ac::State c(10.0, 0.0, 0.0, 0.0);
+  ac::State d = ac::roe_flux(ql + c, qr + c, s, 0.0, 3.0)
+                - ac::roe_flux(ql, qr, s, 0.0, 3.0);
+  d.tail<3>() -= 10.0 * s;
+  EXPECT_LT(d.norm(), 1e-13);
+}
+
+TEST(FluidSolver, UniformFlowIsPreservedOnARandomCurvilinearGrid)
+{
+  // Free-stream preservation: closed cells (Eq. 32) make a uniform flow an
+  // exact steady solution on any fixed grid; residual at round-off.
+  const auto p = box({8, 6, 7});
+  auto g = std::make_shared<Grid>(MPI_COMM_WORLD, p.cells,
+                                  std::array<bool, 3>{false, false, false},
+                                  perturbed_box_nodes(p, 0.05, 0.4));
+  FluidParameters fp;
+  fp.viscosity = 1e-3;
+  const Vec3 u = {0.8, -0.3, 0.5};
+  for (auto& b : fp.boundary)
+  {
+    b.type = BoundaryType::Inflow;
+    b.velocity = u;
+  }
+  fp.initial_velocity = u;
+  fp.initial_pressure = 0.7;
+  FluidSolver solver(g, fp);
+  const auto& r = solver.residual();
+  // flux scale |S| |u|^2 of a face; residual relative to it
+  double worst = 0.0;
+  const Box& o = g->owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const Vec3& s = g->face(0, i, j, k);
+        const double scale = std::hypot(s[0], s[1], s[2]) * 1.0;
+        for (int c = 0; c < 4; ++c)
+          worst = std::max(worst, std::abs(r[4 * o(i, j, k) + c]) / scale);
+      }
+  double all;
+  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  std::printf("uniform flow, worst relative residual %.2e\n", all);
+  EXPECT_LT(all, 1e-12);
+}
