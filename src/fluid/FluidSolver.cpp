@@ -17,7 +17,7 @@ namespace
 using ac::Block;
 using ac::State;
 using ac::Vec3d;
-using Idx = std::array<std::int32_t, 3>;
+using Idx = Idx3;
 
 Vec3d v3(const Vec3& a)
 {
@@ -28,12 +28,6 @@ Idx shifted(Idx c, int d, int by)
 {
   c[d] += by;
   return c;
-}
-
-/// Direct-flux boundaries: the inviscid flux is imposed, not upwinded.
-bool direct(BoundaryType t)
-{
-  return t == BoundaryType::Wall || t == BoundaryType::Symmetry;
 }
 
 /// Line-solve block data of one face.
@@ -286,6 +280,74 @@ ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
   return f;
 }
 
+ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
+                                      const Idx3& ci2, const Idx3& cf) const
+{
+  // The state on a boundary face (notes Sec. 6): what the condition gives,
+  // the rest from the interior (linear extrapolation in index space where a
+  // second cell exists).
+  const BoundaryCondition& b = bc(d, side);
+  const State q1 = local_state(ci[0], ci[1], ci[2]);
+  const bool have2 = _grid->n_cells()[d] >= 2;
+  const State q2 = have2 ? local_state(ci2[0], ci2[1], ci2[2]) : q1;
+  State qb = q1;
+  switch (b.type)
+  {
+  case BoundaryType::Wall:
+    qb.tail<3>() = v3(b.velocity);
+    break;
+  case BoundaryType::Inflow:
+    qb[0] = 1.5 * q1[0] - 0.5 * q2[0];
+    qb.tail<3>()
+        = b.profile ? v3(b.profile(_grid->face_centre(d, cf[0], cf[1], cf[2])))
+                    : v3(b.velocity);
+    break;
+  case BoundaryType::Outflow:
+    qb[0] = b.pressure / _p.density;
+    break;
+  case BoundaryType::Symmetry:
+  {
+    const Vec3d n = v3(_grid->face(d, cf[0], cf[1], cf[2])).normalized();
+    qb.tail<3>() = q1.tail<3>() - n.dot(q1.tail<3>()) * n;
+    break;
+  }
+  case BoundaryType::Extrapolation:
+  case BoundaryType::Periodic:
+    break;
+  }
+  return qb;
+}
+
+ac::Block FluidSolver::boundary_state_derivative(int d, int side,
+                                                 const Idx3& cf) const
+{
+  // B = d Q_b / d Q_1 of boundary_state (the second cell lagged)
+  const BoundaryCondition& b = bc(d, side);
+  Block m = Block::Identity();
+  switch (b.type)
+  {
+  case BoundaryType::Wall:
+  case BoundaryType::Inflow:
+    m.bottomRightCorner<3, 3>().setZero();
+    if (b.type == BoundaryType::Inflow)
+      m(0, 0) = 1.5;
+    break;
+  case BoundaryType::Outflow:
+    m(0, 0) = 0.0;
+    break;
+  case BoundaryType::Symmetry:
+  {
+    const Vec3d n = v3(_grid->face(d, cf[0], cf[1], cf[2])).normalized();
+    m.bottomRightCorner<3, 3>()
+        = Eigen::Matrix3d::Identity() - n * n.transpose();
+    break;
+  }
+  default:
+    break;
+  }
+  return m;
+}
+
 void FluidSolver::compute_residual()
 {
   std::fill(_r.begin(), _r.end(), 0.0);
@@ -316,24 +378,10 @@ void FluidSolver::compute_residual()
           State flux;
           if (lower || upper)
           {
-            const BoundaryCondition& b = bc(d, lower ? 0 : 1);
             const Idx ci = lower ? cn : cp; // interior cell
-            const State qi = local_state(ci[0], ci[1], ci[2]);
-            if (direct(b.type))
-            {
-              // Imposed inviscid flux: U = S.u_b, p_b = p of the interior cell
-              const Vec3d ub = b.type == BoundaryType::Wall ? v3(b.velocity)
-                                                            : Vec3d::Zero();
-              const double theta = s.dot(ub);
-              flux[0] = beta * theta;
-              flux.tail<3>() = ub * theta + qi[0] * s;
-            }
-            else
-            {
-              const State qp = local_state(cp[0], cp[1], cp[2]);
-              const State qn = local_state(cn[0], cn[1], cn[2]);
-              flux = ac::roe_flux(qp, qn, s, 0.0, beta);
-            }
+            const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
+            const State qb = boundary_state(d, lower ? 0 : 1, ci, ci2, cn);
+            flux = ac::flux(qb, s, 0.0, beta);
           }
           else
           {
@@ -466,46 +514,32 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         Block& off = side == 0 ? a[t] : c[t];
         if (physical)
         {
+          // The face flux is E(Q_b): replace its upwind linearisation by
+          // A(Q_b) dQ_b/dQ_1, and close the viscous ghost: u_g = M_u u_1.
           const BoundaryCondition& bcnd = bc(d, side);
           const FaceBlocks& fbb = side == 0 ? fb[0] : fb[len];
+          const Idx ci = cell(side == 0 ? o.lo[d] : o.lo[d] + len - 1);
           const Idx cf = cell(face_index);
+          const Idx ci2 = shifted(ci, d, side == 0 ? 1 : -1);
           const Vec3d s = v3(gr.face(d, cf[0], cf[1], cf[2]));
-          // ghost = M_b interior (+ constant)
-          Block mb = Block::Identity();
-          switch (bcnd.type)
-          {
-          case BoundaryType::Wall:
-          case BoundaryType::Inflow:
-            mb.bottomRightCorner<3, 3>() = -Eigen::Matrix3d::Identity();
-            break;
-          case BoundaryType::Outflow:
-            mb(0, 0) = -1.0;
-            break;
-          case BoundaryType::Symmetry:
+          const State qb = boundary_state(d, side, ci, ci2, cf);
+          const Block jb = ac::jacobian(qb, s, 0.0, _p.beta)
+                           * boundary_state_derivative(d, side, cf);
+          Block mu = Block::Identity();
+          if (bcnd.type == BoundaryType::Wall
+              || bcnd.type == BoundaryType::Inflow)
+            mu = -Block::Identity();
+          else if (bcnd.type == BoundaryType::Symmetry)
           {
             const Vec3d nn = s.normalized();
-            mb.bottomRightCorner<3, 3>()
+            mu.bottomRightCorner<3, 3>()
                 = Eigen::Matrix3d::Identity() - 2.0 * nn * nn.transpose();
-            break;
           }
-          default:
-            break;
-          }
-          if (direct(bcnd.type))
-          {
-            // remove the upwind inviscid part of this face, add the imposed
-            // flux's dependence on p of the interior cell, and the viscous
-            // ghost closure nu|S|^2/V (I - M_b) on the momentum rows
-            Block jd = Block::Zero();
-            jd.block<3, 1>(1, 0) = s;
-            Block vis = fbb.nv * ip * (Block::Identity() - mb);
-            if (side == 0)
-              b[t] += fbb.am - jd + vis - fbb.nv * ip;
-            else
-              b[t] += -fbb.ap + jd + vis - fbb.nv * ip;
-          }
+          const Block vis = fbb.nv * ip * (Block::Identity() - mu);
+          if (side == 0)
+            b[t] += fbb.am - jb + vis - fbb.nv * ip;
           else
-            b[t] += off * mb;
+            b[t] += -fbb.ap + jb + vis - fbb.nv * ip;
         }
         off.setZero();
       }

@@ -15,6 +15,9 @@
 namespace lcefsi::fluid
 {
 
+/// Cell or face index (i, j, k).
+using Idx3 = std::array<std::int32_t, 3>;
+
 /// Boundary condition types of a grid face (notes Sec. 6).
 enum class BoundaryType
 {
@@ -158,6 +161,9 @@ private:
   }
   ac::State face_viscous_flux(int d, std::int32_t i, std::int32_t j,
                               std::int32_t k) const;
+  ac::State boundary_state(int d, int side, const Idx3& interior,
+                           const Idx3& second, const Idx3& face) const;
+  ac::Block boundary_state_derivative(int d, int side, const Idx3& face) const;
 
   std::shared_ptr<const Grid> _grid;
   FluidParameters _p;
