@@ -1,3 +1,5 @@
 # Accuracy-versus-cost studies and throughput benchmarks; never pass/fail tests.
 add_executable(bench_plate bench_plate.cpp)
 target_link_libraries(bench_plate PRIVATE lcefsi::lcefsi)
+add_executable(bench_cavity bench_cavity.cpp)
+target_link_libraries(bench_cavity PRIVATE lcefsi::lcefsi)

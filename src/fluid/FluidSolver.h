@@ -141,6 +141,15 @@ public:
   /// @return Q of an owned cell (p / rho, u)
   ac::State cell_state(std::int32_t i, std::int32_t j, std::int32_t k) const;
 
+  /// @brief Sample p [Pa] and u [m/s] at points: trilinear interpolation
+  /// between the eight cell centres around each point (solved on the
+  /// curvilinear grid by Newton), with the boundary-face states imposed on
+  /// the boundary (a wall point returns the wall velocity).
+  /// @return (p, u1, u2, u3) per point, on every rank
+  /// @throws lcefsi::Error naming a point outside the grid
+  /// @note Collective
+  std::vector<std::array<double, 4>> sample(const std::vector<Vec3>& points);
+
   /// @brief Residual norms per equation: sqrt(mean over cells of (R/V)^2)
   /// @note Collective
   std::array<double, 4> residual_norms(const std::vector<double>& r) const;

@@ -5,7 +5,8 @@ add_executable(verification_tests
   test_plate.cpp
   test_newmark.cpp
   test_film.cpp
-  test_fluid_steady.cpp)
+  test_fluid_steady.cpp
+  test_fluid_cavity.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(verification_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
@@ -18,3 +19,5 @@ lcefsi_add_test(NAME verification_film_vacuum LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FilmVacuum.* NP 2)
 lcefsi_add_test(NAME verification_fluid_poiseuille LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidPoiseuille.* NP 2)
+lcefsi_add_test(NAME verification_fluid_cavity LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCavity.*)

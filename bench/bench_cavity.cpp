@@ -1,0 +1,57 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// Lid-driven cavity: pseudo-iterations to a residual drop, wall time and
+// microseconds per cell per pseudo-iteration (residual + three ADI sweeps).
+//
+//   build/bench/bench_cavity N RE [CFL] [BETA] [RTOL] [MAX_IT]
+#include "common/Runtime.h"
+#include "fluid/FluidSolver.h"
+#include "fluid/generators.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+using namespace lcefsi;
+using namespace lcefsi::fluid;
+
+int main(int argc, char** argv)
+{
+  const int n = argc > 1 ? std::atoi(argv[1]) : 64;
+  const double re = argc > 2 ? std::atof(argv[2]) : 100.0;
+  const double cfl = argc > 3 ? std::atof(argv[3]) : 10.0;
+  const double beta = argc > 4 ? std::atof(argv[4]) : 4.0;
+  const double rtol = argc > 5 ? std::atof(argv[5]) : 1e-10;
+  const int max_it = argc > 6 ? std::atoi(argv[6]) : 50000;
+  Runtime rt(argc, argv);
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  g.length = {1.0, 0.1, 1.0};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     box_nodes(g));
+  FluidParameters p;
+  p.viscosity = 1.0 / re;
+  p.beta = beta;
+  p.cfl = cfl;
+  p.rtol = rtol;
+  p.atol = 0.0;
+  p.max_iterations = max_it;
+  for (auto& b : p.boundary)
+    b.type = BoundaryType::Wall;
+  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  p.boundary[5].velocity = {1.0, 0.0, 0.0};
+  FluidSolver s(grid, p);
+  const auto r = s.solve_steady();
+  for (std::size_t i = 0; i < r.history.size();
+       i += std::max<std::size_t>(1, r.history.size() / 20))
+    std::printf("  it %6d  residual %.3e\n", r.history[i].first,
+                r.history[i].second);
+  std::printf("n %d Re %g cfl %g beta %g: %d iterations, converged %d, %.2f "
+              "s, %.3f us per cell-iteration\n",
+              n, re, cfl, beta, r.iterations, r.converged, r.wall_time_s,
+              1e6 * r.wall_time_s
+                  / (double(n) * n * std::max(1, r.iterations)));
+  return 0;
+}
