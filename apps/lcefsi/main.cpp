@@ -70,6 +70,28 @@ int cmd_run(const Options& o)
                     lcefsi::scene::to_string(scene.plate.model),
                     scene.plate.elements[0], scene.plate.elements[1],
                     scene.time.dt, scene.time.end, out.string());
+  if (scene.effects.fluid && !scene.effects.structure)
+  {
+    const auto f = lcefsi::scene::run_fluid(scene);
+    if (lcefsi::Runtime::rank() == 0)
+      lcefsi::io::write_fluid_run(out, scene, f);
+    print(fmt::format(
+        "flow                  {} cells, Re {:.6g}, beta {:.6g} m^2/s^2\n"
+        "pseudo-iterations     {} ({}), residual drop to {:.3e}\n"
+        "cost                  {:.3f} s wall, {:.3f} us per cell-iteration\n"
+        "written               {}/results.json, residual.csv{}\n",
+        f.cells, f.reynolds, f.beta, f.iterations,
+        f.converged ? "converged" : "NOT converged",
+        f.history.empty() || f.history.front().second == 0.0
+            ? 0.0
+            : f.history.back().second / f.history.front().second,
+        f.wall_time_s.at("total"),
+        f.iterations > 0
+            ? 1e6 * f.wall_time_s.at("fluid") / (double(f.cells) * f.iterations)
+            : 0.0,
+        out.string(), f.lines.empty() ? "" : ", line_*.csv"));
+    return f.converged ? 0 : 2;
+  }
   const auto r = lcefsi::scene::run(scene);
   if (lcefsi::Runtime::rank() == 0)
     lcefsi::io::write_run(out, scene, r);

@@ -26,18 +26,33 @@ void write_text(const std::filesystem::path& file, const std::string& text)
 }
 } // namespace
 
+nlohmann::json effects_json(const scene::Scene& s)
+{
+  const auto& e = s.effects;
+  return {{"light", e.light},
+          {"fluid", e.fluid},
+          {"structure", e.structure},
+          {"rarefaction", e.rarefaction},
+          {"structural_damping", e.structural_damping},
+          {"mesh_motion", scene::to_string(e.mesh_motion)},
+          {"coupling", scene::to_string(e.coupling)}};
+}
+
+nlohmann::json scene_json(const scene::Scene& s)
+{
+  nlohmann::json keys = nlohmann::json::object();
+  for (const auto& k : s.resolved)
+    keys[k.key] = {{"value", k.value},
+                   {"unit", k.unit},
+                   {"source", scene::to_string(k.source)}};
+  return {{"file", s.file.string()}, {"keys", keys}};
+}
+
 std::string results_json(const scene::Scene& s, const scene::RunResult& r)
 {
   using nlohmann::json;
   json j;
-  const auto& e = s.effects;
-  j["effects"] = {{"light", e.light},
-                  {"fluid", e.fluid},
-                  {"structure", e.structure},
-                  {"rarefaction", e.rarefaction},
-                  {"structural_damping", e.structural_damping},
-                  {"mesh_motion", scene::to_string(e.mesh_motion)},
-                  {"coupling", scene::to_string(e.coupling)}};
+  j["effects"] = effects_json(s);
   j["modes_hz"] = r.modes_hz;
   j["light_frequency_hz"] = r.light_frequency_hz;
   j["tip_amplitude_m"] = r.tip_amplitude_m;
@@ -56,13 +71,55 @@ std::string results_json(const scene::Scene& s, const scene::RunResult& r)
                {"dt_s", s.time.dt},
                {"newton_iterations_max", r.newton_iterations_max},
                {"newton_residual_max", r.newton_residual_max}};
-  json scene_keys = json::object();
-  for (const auto& k : s.resolved)
-    scene_keys[k.key] = {{"value", k.value},
-                         {"unit", k.unit},
-                         {"source", scene::to_string(k.source)}};
-  j["scene"] = {{"file", s.file.string()}, {"keys", scene_keys}};
+  j["scene"] = scene_json(s);
   return j.dump(2) + "\n";
+}
+
+void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
+                     const scene::FluidRunResult& r)
+{
+  using nlohmann::json;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  LCEFSI_CHECK(!ec, "cannot create output folder {}: {}", dir.string(),
+               ec.message());
+  json j;
+  j["effects"] = effects_json(s);
+  j["cells"] = r.cells;
+  j["iterations"] = r.iterations;
+  j["converged"] = r.converged;
+  j["residual"] = {{"continuity", r.residual[0]},
+                   {"momentum_x", r.residual[1]},
+                   {"momentum_y", r.residual[2]},
+                   {"momentum_z", r.residual[3]}};
+  j["density_kg_m3"] = r.density;
+  j["viscosity_pa_s"] = r.viscosity;
+  j["beta_m2_s2"] = r.beta;
+  j["velocity_scale_m_s"] = r.velocity_scale;
+  j["reynolds"] = r.reynolds;
+  j["wall_time_s"] = r.wall_time_s;
+  j["us_per_cell_iteration"]
+      = r.iterations > 0 ? 1e6 * r.wall_time_s.at("fluid")
+                               / (static_cast<double>(r.cells) * r.iterations)
+                         : 0.0;
+  j["scene"] = scene_json(s);
+  write_text(dir / "results.json", j.dump(2) + "\n");
+  write_text(dir / "scene.toml", scene::to_toml(s));
+  {
+    auto csv = fmt::output_file((dir / "residual.csv").string());
+    csv.print("iteration,residual\n");
+    for (auto& [it, res] : r.history)
+      csv.print("{},{:.6e}\n", it, res);
+  }
+  for (const auto& l : r.lines)
+  {
+    auto csv = fmt::output_file((dir / ("line_" + l.name + ".csv")).string());
+    csv.print("x,y,z,p,u1,u2,u3\n");
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      csv.print("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n",
+                l.points[i][0], l.points[i][1], l.points[i][2], l.values[i][0],
+                l.values[i][1], l.values[i][2], l.values[i][3]);
+  }
 }
 
 std::string modes_json(const std::vector<double>& modes_hz)

@@ -17,6 +17,12 @@ namespace lcefsi::io
 void write_run(const std::filesystem::path& dir, const scene::Scene& scene,
                const scene::RunResult& result);
 
+/// @brief Write results.json, residual.csv, line_<name>.csv and scene.toml
+/// of a flow run into dir (created). @note Call on one rank only.
+void write_fluid_run(const std::filesystem::path& dir,
+                     const scene::Scene& scene,
+                     const scene::FluidRunResult& result);
+
 /// @return results.json text of a run
 std::string results_json(const scene::Scene& scene,
                          const scene::RunResult& result);

@@ -128,10 +128,98 @@ struct TimeParameters
   double newmark_gamma = 0.5;
 };
 
+enum class FluidGridType
+{
+  Box,         ///< Cartesian box, tanh clustering per direction
+  PerturbedBox ///< box with a smooth interior perturbation (tests)
+};
+
+/// The fluid grid: 2-D scenes lie in the x-z plane with one cell along y.
+struct FluidGridParameters
+{
+  FluidGridType type = FluidGridType::Box;
+  /// Cells along x, y, z
+  std::array<int, 3> cells = {32, 1, 32};
+  /// Lower corner [m]
+  std::array<double, 3> origin = {0.0, 0.0, 0.0};
+  /// Edge lengths [m]
+  std::array<double, 3> length = {1.0, 0.1, 1.0};
+  /// tanh clustering towards both ends per direction [-], 0 = uniform
+  std::array<double, 3> clustering = {0.0, 0.0, 0.0};
+  /// perturbed_box: perturbation amplitude relative to the edge length [-]
+  double perturbation = 0.05;
+};
+
+enum class FluidBoundaryType
+{
+  Wall,
+  Inflow,
+  Outflow,
+  Extrapolation,
+  Symmetry,
+  Periodic
+};
+
+/// A condition on one of the six grid faces xmin, xmax, ymin, ymax, zmin,
+/// zmax.
+struct FluidBoundary
+{
+  FluidBoundaryType type = FluidBoundaryType::Wall;
+  /// Wall or inflow velocity [m/s]
+  std::array<double, 3> velocity = {0.0, 0.0, 0.0};
+  /// Outflow pressure [Pa]
+  double pressure = 0.0;
+};
+
+enum class Reconstruction
+{
+  VanAlbada,
+  Minmod,
+  Unlimited,
+  FirstOrder
+};
+
+/// The fluid solver of a scene ([fluid]); density and viscosity from [gas]
+/// unless given.
+struct FluidSceneParameters
+{
+  /// Density [kg/m^3]; nullopt = ideal gas p / (R T) of [gas]
+  std::optional<double> density;
+  /// Dynamic viscosity [Pa s]; nullopt = gas.viscosity
+  std::optional<double> viscosity;
+  /// Artificial-compressibility beta [m^2/s^2]; nullopt = 4 U_ref^2
+  std::optional<double> beta;
+  /// Velocity scale U_ref [m/s]; nullopt = largest boundary speed
+  std::optional<double> velocity_scale;
+  /// Pseudo-time CFL number
+  double cfl = 3.0;
+  /// Relative residual drop that ends the pseudo-iterations
+  double tolerance = 1e-8;
+  /// Absolute residual floor [m/s^2]
+  double absolute_tolerance = 1e-14;
+  /// Pseudo-iteration limit
+  int max_iterations = 20000;
+  Reconstruction reconstruction = Reconstruction::VanAlbada;
+  /// MUSCL kappa [-]
+  double kappa = 1.0 / 3.0;
+  FluidGridParameters grid;
+  std::array<FluidBoundary, 6> boundary{};
+};
+
+/// A straight sampling line: `points` points from `from` to `to` [m].
+struct LineProbe
+{
+  std::string name;
+  std::array<double, 3> from{}, to{};
+  int points = 2;
+};
+
 struct OutputParameters
 {
   /// Output folder (relative paths are relative to the working directory)
   std::filesystem::path dir = "out";
+  /// Line probes, written as line_<name>.csv
+  std::vector<LineProbe> lines;
 };
 
 /// Where a resolved key's value came from.
@@ -163,6 +251,7 @@ struct Scene
   PlateParameters plate;
   LightParameters light;
   GasParameters gas;
+  FluidSceneParameters fluid;
   Effects effects;
   TimeParameters time;
   OutputParameters output;
@@ -197,6 +286,20 @@ std::string to_string(MeshMotion m);
 std::string to_string(Coupling c);
 std::string to_string(photo::ScheduleKind k);
 std::string to_string(Source s);
+std::string to_string(FluidBoundaryType t);
+
+/// @return Density [kg/m^3] of the scene's fluid (given, or the ideal gas)
+double fluid_density(const Scene& scene);
+/// @return Dynamic viscosity [Pa s] of the scene's fluid
+double fluid_viscosity(const Scene& scene);
+/// @return Velocity scale [m/s] (given, or the largest boundary speed)
+double fluid_velocity_scale(const Scene& scene);
+/// @return beta [m^2/s^2] (given, or 4 U_ref^2)
+double fluid_beta(const Scene& scene);
+
+/// Names of the six grid faces, in the order of FluidSceneParameters::boundary
+inline constexpr std::array<const char*, 6> face_names
+    = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
 
 /// @return The light schedule of the scene at a given light frequency [Hz]
 photo::LightSchedule light_schedule(const Scene& scene, double frequency);

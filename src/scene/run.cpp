@@ -8,6 +8,8 @@
 #include "common/petsc.h"
 #include "common/signal.h"
 #include "common/solver.h"
+#include "fluid/FluidSolver.h"
+#include "fluid/generators.h"
 #include "photo/photostrain.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
@@ -108,6 +110,118 @@ std::vector<double> film_modes_hz(const Scene& scene)
   for (auto& m : plate::natural_modes(*p, scene.plate.modes))
     hz.push_back(m.frequency);
   return hz;
+}
+
+FluidRunResult run_fluid(const Scene& s)
+{
+  LCEFSI_CHECK(s.effects.fluid && !s.effects.structure,
+               "{}: run_fluid needs effects.fluid = true and "
+               "effects.structure = false",
+               s.file.string());
+  FluidRunResult r;
+  Timer total, t_grid, t_solve, t_probe;
+  total.start();
+  const auto& sg = s.fluid.grid;
+  t_grid.start();
+  fluid::BoxGridParameters bp;
+  bp.cells = {sg.cells[0], sg.cells[1], sg.cells[2]};
+  bp.origin = sg.origin;
+  bp.length = sg.length;
+  bp.clustering = sg.clustering;
+  std::array<bool, 3> periodic{};
+  for (int d = 0; d < 3; ++d)
+    periodic[d] = s.fluid.boundary[2 * d].type == FluidBoundaryType::Periodic;
+  const fluid::NodeFunction nodes
+      = sg.type == FluidGridType::Box
+            ? fluid::box_nodes(bp)
+            : fluid::perturbed_box_nodes(bp, sg.perturbation);
+  auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, bp.cells, periodic,
+                                            nodes);
+  t_grid.stop();
+  r.cells = grid->size();
+
+  fluid::FluidParameters p;
+  p.density = r.density = fluid_density(s);
+  p.viscosity = r.viscosity = fluid_viscosity(s);
+  p.beta = r.beta = fluid_beta(s);
+  p.velocity_scale = r.velocity_scale = fluid_velocity_scale(s);
+  p.cfl = s.fluid.cfl;
+  p.rtol = s.fluid.tolerance;
+  p.atol = s.fluid.absolute_tolerance;
+  p.max_iterations = s.fluid.max_iterations;
+  p.kappa = s.fluid.kappa;
+  switch (s.fluid.reconstruction)
+  {
+  case Reconstruction::VanAlbada:
+    p.reconstruction = fluid::ac::Reconstruction::VanAlbada;
+    break;
+  case Reconstruction::Minmod:
+    p.reconstruction = fluid::ac::Reconstruction::Minmod;
+    break;
+  case Reconstruction::Unlimited:
+    p.reconstruction = fluid::ac::Reconstruction::Unlimited;
+    break;
+  case Reconstruction::FirstOrder:
+    p.reconstruction = fluid::ac::Reconstruction::FirstOrder;
+    break;
+  }
+  for (int f = 0; f < 6; ++f)
+  {
+    const FluidBoundary& b = s.fluid.boundary[f];
+    p.boundary[f].type = static_cast<fluid::BoundaryType>(b.type);
+    p.boundary[f].velocity = b.velocity;
+    p.boundary[f].pressure = b.pressure;
+  }
+  const double l_ref = std::max(
+      {sg.length[0], sg.cells[1] > 1 ? sg.length[1] : 0.0, sg.length[2]});
+  r.reynolds = r.velocity_scale * l_ref * r.density / r.viscosity;
+  log::info("fluid: {} x {} x {} cells, rho {:.6g} kg/m^3, mu {:.6g} Pa s, "
+            "Re {:.6g}, beta {:.6g} m^2/s^2, CFL {}",
+            sg.cells[0], sg.cells[1], sg.cells[2], r.density, r.viscosity,
+            r.reynolds, r.beta, p.cfl);
+  fluid::FluidSolver solver(grid, p);
+
+  t_solve.start();
+  const auto sr = solver.solve_steady();
+  t_solve.stop();
+  r.iterations = sr.iterations;
+  r.converged = sr.converged;
+  r.residual = sr.residual;
+  r.history = sr.history;
+  if (!sr.converged)
+    log::warn("fluid: not converged after {} pseudo-iterations (residual "
+              "{:.3e}, drop asked {:.1e})",
+              sr.iterations, sr.history.back().second, p.rtol);
+
+  t_probe.start();
+  for (const LineProbe& lp : s.output.lines)
+  {
+    LineSamples ls;
+    ls.name = lp.name;
+    std::vector<fluid::Vec3> pts;
+    for (int i = 0; i < lp.points; ++i)
+    {
+      const double t = static_cast<double>(i) / (lp.points - 1);
+      fluid::Vec3 x;
+      for (int c = 0; c < 3; ++c)
+        x[c] = lp.from[c] + t * (lp.to[c] - lp.from[c]);
+      // a 2-D scene is sampled at mid-span, whatever the line says
+      if (solver.skipped(1))
+        x[1] = sg.origin[1] + 0.5 * sg.length[1];
+      pts.push_back(x);
+    }
+    ls.values = solver.sample(pts);
+    for (auto& x : pts)
+      ls.points.push_back(x);
+    r.lines.push_back(std::move(ls));
+  }
+  t_probe.stop();
+  total.stop();
+  r.wall_time_s = {{"grid", t_grid.seconds()},
+                   {"fluid", t_solve.seconds()},
+                   {"probes", t_probe.seconds()},
+                   {"total", total.seconds()}};
+  return r;
 }
 
 RunResult run(const Scene& s)

@@ -68,6 +68,35 @@ struct RunResult
   Probes probes;
 };
 
+/// A sampled line: points and (p [Pa], u1, u2, u3 [m/s]) at each.
+struct LineSamples
+{
+  std::string name;
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<double, 4>> values;
+};
+
+/// Outcome of a pure flow run (effects.fluid, no structure).
+struct FluidRunResult
+{
+  std::int64_t cells = 0;
+  int iterations = 0;
+  bool converged = false;
+  /// Final residual norms (continuity, momentum x, y, z)
+  std::array<double, 4> residual{};
+  /// (iteration, largest residual norm)
+  std::vector<std::pair<int, double>> history;
+  double density = 0.0, viscosity = 0.0, beta = 0.0, velocity_scale = 0.0;
+  /// Reynolds number U_ref L_ref / nu with L_ref the largest grid edge
+  double reynolds = 0.0;
+  std::map<std::string, double> wall_time_s;
+  std::vector<LineSamples> lines;
+};
+
+/// @brief Run a pure flow scene to its steady state.
+/// @note Collective on MPI_COMM_WORLD
+FluidRunResult run_fluid(const Scene& scene);
+
 /// @brief The plate the scene asks for.
 std::unique_ptr<plate::Plate> make_plate(const Scene& scene);
 

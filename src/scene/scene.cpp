@@ -220,6 +220,109 @@ KeySpec int_pair_key(std::string key, Ref ref, int lo, int hi, std::string doc)
           }};
 }
 
+template <typename Ref>
+KeySpec real3_key(std::string key, Ref ref, std::string unit, Bounds b,
+                  std::string doc)
+{
+  std::string allowed = "an array of three numbers, each " + b.text()
+                        + (unit.empty() ? "" : " [" + unit + "]");
+  return {key,
+          unit,
+          allowed,
+          doc,
+          [ref, b, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            const auto* a = n.as_array();
+            if (!a || a->size() != 3)
+              return "expected " + allowed;
+            std::array<double, 3> out{};
+            for (std::size_t i = 0; i < 3; ++i)
+            {
+              auto v = as_real(*a->get(i));
+              if (!v)
+                return "expected " + allowed;
+              if (!std::isfinite(*v) || !b.contains(*v))
+                return "must be " + allowed;
+              out[i] = *v;
+            }
+            ref(d.scene) = out;
+            return {};
+          },
+          [ref](const Draft& d)
+          {
+            const auto& v = ref(const_cast<Scene&>(d.scene));
+            return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
+          }};
+}
+
+template <typename Ref>
+KeySpec int3_key(std::string key, Ref ref, int lo, int hi, std::string doc)
+{
+  std::string allowed
+      = fmt::format("an array of three integers in [{}, {}]", lo, hi);
+  return {key,
+          "",
+          allowed,
+          doc,
+          [ref, lo, hi, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            const auto* a = n.as_array();
+            if (!a || a->size() != 3)
+              return "expected " + allowed;
+            std::array<int, 3> out{};
+            for (std::size_t i = 0; i < 3; ++i)
+            {
+              const auto* e = a->get(i);
+              if (!e->is_integer())
+                return "expected " + allowed;
+              const auto v = e->as_integer()->get();
+              if (v < lo || v > hi)
+                return "must be " + allowed;
+              out[i] = static_cast<int>(v);
+            }
+            ref(d.scene) = out;
+            return {};
+          },
+          [ref](const Draft& d)
+          {
+            const auto& v = ref(const_cast<Scene&>(d.scene));
+            return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
+          }};
+}
+
+/// A number, or a word meaning "derive it" (stored as nullopt).
+template <typename Ref>
+KeySpec real_or_word_key(std::string key, Ref ref, std::string unit, Bounds b,
+                         std::string word, std::string doc)
+{
+  std::string allowed = b.text() + (unit.empty() ? "" : " [" + unit + "]")
+                        + " or \"" + word + "\"";
+  return {key,
+          unit,
+          allowed,
+          doc,
+          [ref, b, word, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            if (n.is_string() && n.as_string()->get() == word)
+            {
+              ref(d.scene).reset();
+              return {};
+            }
+            auto v = as_real(n);
+            if (!v)
+              return "expected " + allowed;
+            if (!std::isfinite(*v) || !b.contains(*v))
+              return "must be " + allowed;
+            ref(d.scene) = *v;
+            return {};
+          },
+          [ref, word](const Draft& d)
+          {
+            const auto& v = ref(const_cast<Scene&>(d.scene));
+            return v ? real_text(*v) : "\"" + word + "\"";
+          }};
+}
+
 template <typename E>
 using Choices = std::vector<std::pair<std::string, E>>;
 
@@ -299,6 +402,22 @@ const Choices<Coupling> couplings = {{"strong", Coupling::Strong},
                                      {"weak", Coupling::Weak},
                                      {"one_way", Coupling::OneWay},
                                      {"none", Coupling::None}};
+
+const Choices<FluidGridType> grid_types
+    = {{"box", FluidGridType::Box},
+       {"perturbed_box", FluidGridType::PerturbedBox}};
+const Choices<FluidBoundaryType> boundary_types
+    = {{"wall", FluidBoundaryType::Wall},
+       {"inflow", FluidBoundaryType::Inflow},
+       {"outflow", FluidBoundaryType::Outflow},
+       {"extrapolation", FluidBoundaryType::Extrapolation},
+       {"symmetry", FluidBoundaryType::Symmetry},
+       {"periodic", FluidBoundaryType::Periodic}};
+const Choices<Reconstruction> reconstructions
+    = {{"van_albada", Reconstruction::VanAlbada},
+       {"minmod", Reconstruction::Minmod},
+       {"unlimited", Reconstruction::Unlimited},
+       {"first_order", Reconstruction::FirstOrder}};
 
 #define LCEFSI_REF(member)                                                     \
   [](Scene & s) -> auto&                                                       \
@@ -412,6 +531,74 @@ std::vector<KeySpec> make_specs()
                        "lambda_amb: mean free path at 101325 Pa"));
   k.push_back(real_key("gas.gas_constant", LCEFSI_REF(gas.gas_constant),
                        "J/(kg K)", positive, "R: specific gas constant"));
+  // [fluid]
+  k.push_back(real_or_word_key("fluid.density", LCEFSI_REF(fluid.density),
+                               "kg/m^3", positive, "gas",
+                               "fluid density; \"gas\" = p / (R T) of [gas]"));
+  k.push_back(real_or_word_key("fluid.viscosity", LCEFSI_REF(fluid.viscosity),
+                               "Pa s", positive, "gas",
+                               "dynamic viscosity; \"gas\" = gas.viscosity"));
+  k.push_back(real_or_word_key("fluid.beta", LCEFSI_REF(fluid.beta), "m^2/s^2",
+                               positive, "auto",
+                               "artificial compressibility; \"auto\" = 4 "
+                               "velocity_scale^2"));
+  k.push_back(real_or_word_key(
+      "fluid.velocity_scale", LCEFSI_REF(fluid.velocity_scale), "m/s", positive,
+      "auto", "velocity scale; \"auto\" = largest boundary speed"));
+  k.push_back(real_key("fluid.cfl", LCEFSI_REF(fluid.cfl), "", positive,
+                       "pseudo-time CFL number (AF-ADI)"));
+  k.push_back(real_key("fluid.tolerance", LCEFSI_REF(fluid.tolerance), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 1.0},
+                       "relative residual drop that ends the iterations"));
+  k.push_back(real_key("fluid.absolute_tolerance",
+                       LCEFSI_REF(fluid.absolute_tolerance), "m/s^2",
+                       non_negative, "absolute residual floor"));
+  k.push_back(int_key("fluid.max_iterations", LCEFSI_REF(fluid.max_iterations),
+                      1, 100000000, "pseudo-iteration limit"));
+  k.push_back(enum_key<Reconstruction>(
+      "fluid.reconstruction", reconstructions,
+      [](Draft& d, Reconstruction r) { d.scene.fluid.reconstruction = r; },
+      [](const Draft& d) { return d.scene.fluid.reconstruction; },
+      "MUSCL reconstruction of the face states"));
+  k.push_back(real_key("fluid.kappa", LCEFSI_REF(fluid.kappa), "",
+                       Bounds{Bounds::Kind::Closed, -1.0, 1.0},
+                       "MUSCL kappa (1/3: third order for smooth data)"));
+  k.push_back(enum_key<FluidGridType>(
+      "fluid.grid.type", grid_types,
+      [](Draft& d, FluidGridType t) { d.scene.fluid.grid.type = t; },
+      [](const Draft& d) { return d.scene.fluid.grid.type; },
+      "grid generator"));
+  k.push_back(int3_key("fluid.grid.cells", LCEFSI_REF(fluid.grid.cells), 1,
+                       100000, "cells along x, y, z (y = 1: a 2-D scene)"));
+  k.push_back(real3_key("fluid.grid.origin", LCEFSI_REF(fluid.grid.origin), "m",
+                        any_real, "lower corner of the box"));
+  k.push_back(real3_key("fluid.grid.length", LCEFSI_REF(fluid.grid.length), "m",
+                        positive, "edge lengths of the box"));
+  k.push_back(real3_key("fluid.grid.clustering",
+                        LCEFSI_REF(fluid.grid.clustering), "", non_negative,
+                        "tanh clustering to both ends, 0 = uniform"));
+  k.push_back(real_key("fluid.grid.perturbation",
+                       LCEFSI_REF(fluid.grid.perturbation), "",
+                       Bounds{Bounds::Kind::Closed, 0.0, 0.2},
+                       "perturbed_box: amplitude / edge length"));
+  for (int f = 0; f < 6; ++f)
+  {
+    const std::string base = std::string("fluid.boundary.") + face_names[f];
+    k.push_back(enum_key<FluidBoundaryType>(
+        base + ".type", boundary_types,
+        [f](Draft& d, FluidBoundaryType t)
+        { d.scene.fluid.boundary[f].type = t; },
+        [f](const Draft& d) { return d.scene.fluid.boundary[f].type; },
+        std::string("condition on the ") + face_names[f] + " face"));
+    k.push_back(real3_key(
+        base + ".velocity",
+        [f](Scene & s) -> auto& { return s.fluid.boundary[f].velocity; }, "m/s",
+        any_real, "wall or inflow velocity"));
+    k.push_back(real_key(
+        base + ".pressure",
+        [f](Scene & s) -> auto& { return s.fluid.boundary[f].pressure; }, "Pa",
+        any_real, "outflow pressure"));
+  }
   // [effects]
   auto effect = [&k](const std::string& name, auto member, std::string doc)
   {
@@ -467,6 +654,77 @@ std::vector<KeySpec> make_specs()
                },
                [](const Draft& d)
                { return "\"" + d.scene.output.dir.string() + "\""; }});
+  k.push_back(
+      {"output.line", "",
+       "an array of tables {name, from = [x, y, z], to = [x, y, z], points}",
+       "line probes: p and u sampled along straight lines (line_<name>.csv)",
+       [](const toml::node& n, Draft& d) -> std::string
+       {
+         const auto* a = n.as_array();
+         if (!a)
+           return "expected an array of tables [[output.line]]";
+         d.scene.output.lines.clear();
+         for (std::size_t i = 0; i < a->size(); ++i)
+         {
+           const auto* t = a->get(i)->as_table();
+           if (!t)
+             return "expected an array of tables [[output.line]]";
+           LineProbe lp;
+           for (auto&& [key, v] : *t)
+           {
+             const std::string kk(key.str());
+             if (kk == "name" && v.is_string())
+               lp.name = v.as_string()->get();
+             else if ((kk == "from" || kk == "to") && v.is_array()
+                      && v.as_array()->size() == 3)
+             {
+               auto& x = kk == "from" ? lp.from : lp.to;
+               for (std::size_t c = 0; c < 3; ++c)
+               {
+                 auto r = as_real(*v.as_array()->get(c));
+                 if (!r)
+                   return fmt::format("line {}: '{}' must be three numbers [m]",
+                                      i + 1, kk);
+                 x[c] = *r;
+               }
+             }
+             else if (kk == "points" && v.is_integer()
+                      && v.as_integer()->get() >= 2
+                      && v.as_integer()->get() <= 1000000)
+               lp.points = static_cast<int>(v.as_integer()->get());
+             else
+               return fmt::format(
+                   "line {}: key '{}' = {} is not allowed; a line has name "
+                   "(a word), from and to (three numbers [m]) and points (an "
+                   "integer >= 2)",
+                   i + 1, kk, node_text(v));
+           }
+           bool ok_name = !lp.name.empty();
+           for (char c : lp.name)
+             ok_name &= std::isalnum(static_cast<unsigned char>(c)) || c == '_'
+                        || c == '-';
+           if (!ok_name)
+             return fmt::format("line {}: name '{}' must be a non-empty word "
+                                "of letters, digits, '_' or '-'",
+                                i + 1, lp.name);
+           for (auto& other : d.scene.output.lines)
+             if (other.name == lp.name)
+               return fmt::format("line name '{}' is used twice", lp.name);
+           d.scene.output.lines.push_back(lp);
+         }
+         return {};
+       },
+       [](const Draft& d)
+       {
+         std::string s = "[";
+         for (auto& l : d.scene.output.lines)
+           s += fmt::format("{}{{ name = \"{}\", from = [{}, {}, {}], to = "
+                            "[{}, {}, {}], points = {} }}",
+                            s.size() > 1 ? ", " : "", l.name, l.from[0],
+                            l.from[1], l.from[2], l.to[0], l.to[1], l.to[2],
+                            l.points);
+         return s + "]";
+       }});
   return k;
 }
 
@@ -603,43 +861,63 @@ void leaves(const toml::table& t, const std::string& prefix,
 /// Derive the effects from the given switches and the scene; report
 /// contradictions.
 void resolve_effects(Draft& d, const std::string& where,
+                     const std::set<std::string>& given_keys,
                      std::vector<std::string>& errors)
 {
+  auto any_given = [&](const std::string& prefix)
+  {
+    for (auto& k : given_keys)
+      if (k.rfind(prefix, 0) == 0)
+        return true;
+    return false;
+  };
   Scene& s = d.scene;
   const GivenEffects& g = d.given;
   Effects& e = s.effects;
 
+  // A [fluid] table implies the fluid; a scene with a fluid and no [film]
+  // table is a pure flow run.
+  const bool has_fluid = any_given("fluid.");
+  const bool has_film = any_given("film.") || any_given("plate.");
+  e.fluid = g.fluid.value_or(has_fluid);
+  e.structure = g.structure.value_or(!(has_fluid && !has_film));
   const bool light_possible = s.light.schedule != photo::ScheduleKind::Off
                               && s.light.surface_strain != 0.0;
-  e.light = g.light.value_or(light_possible);
+  e.light = g.light.value_or(light_possible && e.structure);
   if (e.light && !light_possible)
     errors.push_back(fmt::format(
         "{}: key 'effects.light' = true contradicts light.schedule = \"{}\" "
         "and light.surface_strain = {}: a light load needs a schedule other "
         "than \"off\" and a non-zero surface strain",
         where, to_string(s.light.schedule), s.light.surface_strain));
-
-  e.fluid = g.fluid.value_or(false);
-  if (e.fluid)
+  if (e.light && !e.structure)
     errors.push_back(fmt::format(
-        "{}: key 'effects.fluid' = true is not available: this version of "
-        "lcefsi has no fluid solver yet; allowed: false (a run in vacuum)",
+        "{}: key 'effects.light' = true needs a film (effects.structure = "
+        "true): light acts on the film only",
         where));
-  e.structure = g.structure.value_or(true);
+  if (e.fluid && e.structure)
+    errors.push_back(fmt::format(
+        "{}: a fluid together with a flexible film (effects.fluid = true, "
+        "effects.structure = true) is not available in this version of "
+        "lcefsi; allowed: a film in vacuum (no [fluid] table) or a flow "
+        "past rigid walls (effects.structure = false)",
+        where));
   if (!e.structure && !e.fluid)
     errors.push_back(fmt::format(
         "{}: key 'effects.structure' = false with no fluid leaves nothing to "
         "simulate; allowed: true, or false together with effects.fluid = true",
         where));
 
-  e.rarefaction = g.rarefaction.value_or(e.fluid);
+  // Veijola's correction applies to a gas viscosity, not to a given one.
+  e.rarefaction = g.rarefaction.value_or(e.fluid && !s.fluid.viscosity);
   if (e.rarefaction && !e.fluid)
     errors.push_back(fmt::format(
         "{}: key 'effects.rarefaction' = true needs effects.fluid = true",
         where));
 
   const bool damping_possible = s.film.damping > 0.0;
-  e.structural_damping = g.structural_damping.value_or(damping_possible);
+  e.structural_damping
+      = g.structural_damping.value_or(damping_possible && e.structure);
   if (e.structural_damping && !damping_possible)
     errors.push_back(
         fmt::format("{}: key 'effects.structural_damping' = true contradicts "
@@ -660,6 +938,11 @@ void resolve_effects(Draft& d, const std::string& where,
         "{}: key 'effects.coupling' = \"{}\" needs a fluid and a flexible "
         "structure; allowed here: \"none\"",
         where, to_string(e.coupling)));
+  if (e.fluid && !s.fluid.velocity_scale && fluid_velocity_scale(s) <= 0.0)
+    errors.push_back(fmt::format(
+        "{}: key 'fluid.velocity_scale' = \"auto\" finds no moving wall or "
+        "inflow; allowed: a number > 0 [m/s]",
+        where));
   if (e.coupling == Coupling::None && fsi)
     errors.push_back(fmt::format(
         "{}: key 'effects.coupling' = \"none\" with a fluid and a flexible "
@@ -700,6 +983,24 @@ void cross_checks(Draft& d, const std::string& where,
           where, s.plate.mesh.string(), p.string()));
     else
       s.plate.mesh = std::filesystem::absolute(p);
+  }
+  const auto& fb = s.fluid.boundary;
+  for (int dd = 0; dd < 3; ++dd)
+  {
+    const bool p0 = fb[2 * dd].type == FluidBoundaryType::Periodic;
+    const bool p1 = fb[2 * dd + 1].type == FluidBoundaryType::Periodic;
+    if (p0 != p1)
+      errors.push_back(fmt::format(
+          "{}: keys 'fluid.boundary.{}.type' and 'fluid.boundary.{}.type': "
+          "periodic faces come in pairs; allowed: both \"periodic\" or "
+          "neither",
+          where, face_names[2 * dd], face_names[2 * dd + 1]));
+    if (p0 && p1 && s.fluid.grid.cells[dd] < 2)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.grid.cells' = [{}, {}, {}]: a periodic direction "
+          "needs at least 2 cells",
+          where, s.fluid.grid.cells[0], s.fluid.grid.cells[1],
+          s.fluid.grid.cells[2]));
   }
   if (s.plate.model == PlateModel::Fe)
     errors.push_back(fmt::format(
@@ -774,7 +1075,7 @@ Scene load_table(toml::table root, const std::string& name,
   for (auto& [k, src] : source)
     given.insert(k);
   cross_checks(d, name, given, base, errors);
-  resolve_effects(d, name, errors);
+  resolve_effects(d, name, given, errors);
 
   if (!errors.empty())
   {
@@ -873,6 +1174,42 @@ std::string to_string(PlateModel m)
 {
   return choice_name(plate_models, m);
 }
+
+std::string to_string(FluidBoundaryType t)
+{
+  return choice_name(boundary_types, t);
+}
+
+double fluid_density(const Scene& s)
+{
+  return s.fluid.density.value_or(s.gas.pressure
+                                  / (s.gas.gas_constant * s.gas.temperature));
+}
+
+double fluid_viscosity(const Scene& s)
+{
+  return s.fluid.viscosity.value_or(s.gas.viscosity);
+}
+
+double fluid_velocity_scale(const Scene& s)
+{
+  if (s.fluid.velocity_scale)
+    return *s.fluid.velocity_scale;
+  double u = 0.0;
+  for (auto& b : s.fluid.boundary)
+    if (b.type == FluidBoundaryType::Wall
+        || b.type == FluidBoundaryType::Inflow)
+      u = std::max(u, std::hypot(b.velocity[0], b.velocity[1], b.velocity[2]));
+  return u;
+}
+
+double fluid_beta(const Scene& s)
+{
+  // 4 U_ref^2: inside the working range 1-10 U_ref^2 of the notes (Sec. 4)
+  constexpr double beta_factor = 4.0;
+  const double u = fluid_velocity_scale(s);
+  return s.fluid.beta.value_or(beta_factor * u * u);
+}
 std::string to_string(MeshMotion m)
 {
   return choice_name(mesh_motions, m);
@@ -945,35 +1282,56 @@ std::string describe(const Scene& scene)
 
   // Derived film quantities.
   const FilmParameters& f = scene.film;
-  const double nu = f.poisson_ratio;
-  const double D
-      = f.youngs_modulus * std::pow(f.thickness, 3) / (12.0 * (1.0 - nu * nu));
-  out += "derived\n";
-  out += fmt::format("  flexural rigidity D    = {:.6g} N m\n", D);
-  out += fmt::format("  areal density rho h    = {:.6g} kg/m^2\n",
-                     f.density * f.thickness);
-  if (e.light)
+  if (e.structure)
   {
-    const LightParameters& l = scene.light;
-    const auto b = photo::dunn_bilayer(f.thickness, l.absorption_depth,
-                                       l.surface_strain);
-    const auto m = photo::resultants({f.youngs_modulus, nu},
-                                     photo::profile_moments(f.thickness,
-                                                            l.absorption_depth,
-                                                            l.surface_strain),
-                                     l.polarization_angle);
-    out += fmt::format("  bilayer eps_pl, h1     = {:.6g}, {:.6g} m\n",
-                       b.strain, b.h1);
-    out += fmt::format(
-        "  photo-moment M_ph      = ({:.6g}, {:.6g}, {:.6g}) N at full light\n",
-        m.moment[0], m.moment[1], m.moment[2]);
+    const double nu = f.poisson_ratio;
+    const double D = f.youngs_modulus * std::pow(f.thickness, 3)
+                     / (12.0 * (1.0 - nu * nu));
+    out += "derived\n";
+    out += fmt::format("  flexural rigidity D    = {:.6g} N m\n", D);
+    out += fmt::format("  areal density rho h    = {:.6g} kg/m^2\n",
+                       f.density * f.thickness);
+    if (e.light)
+    {
+      const LightParameters& l = scene.light;
+      const auto b = photo::dunn_bilayer(f.thickness, l.absorption_depth,
+                                         l.surface_strain);
+      const auto m = photo::resultants(
+          {f.youngs_modulus, nu},
+          photo::profile_moments(f.thickness, l.absorption_depth,
+                                 l.surface_strain),
+          l.polarization_angle);
+      out += fmt::format("  bilayer eps_pl, h1     = {:.6g}, {:.6g} m\n",
+                         b.strain, b.h1);
+      out += fmt::format("  photo-moment M_ph      = ({:.6g}, {:.6g}, {:.6g}) "
+                         "N at full light\n",
+                         m.moment[0], m.moment[1], m.moment[2]);
+    }
+    if (f.thickness > 0.1 * std::min(f.length, f.width))
+      out += fmt::format("  note: h / min(length, width) = {:.3g} > 0.1; the "
+                         "Kirchhoff plate model assumes a thin film\n",
+                         f.thickness / std::min(f.length, f.width));
   }
-  if (f.thickness > 0.1 * std::min(f.length, f.width))
-    out += fmt::format("  note: h / min(length, width) = {:.3g} > 0.1; the "
-                       "Kirchhoff plate model assumes a thin film\n",
-                       f.thickness / std::min(f.length, f.width));
 
   out += "solvers\n";
+  if (e.fluid)
+  {
+    const auto& g = scene.fluid.grid;
+    const double u = fluid_velocity_scale(scene);
+    const double l = std::max(
+        {g.length[0], g.cells[1] > 1 ? g.length[1] : 0.0, g.length[2]});
+    out += fmt::format(
+        "  fluid                  artificial-compressibility finite volumes, "
+        "{} x {} x {} cells ({}), AF-ADI\n"
+        "                         rho {:.6g} kg/m^3, mu {:.6g} Pa s, Re "
+        "{:.6g}, "
+        "beta {:.6g} m^2/s^2, CFL {}\n",
+        g.cells[0], g.cells[1], g.cells[2],
+        g.cells[1] == 1 ? "2-D, span y" : "3-D", fluid_density(scene),
+        fluid_viscosity(scene),
+        u * l * fluid_density(scene) / fluid_viscosity(scene),
+        fluid_beta(scene), scene.fluid.cfl);
+  }
   if (e.structure)
   {
     const auto& n = scene.plate.elements;
@@ -987,11 +1345,11 @@ std::string describe(const Scene& scene)
           "divisions\n",
           scene.plate.degree, n[0], n[1]);
     out += "  time                   Newmark (average acceleration)\n";
+    out += fmt::format(
+        "  steps                  {} of {:.6g} s to {:.6g} s\n",
+        static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9)),
+        scene.time.dt, scene.time.end);
   }
-  out += fmt::format(
-      "  steps                  {} of {:.6g} s to {:.6g} s\n",
-      static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9)),
-      scene.time.dt, scene.time.end);
   return out;
 }
 
