@@ -820,6 +820,34 @@ SteadyResult FluidSolver::solve_steady()
       q[m] += _x1[m];
     LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
   }
+  // With no outflow the pressure level is free (only gradients enter the
+  // momentum balance, and the residual is gauge invariant): fix it so the
+  // volume-weighted mean pressure is zero, independently of the iteration
+  // path and of the decomposition.
+  bool level_fixed = false;
+  for (const auto& b : _p.boundary)
+    level_fixed |= b.type == BoundaryType::Outflow;
+  if (!level_fixed)
+  {
+    PetscScalar* q;
+    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+    double sums[2] = {0.0, 0.0}, all[2];
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        {
+          const double v = _grid->volume(i, j, k);
+          sums[0] += v * q[4 * o(i, j, k)];
+          sums[1] += v;
+        }
+    MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, _grid->comm());
+    const double mean = all[0] / all[1];
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+          q[4 * o(i, j, k)] -= mean;
+    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+  }
   timer.stop();
   res.wall_time_s = timer.seconds();
   return res;

@@ -123,7 +123,8 @@ public:
   /// @note Collective
   const std::vector<double>& residual();
 
-  /// @brief Iterate in pseudo-time to a steady state.
+  /// @brief Iterate in pseudo-time to a steady state. With no outflow
+  /// boundary the pressure level is set to a zero volume-weighted mean.
   /// @throws lcefsi::Divergence naming iteration, cell and residual on NaN
   SteadyResult solve_steady();
 

@@ -6,3 +6,13 @@ add_test(NAME regression_film_vacuum_mpi_same_answer
           ${CMAKE_CURRENT_BINARY_DIR}/film_mpi)
 set_tests_properties(regression_film_vacuum_mpi_same_answer PROPERTIES
   LABELS "regression;mpi" PROCESSORS 2 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The converged cavity on 2 ranks equals the 1-rank result: residual drop
+# 1e-12 so that both are converged far below the 1e-8 asked here.
+add_test(NAME regression_cavity_mpi_same_answer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_lines.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/cavity_mpi u_vertical 1e-8
+          --set "fluid.grid.cells=[24,1,24]" --set fluid.tolerance=1e-12)
+set_tests_properties(regression_cavity_mpi_same_answer PROPERTIES
+  LABELS "regression;mpi" PROCESSORS 2 ENVIRONMENT "${LCEFSI_MPI_ENV}")
