@@ -89,6 +89,20 @@ FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
   _x2.assign(4 * n, 0.0);
   _dq.assign(4 * n, 0.0);
   set_uniform(p.initial_pressure, p.initial_velocity);
+  if (p.source)
+  {
+    _source.assign(4 * n, 0.0);
+    const Box& o = _grid->owned();
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        {
+          const auto sv = p.source(_grid->centre(i, j, k));
+          const double v = _grid->volume(i, j, k);
+          for (int c = 0; c < 4; ++c)
+            _source[4 * o(i, j, k) + c] = v * sv[c];
+        }
+  }
 }
 
 FluidSolver::~FluidSolver()
@@ -192,10 +206,11 @@ void FluidSolver::update_ghosts()
           switch (b.type)
           {
           case BoundaryType::Wall:
+          case BoundaryType::Inflow:
           {
-            // layer 1: quadratic extrapolation through the wall value and
-            // the first two cells, so the wall shear is second order (notes
-            // Eq. 37); layer 2: mirror
+            // velocity given on the face. Layer 1: quadratic extrapolation
+            // through the face value and the first two cells, so the face
+            // shear is second order (notes Eq. 37); layer 2: mirror
             const Vec3d uw = boundary_velocity();
             if (layer == 1 && have2)
               ug = (8.0 * uw - 6.0 * um
@@ -203,16 +218,30 @@ void FluidSolver::update_ghosts()
                    / 3.0;
             else
               ug = 2.0 * uw - um;
-            break;
-          }
-          case BoundaryType::Inflow:
-            ug = 2.0 * boundary_velocity() - um;
-            // pressure extrapolated linearly from the interior
-            if (layer == 1 && have2)
+            // inflow: pressure extrapolated linearly from the interior
+            if (b.type == BoundaryType::Inflow && layer == 1 && have2)
               pg = 2.0 * pm - q[i2];
             break;
+          }
           case BoundaryType::Outflow:
-            pg = 2.0 * b.pressure / _p.density - pm;
+            pg = 2.0
+                     * (b.pressure_profile ? b.pressure_profile(
+                            _grid->face_centre(d, f[0], f[1], f[2]))
+                                           : b.pressure)
+                     / _p.density
+                 - pm;
+            // velocity: quadratic extrapolation (layer 1), so the viscous
+            // stress on the face is second order; linear with two cells
+            if (layer == 1 && n[d] >= 3)
+            {
+              Idx m3 = c;
+              m3[d] = side == 0 ? 2 : n[d] - 3;
+              const auto i3 = 4 * g(m3[0], m3[1], m3[2]);
+              ug = 3.0 * um - 3.0 * Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3])
+                   + Vec3d(q[i3 + 1], q[i3 + 2], q[i3 + 3]);
+            }
+            else if (have2)
+              ug = 2.0 * um - Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]);
             break;
           case BoundaryType::Extrapolation:
           {
@@ -303,7 +332,14 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
                     : v3(b.velocity);
     break;
   case BoundaryType::Outflow:
-    qb[0] = b.pressure / _p.density;
+    qb[0]
+        = (b.pressure_profile
+               ? b.pressure_profile(_grid->face_centre(d, cf[0], cf[1], cf[2]))
+               : b.pressure)
+          / _p.density;
+    // velocity extrapolated linearly: a consistent outflow for any smooth
+    // flow (zero gradient would impose du/dn = 0)
+    qb.tail<3>() = 1.5 * q1.tail<3>() - 0.5 * q2.tail<3>();
     break;
   case BoundaryType::Symmetry:
   {
@@ -334,6 +370,7 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
     break;
   case BoundaryType::Outflow:
     m(0, 0) = 0.0;
+    m.bottomRightCorner<3, 3>() *= 1.5;
     break;
   case BoundaryType::Symmetry:
   {
@@ -350,7 +387,11 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
 
 void FluidSolver::compute_residual()
 {
-  std::fill(_r.begin(), _r.end(), 0.0);
+  if (_source.empty())
+    std::fill(_r.begin(), _r.end(), 0.0);
+  else
+    for (std::size_t m = 0; m < _r.size(); ++m)
+      _r[m] = -_source[m];
   const Grid& gr = *_grid;
   const Box& o = gr.owned();
   const auto& n = gr.n_cells();

@@ -39,6 +39,8 @@ struct BoundaryCondition
   std::function<Vec3(const Vec3&)> profile;
   /// Outflow pressure [Pa]
   double pressure = 0.0;
+  /// Optional outflow pressure profile p(x) [Pa] at boundary face centres
+  std::function<double(const Vec3&)> pressure_profile;
 };
 
 /// Fluid solver parameters, SI units.
@@ -65,6 +67,10 @@ struct FluidParameters
   double velocity_scale = 1.0;
   /// Boundary conditions of the faces xi-, xi+, eta-, eta+, zeta-, zeta+
   std::array<BoundaryCondition, 6> boundary{};
+  /// Optional volume source per unit mass: (continuity [1/s], momentum
+  /// [m/s^2]) at a point, subtracted from the residual as V s (manufactured
+  /// solutions)
+  std::function<std::array<double, 4>(const Vec3&)> source;
   /// Initial velocity [m/s] and pressure [Pa]
   Vec3 initial_velocity = {0.0, 0.0, 0.0};
   double initial_pressure = 0.0;
@@ -182,6 +188,7 @@ private:
   Vec _q = nullptr, _q_local = nullptr;
   const PetscScalar* _ql = nullptr; ///< local array during an iteration
   std::vector<double> _r, _dtau, _x1, _x2, _dq;
+  std::vector<double> _source; ///< V s per owned cell, empty if none
 };
 
 } // namespace lcefsi::fluid

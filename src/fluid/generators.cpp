@@ -43,9 +43,11 @@ NodeFunction perturbed_box_nodes(const BoxGridParameters& p, double amplitude,
   {
     Vec3 x = base(i, j, k);
     const std::array<std::int64_t, 3> idx = {i, j, k};
+    // A direction with one cell is a 2-D span: the mapping does not vary
+    // along it, so the grid stays an extrusion.
     Vec3 s;
     for (int d = 0; d < 3; ++d)
-      s[d] = static_cast<double>(idx[d]) / p.cells[d];
+      s[d] = p.cells[d] < 2 ? 0.5 : static_cast<double>(idx[d]) / p.cells[d];
     const double pi = std::numbers::pi;
     // A fixed smooth mapping: each coordinate displaced by a field that
     // vanishes on the two boundary planes normal to it.

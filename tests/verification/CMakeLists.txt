@@ -21,3 +21,5 @@ lcefsi_add_test(NAME verification_fluid_poiseuille LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidPoiseuille.* NP 2)
 lcefsi_add_test(NAME verification_fluid_cavity LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCavity.*)
+lcefsi_add_test(NAME verification_fluid_manufactured LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidManufactured.*)

@@ -132,3 +132,108 @@ TEST(FluidPoiseuille, SecondOrderOnAStretchedGrid)
   t.print();
   EXPECT_GT(t.fitted_order(), 1.8);
 }
+
+namespace
+{
+// Manufactured solution in the x-z plane (nu = 0.05), divergence free:
+// u1 = sin x cos z, u3 = -cos x sin z, p / rho = 0.3 sin(x + z);
+// source s = (u . grad) u + grad p - nu lap u.
+constexpr double mms_nu = 0.05;
+std::array<double, 4> mms_exact(const Vec3& x)
+{
+  return {0.3 * std::sin(x[0] + x[2]), std::sin(x[0]) * std::cos(x[2]), 0.0,
+          -std::cos(x[0]) * std::sin(x[2])};
+}
+std::array<double, 4> mms_source(const Vec3& x)
+{
+  const double sx = std::sin(x[0]), cx = std::cos(x[0]), sz = std::sin(x[2]),
+               cz = std::cos(x[2]), dp = 0.3 * std::cos(x[0] + x[2]);
+  return {0.0, sx * cx + dp + 2 * mms_nu * sx * cz, 0.0,
+          sz * cz + dp - 2 * mms_nu * cx * sz};
+}
+
+/// RMS errors (u, p) of the manufactured solution on a skewed grid of n x n
+std::array<double, 2> mms_errors(int n)
+{
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  g.origin = {0.2, 0.0, -0.1};
+  g.length = {1.3, 0.1, 1.1};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     perturbed_box_nodes(g, 0.06));
+  FluidParameters p;
+  p.viscosity = mms_nu;
+  p.beta = 2.0;
+  p.cfl = 3.0;
+  p.rtol = 1e-10;
+  p.max_iterations = 40000;
+  for (auto& b : p.boundary)
+  {
+    b.type = BoundaryType::Inflow;
+    b.profile = [](const Vec3& x) -> Vec3
+    {
+      const auto e = mms_exact(x);
+      return {e[1], e[2], e[3]};
+    };
+  }
+  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  // one outflow face fixes the pressure level (with velocity given on every
+  // face, the discrete boundary mass flux of the exact field is not exactly
+  // zero and no steady state would exist)
+  p.boundary[1].type = BoundaryType::Outflow;
+  p.boundary[1].pressure_profile
+      = [](const Vec3& x) { return mms_exact(x)[0]; };
+  p.source = mms_source;
+  FluidSolver s(grid, p);
+  const auto r = s.solve_steady();
+  EXPECT_TRUE(r.converged) << n;
+  const Box& o = grid->owned();
+  double sums[3] = {0, 0, 0}, all[3];
+  // Pressure is compared up to its level: the level that the outflow face
+  // sets carries an error of its own (5e-4 .. 1e-3 here, not yet converging
+  // with n), while the pressure field itself converges at second order.
+  double pmean = 0.0;
+  {
+    double a[2] = {0, 0}, b[2];
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        a[0] += s.cell_state(i, 0, k)[0] - mms_exact(grid->centre(i, 0, k))[0];
+        a[1] += 1;
+      }
+    MPI_Allreduce(a, b, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    pmean = -b[0] / b[1];
+    std::printf("MMS n = %d: mean pressure offset %.3e\n", n, -pmean);
+  }
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+    {
+      const auto q = s.cell_state(i, 0, k);
+      const auto e = mms_exact(grid->centre(i, 0, k));
+      sums[0] += std::pow(q[1] - e[1], 2) + std::pow(q[3] - e[3], 2);
+      sums[1] += std::pow(q[0] - (e[0] - pmean), 2);
+      sums[2] += 1.0;
+    }
+  MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  std::printf("MMS n = %d: %d iterations, %.2f s\n", n, r.iterations,
+              r.wall_time_s);
+  return {std::sqrt(all[0] / all[2]), std::sqrt(all[1] / all[2])};
+}
+} // namespace
+
+TEST(FluidManufactured, SecondOrderOnASkewedCurvilinearGrid)
+{
+  test::ConvergenceTable tu("manufactured solution, RMS velocity error");
+  test::ConvergenceTable tp("manufactured solution, RMS pressure error");
+  for (int n : {8, 16, 32})
+  {
+    const auto e = mms_errors(n);
+    tu.add(n, e[0]);
+    tp.add(n, e[1]);
+  }
+  tu.print();
+  tp.print();
+  EXPECT_GE(tu.fitted_order(), 1.8);
+  EXPECT_GE(tp.fitted_order(), 1.5);
+}
