@@ -4,7 +4,8 @@
 // Lid-driven cavity: pseudo-iterations to a residual drop, wall time and
 // microseconds per cell per pseudo-iteration (residual + three ADI sweeps).
 //
-//   build/bench/bench_cavity N RE [CFL] [BETA] [RTOL] [MAX_IT]
+//   build/bench/bench_cavity N RE [CFL] [BETA] [RTOL] [MAX_IT] [3d]
+// With "3d" the cavity is a cube of N^3 cells with walls on all sides.
 #include "common/Runtime.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 using namespace lcefsi;
 using namespace lcefsi::fluid;
@@ -24,10 +26,11 @@ int main(int argc, char** argv)
   const double beta = argc > 4 ? std::atof(argv[4]) : 4.0;
   const double rtol = argc > 5 ? std::atof(argv[5]) : 1e-10;
   const int max_it = argc > 6 ? std::atoi(argv[6]) : 50000;
+  const bool three_d = argc > 7 && std::string(argv[7]) == "3d";
   Runtime rt(argc, argv);
   BoxGridParameters g;
-  g.cells = {n, 1, n};
-  g.length = {1.0, 0.1, 1.0};
+  g.cells = {n, three_d ? n : 1, n};
+  g.length = {1.0, three_d ? 1.0 : 0.1, 1.0};
   auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
                                      std::array<bool, 3>{false, false, false},
                                      box_nodes(g));
@@ -40,7 +43,8 @@ int main(int argc, char** argv)
   p.max_iterations = max_it;
   for (auto& b : p.boundary)
     b.type = BoundaryType::Wall;
-  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  if (!three_d)
+    p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
   p.boundary[5].velocity = {1.0, 0.0, 0.0};
   FluidSolver s(grid, p);
   const auto r = s.solve_steady();
@@ -52,6 +56,6 @@ int main(int argc, char** argv)
               "s, %.3f us per cell-iteration\n",
               n, re, cfl, beta, r.iterations, r.converged, r.wall_time_s,
               1e6 * r.wall_time_s
-                  / (double(n) * n * std::max(1, r.iterations)));
+                  / (double(grid->size()) * std::max(1, r.iterations)));
   return 0;
 }

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Accuracy against cost for the lid-driven cavity: for each grid, run the
+# scene, compare the centre-line profiles with Ghia et al. (1982) and print
+# max |error|, pseudo-iterations and wall time as a Markdown table.
+# Usage: bench/cavity_accuracy.sh RE "N1 N2 ..." [LCEFSI]   (RE = 100, 400, 1000)
+set -euo pipefail
+re=${1:-100}; grids=${2:-"17 33 65"}
+root=$(cd "$(dirname "$0")/.." && pwd)
+lcefsi=${3:-$root/build/lcefsi}
+work=$(mktemp -d)
+echo "| Re | grid | max err u | max err v | pseudo-iterations | wall [s] | us/cell-it |"
+echo "|---|---|---|---|---|---|---|"
+for n in $grids; do
+  "$lcefsi" run "$root/scenes/cavity_re$re.toml" --out "$work/$n" \
+    --set "fluid.grid.cells=[$n,1,$n]" >/dev/null 2>&1 || true
+  /usr/bin/python3 - "$work/$n" "$root/tests/data" "$re" "$n" <<'PY'
+import csv, json, sys
+out, data, re, n = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+def table(f):
+    rows = [l for l in open(f) if not l.startswith("#")]
+    return list(csv.DictReader(rows))
+def interp(line, coord, at, comp):
+    pts = list(csv.DictReader(open(line)))
+    xs = [float(p[coord]) for p in pts]; ys = [float(p[comp]) for p in pts]
+    for i in range(len(xs) - 1):
+        if xs[i] <= at <= xs[i + 1]:
+            t = (at - xs[i]) / (xs[i + 1] - xs[i]); return ys[i] + t * (ys[i + 1] - ys[i])
+    return ys[-1]
+flag = {("400", "v", 0.9063), ("3200", "u", 0.4531), ("10000", "u", 0.5)}
+eu = max(abs(interp(f"{out}/line_u_vertical.csv", "z", float(r["y"]), "u1") - float(r[f"u_Re{re}"]))
+         for r in table(f"{data}/ghia1982_u_vertical_centerline.csv") if (re, "u", float(r["y"])) not in flag)
+ev = max(abs(interp(f"{out}/line_v_horizontal.csv", "x", float(r["x"]), "u3") - float(r[f"v_Re{re}"]))
+         for r in table(f"{data}/ghia1982_v_horizontal_centerline.csv") if (re, "v", float(r["x"])) not in flag)
+res = json.load(open(f"{out}/results.json"))
+conv = "" if res["converged"] else " (not converged)"
+print(f"| {re} | {n} x {n} | {eu:.4f} | {ev:.4f} | {res['iterations']}{conv} | {res['wall_time_s']['total']:.1f} | {res['us_per_cell_iteration']:.2f} |")
+PY
+done
+rm -rf "$work"
