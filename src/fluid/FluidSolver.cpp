@@ -745,6 +745,37 @@ FluidSolver::sample(const std::vector<Vec3>& points)
   return out;
 }
 
+std::vector<double> FluidSolver::gather() const
+{
+  DM dm = _grid->cell_dm();
+  Vec natural, zero;
+  VecScatter scatter;
+  LCEFSI_PETSC_CHECK(DMDACreateNaturalVector(dm, &natural));
+  LCEFSI_PETSC_CHECK(DMDAGlobalToNaturalBegin(dm, _q, INSERT_VALUES, natural));
+  LCEFSI_PETSC_CHECK(DMDAGlobalToNaturalEnd(dm, _q, INSERT_VALUES, natural));
+  LCEFSI_PETSC_CHECK(VecScatterCreateToZero(natural, &scatter, &zero));
+  LCEFSI_PETSC_CHECK(
+      VecScatterBegin(scatter, natural, zero, INSERT_VALUES, SCATTER_FORWARD));
+  LCEFSI_PETSC_CHECK(
+      VecScatterEnd(scatter, natural, zero, INSERT_VALUES, SCATTER_FORWARD));
+  std::vector<double> out;
+  PetscInt n;
+  LCEFSI_PETSC_CHECK(VecGetLocalSize(zero, &n));
+  if (n > 0)
+  {
+    const PetscScalar* a;
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(zero, &a));
+    out.assign(a, a + n);
+    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(zero, &a));
+    for (std::size_t c = 0; c < out.size(); c += 4)
+      out[c] *= _p.density;
+  }
+  VecScatterDestroy(&scatter);
+  VecDestroy(&zero);
+  VecDestroy(&natural);
+  return out;
+}
+
 const std::vector<double>& FluidSolver::residual()
 {
   update_ghosts();

@@ -157,6 +157,12 @@ public:
   /// @note Collective
   std::vector<std::array<double, 4>> sample(const std::vector<Vec3>& points);
 
+  /// @brief Gather (p [Pa], u1, u2, u3) of all cells to rank 0, cell
+  /// (i, j, k) at index i + n0 (j + n1 k).
+  /// @return The gathered values on rank 0, empty elsewhere
+  /// @note Collective
+  std::vector<double> gather() const;
+
   /// @brief Residual norms per equation: sqrt(mean over cells of (R/V)^2)
   /// @note Collective
   std::array<double, 4> residual_norms(const std::vector<double>& r) const;

@@ -35,7 +35,7 @@ Vec3 half_cross(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1)
 
 Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
            std::array<bool, 3> periodic, const NodeFunction& node)
-    : _comm(comm), _n(n_cells), _periodic(periodic)
+    : _comm(comm), _node(node), _n(n_cells), _periodic(periodic)
 {
   for (int d = 0; d < 3; ++d)
     LCEFSI_CHECK(n_cells[d] >= (periodic[d] ? 2 : 1),

@@ -116,6 +116,12 @@ public:
     return _face_centre[d][_ghosted(i, j, k)];
   }
 
+  /// @return Position of node (i, j, k) [m], 0 <= i <= n_cells[0] etc.
+  Vec3 node(std::int64_t i, std::int64_t j, std::int64_t k) const
+  {
+    return _node(i, j, k);
+  }
+
   /// @return Smallest owned cell volume over all ranks [m^3]
   /// @note Collective
   double min_volume() const;
@@ -124,6 +130,7 @@ private:
   void compute_metrics(const NodeFunction& node);
 
   MPI_Comm _comm;
+  NodeFunction _node;
   std::array<std::int32_t, 3> _n;
   std::array<bool, 3> _periodic;
   DM _cell_dm = nullptr;

@@ -1,1 +1,1 @@
-target_sources(lcefsi_lib PRIVATE output.cpp)
+target_sources(lcefsi_lib PRIVATE output.cpp xdmf.cpp)

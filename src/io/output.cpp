@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "io/output.h"
 #include "common/error.h"
+#include "io/xdmf.h"
 
 #include <fmt/format.h>
 #include <fmt/os.h>
@@ -111,6 +112,8 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
     for (auto& [it, res] : r.history)
       csv.print("{},{:.6e}\n", it, res);
   }
+  if (r.grid && !r.field.empty())
+    write_xdmf(dir, "fluid", *r.grid, r.field);
   for (const auto& l : r.lines)
   {
     auto csv = fmt::output_file((dir / ("line_" + l.name + ".csv")).string());

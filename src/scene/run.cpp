@@ -216,6 +216,8 @@ FluidRunResult run_fluid(const Scene& s)
     r.lines.push_back(std::move(ls));
   }
   t_probe.stop();
+  r.grid = grid;
+  r.field = solver.gather();
   total.stop();
   r.wall_time_s = {{"grid", t_grid.seconds()},
                    {"fluid", t_solve.seconds()},

@@ -14,6 +14,10 @@ namespace lcefsi::plate
 {
 class Plate;
 }
+namespace lcefsi::fluid
+{
+class Grid;
+}
 
 namespace lcefsi::scene
 {
@@ -91,6 +95,9 @@ struct FluidRunResult
   double reynolds = 0.0;
   std::map<std::string, double> wall_time_s;
   std::vector<LineSamples> lines;
+  /// The grid and the gathered cell field (p, u1, u2, u3) on rank 0
+  std::shared_ptr<const fluid::Grid> grid;
+  std::vector<double> field;
 };
 
 /// @brief Run a pure flow scene to its steady state.
