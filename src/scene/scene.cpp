@@ -1254,10 +1254,27 @@ photo::LightSchedule light_schedule(const Scene& scene, double frequency)
 std::string describe(const Scene& scene)
 {
   std::string out = fmt::format("scene {}\n", scene.file.string());
+  // Only the tables that the scene's effects use (simulate what is called
+  // for); the others are listed by name.
+  const Effects& fx = scene.effects;
+  auto used = [&](const std::string& t)
+  {
+    if (t == "film" || t == "plate" || t == "light" || t == "time")
+      return fx.structure;
+    if (t == "fluid" || t == "gas")
+      return fx.fluid;
+    return true;
+  };
+  std::set<std::string> unused;
   std::string table;
   for (const ResolvedKey& k : scene.resolved)
   {
     const std::string t = k.key.substr(0, k.key.find('.'));
+    if (!used(t) && k.source == Source::Default)
+    {
+      unused.insert(t);
+      continue;
+    }
     if (t != table)
     {
       out += fmt::format("[{}]\n", t);
@@ -1268,6 +1285,14 @@ std::string describe(const Scene& scene)
                        to_string(k.source), k.doc);
   }
 
+  if (!unused.empty())
+  {
+    std::string names;
+    for (auto& t : unused)
+      names += (names.empty() ? "[" : ", [") + t + "]";
+    out += fmt::format("not used by this scene (defaults not shown): {}\n",
+                       names);
+  }
   const Effects& e = scene.effects;
   auto on = [](bool b) { return b ? "on" : "off"; };
   out += "effects\n";

@@ -211,8 +211,16 @@ TEST(Scene, DescribeNamesEveryKey)
 {
   const Scene s = load_from_string(film, "test.toml");
   const std::string d = describe(s);
+  // every key of the tables a film in vacuum uses; the fluid's are listed
+  // as unused
   for (auto& k : s.resolved)
-    EXPECT_NE(d.find(k.key.substr(k.key.find('.') + 1)), std::string::npos)
-        << k.key;
+    if (k.key.rfind("fluid.", 0) != 0 && k.key.rfind("gas.", 0) != 0)
+      EXPECT_NE(d.find(k.key.substr(k.key.find('.') + 1)), std::string::npos)
+          << k.key;
+  EXPECT_NE(d.find("not used by this scene (defaults not shown): [fluid], "
+                   "[gas]"),
+            std::string::npos)
+      << d;
+  EXPECT_EQ(d.find("grid.cells"), std::string::npos) << d;
   EXPECT_NE(d.find("99 unknowns"), std::string::npos) << d;
 }
