@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/petsc.h"
+#include "fluid/impl/block_tridiagonal.h"
 
 #include <cmath>
 #include <limits>
@@ -37,25 +38,6 @@ struct FaceBlocks
   double nv;    ///< viscous diagonal nu |S|^2 / V_f
 };
 
-/// Block Thomas algorithm: a_t x_{t-1} + b_t x_t + c_t x_{t+1} = r_t.
-void block_thomas(std::vector<Block>& a, std::vector<Block>& b,
-                  std::vector<Block>& c, std::vector<State>& r)
-{
-  const std::size_t n = b.size();
-  // forward: b_t <- b_t - a_t C'_{t-1}, C'_t = b_t^-1 c_t, r'_t likewise
-  Block inv = b[0].inverse();
-  c[0] = inv * c[0];
-  r[0] = inv * r[0];
-  for (std::size_t t = 1; t < n; ++t)
-  {
-    const Block m = b[t] - a[t] * c[t - 1];
-    inv = m.inverse();
-    c[t] = inv * c[t];
-    r[t] = inv * (r[t] - a[t] * r[t - 1]);
-  }
-  for (std::size_t t = n - 1; t-- > 0;)
-    r[t] -= c[t] * r[t + 1];
-}
 } // namespace
 
 FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
@@ -545,6 +527,19 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         r[t] = State(rhs[4 * id], rhs[4 * id + 1], rhs[4 * id + 2],
                      rhs[4 * id + 3]);
       }
+      // A periodic line held whole by this rank is cyclic (notes Eq. 25).
+      if (per && len == n[d])
+      {
+        impl::cyclic_block_thomas(a, b, c, r);
+        for (int t = 0; t < len; ++t)
+        {
+          const Idx ci = cell(o.lo[d] + t);
+          const auto id = 4 * o(ci[0], ci[1], ci[2]);
+          for (int q = 0; q < 4; ++q)
+            x[id + q] = r[t][q];
+        }
+        continue;
+      }
       // Line ends: physical boundaries get their implicit closure; subdomain
       // ends drop the coupling (neighbour correction lagged to zero).
       for (int side = 0; side < 2; ++side)
@@ -584,7 +579,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         }
         off.setZero();
       }
-      block_thomas(a, b, c, r);
+      impl::block_thomas(a, b, c, r, static_cast<std::size_t>(len));
       for (int t = 0; t < len; ++t)
       {
         const Idx ci = cell(o.lo[d] + t);

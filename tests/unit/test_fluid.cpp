@@ -8,6 +8,7 @@
 #include "fluid/Grid.h"
 #include "fluid/ac.h"
 #include "fluid/generators.h"
+#include "fluid/impl/block_tridiagonal.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -182,4 +183,45 @@ TEST(FluidSolver, UniformFlowIsPreservedOnARandomCurvilinearGrid)
   MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   std::printf("uniform flow, worst relative residual %.2e\n", all);
   EXPECT_LT(all, 1e-12);
+}
+
+TEST(FluidAdi, BlockTridiagonalSolvesMatchDenseSolves)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (bool cyclic : {false, true})
+    for (std::size_t n : {2u, 3u, 7u})
+    {
+      std::vector<impl::Block> a(n), b(n), c(n);
+      std::vector<Eigen::Vector4d> r(n);
+      Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(4 * n, 4 * n);
+      Eigen::VectorXd rhs(4 * n);
+      for (std::size_t t = 0; t < n; ++t)
+      {
+        a[t] = impl::Block::NullaryExpr([&]() { return u(rng); });
+        c[t] = impl::Block::NullaryExpr([&]() { return u(rng); });
+        b[t] = impl::Block::NullaryExpr([&]() { return u(rng); })
+               + 8.0 * impl::Block::Identity();
+        r[t] = Eigen::Vector4d::NullaryExpr([&]() { return u(rng); });
+        rhs.segment<4>(4 * t) = r[t];
+        dense.block<4, 4>(4 * t, 4 * t) = b[t];
+        if (t > 0)
+          dense.block<4, 4>(4 * t, 4 * (t - 1)) += a[t];
+        else if (cyclic)
+          dense.block<4, 4>(0, 4 * (n - 1)) += a[0];
+        if (t + 1 < n)
+          dense.block<4, 4>(4 * t, 4 * (t + 1)) += c[t];
+        else if (cyclic)
+          dense.block<4, 4>(4 * t, 0) += c[t];
+      }
+      const Eigen::VectorXd x = dense.partialPivLu().solve(rhs);
+      if (cyclic)
+        impl::cyclic_block_thomas(a, b, c, r);
+      else
+        impl::block_thomas(a, b, c, r, n);
+      double err = 0.0;
+      for (std::size_t t = 0; t < n; ++t)
+        err = std::max(err, (r[t] - x.segment<4>(4 * t)).norm());
+      EXPECT_LT(err, 1e-13) << "n = " << n << " cyclic " << cyclic;
+    }
 }

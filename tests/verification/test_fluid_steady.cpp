@@ -237,3 +237,46 @@ TEST(FluidManufactured, SecondOrderOnASkewedCurvilinearGrid)
   EXPECT_GE(tu.fitted_order(), 1.8);
   EXPECT_GE(tp.fitted_order(), 1.5);
 }
+
+TEST(FluidPoiseuille, PeriodicChannelDrivenByABodyForce)
+{
+  // x periodic (cyclic ADI lines), a body force G along x instead of the
+  // pressure drop: u = G z (H - z) / (2 nu), p uniform; exact on a uniform
+  // grid.
+  constexpr double G = 0.8;
+  BoxGridParameters g;
+  g.cells = {6, 1, 12};
+  g.length = {L, 0.1, H};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{true, false, false},
+                                     box_nodes(g));
+  FluidParameters p;
+  p.viscosity = nu;
+  p.beta = 5.0;
+  p.cfl = 5.0;
+  p.rtol = 1e-12;
+  p.boundary[0].type = p.boundary[1].type = BoundaryType::Periodic;
+  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  p.boundary[4].type = p.boundary[5].type = BoundaryType::Wall;
+  p.source = [](const Vec3&) -> std::array<double, 4> {
+    return {0.0, G, 0.0, 0.0};
+  };
+  FluidSolver s(grid, p);
+  const auto r = s.solve_steady();
+  EXPECT_TRUE(r.converged);
+  double err = 0.0;
+  const Box& o = grid->owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+    {
+      const Vec3& x = grid->centre(i, 0, k);
+      const auto q = s.cell_state(i, 0, k);
+      err = std::max({err, std::abs(q[1] - G * x[2] * (H - x[2]) / (2 * nu)),
+                      std::abs(q[3]), std::abs(q[0])});
+    }
+  double all;
+  MPI_Allreduce(&err, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  std::printf("periodic channel: %d iterations, max error %.2e\n", r.iterations,
+              all);
+  EXPECT_LT(all, 1e-9);
+}
