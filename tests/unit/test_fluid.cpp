@@ -13,6 +13,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <memory>
+#include <numbers>
 #include <random>
 
 using namespace lcefsi;
@@ -224,4 +225,28 @@ TEST(FluidAdi, BlockTridiagonalSolvesMatchDenseSolves)
         err = std::max(err, (r[t] - x.segment<4>(4 * t)).norm());
       EXPECT_LT(err, 1e-13) << "n = " << n << " cyclic " << cyclic;
     }
+}
+
+TEST(FluidGrid, OGridIsClosedAndFillsThePolygonalAnnulus)
+{
+  // Periodic in i: the cells around the circle close on themselves; their
+  // volumes add up to the polygonal annulus exactly.
+  OGridParameters p;
+  p.cells = {24, 2, 10};
+  p.radius = 0.5;
+  p.outer_radius = 4.0;
+  p.span = 0.3;
+  Grid g(MPI_COMM_WORLD, p.cells, {true, false, false}, o_grid_nodes(p));
+  const double n = p.cells[0];
+  const double exact = 0.5 * n * std::sin(2 * std::numbers::pi / n)
+                       * (p.outer_radius * p.outer_radius - p.radius * p.radius)
+                       * p.span;
+  EXPECT_NEAR(sum_volume(g) / exact, 1.0, 1e-12);
+  EXPECT_GT(g.min_volume(), 0.0);
+  // the face across the periodic seam is shared: face 0 equals face n
+  const Box& o = g.owned();
+  if (o.lo[0] == 0 && o.n[0] == p.cells[0])
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(g.face(0, 0, o.lo[1], o.lo[2])[c],
+                  g.face(0, p.cells[0], o.lo[1], o.lo[2])[c], 1e-14);
 }
