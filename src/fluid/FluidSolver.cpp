@@ -62,6 +62,30 @@ FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
                && bc(d, 0).type == BoundaryType::Symmetry
                && bc(d, 1).type == BoundaryType::Symmetry;
   }
+  const auto& nc = _grid->n_cells();
+  for (std::size_t m = 0; m < p.patches.size(); ++m)
+  {
+    const BoundaryPatch& bp = p.patches[m];
+    LCEFSI_CHECK(bp.face >= 0 && bp.face < 6,
+                 "fluid: boundary patch {} has face {}; allowed 0..5", m + 1,
+                 bp.face);
+    const int d = bp.face / 2;
+    LCEFSI_CHECK(!_grid->periodic()[d]
+                     && bp.condition.type != BoundaryType::Periodic,
+                 "fluid: boundary patch {} lies on a periodic face or is "
+                 "periodic; periodicity belongs to whole faces",
+                 m + 1);
+    for (int t = 0; t < 2; ++t)
+    {
+      const int e = (d + 1 + t) % 3;
+      const auto [lo, hi] = bp.range[t];
+      LCEFSI_CHECK(0 <= lo && lo < hi && hi <= nc[e],
+                   "fluid: boundary patch {} covers cells [{}, {}) along "
+                   "direction {}, outside the grid's 0..{} cells; allowed: "
+                   "0 <= lo < hi <= {}",
+                   m + 1, lo, hi, e, nc[e], nc[e]);
+    }
+  }
   LCEFSI_PETSC_CHECK(DMCreateGlobalVector(_grid->cell_dm(), &_q));
   LCEFSI_PETSC_CHECK(DMCreateLocalVector(_grid->cell_dm(), &_q_local));
   const auto n = _grid->owned().size();
@@ -162,7 +186,7 @@ void FluidSolver::update_ghosts()
           m[d] = std::clamp(m[d], 0, n[d] - 1);
           const auto im = 4 * g(m[0], m[1], m[2]);
           const auto ig = 4 * g(i, j, k);
-          const BoundaryCondition& b = bc(d, side);
+          const BoundaryCondition& b = bc(d, side, c);
           const double pm = q[im];
           const Vec3d um(q[im + 1], q[im + 2], q[im + 3]);
           // boundary face of this column (transverse index clamped to the
@@ -291,13 +315,34 @@ ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
   return f;
 }
 
+const BoundaryCondition& FluidSolver::bc(int d, int side, const Idx3& c) const
+{
+  const int face = 2 * d + side;
+  for (auto it = _p.patches.rbegin(); it != _p.patches.rend(); ++it)
+  {
+    if (it->face != face)
+      continue;
+    // ghosts beyond the face's edges belong to the nearest column
+    bool in = true;
+    for (int t = 0; t < 2; ++t)
+    {
+      const int e = (d + 1 + t) % 3;
+      const std::int32_t ce = std::clamp(c[e], 0, _grid->n_cells()[e] - 1);
+      in &= ce >= it->range[t][0] && ce < it->range[t][1];
+    }
+    if (in)
+      return it->condition;
+  }
+  return _p.boundary[face];
+}
+
 ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
                                       const Idx3& ci2, const Idx3& cf) const
 {
   // The state on a boundary face (notes Sec. 6): what the condition gives,
   // the rest from the interior (linear extrapolation in index space where a
   // second cell exists).
-  const BoundaryCondition& b = bc(d, side);
+  const BoundaryCondition& b = bc(d, side, ci);
   const State q1 = local_state(ci[0], ci[1], ci[2]);
   const bool have2 = _grid->n_cells()[d] >= 2;
   const State q2 = have2 ? local_state(ci2[0], ci2[1], ci2[2]) : q1;
@@ -340,7 +385,7 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
                                                  const Idx3& cf) const
 {
   // B = d Q_b / d Q_1 of boundary_state (the second cell lagged)
-  const BoundaryCondition& b = bc(d, side);
+  const BoundaryCondition& b = bc(d, side, cf);
   Block m = Block::Identity();
   switch (b.type)
   {
@@ -552,7 +597,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         {
           // The face flux is E(Q_b): replace its upwind linearisation by
           // A(Q_b) dQ_b/dQ_1, and close the viscous ghost: u_g = M_u u_1.
-          const BoundaryCondition& bcnd = bc(d, side);
+          const BoundaryCondition& bcnd = bc(d, side, cell(face_index));
           const FaceBlocks& fbb = side == 0 ? fb[0] : fb[len];
           const Idx ci = cell(side == 0 ? o.lo[d] : o.lo[d] + len - 1);
           const Idx cf = cell(face_index);
@@ -894,6 +939,8 @@ SteadyResult FluidSolver::solve_steady()
   bool level_fixed = false;
   for (const auto& b : _p.boundary)
     level_fixed |= b.type == BoundaryType::Outflow;
+  for (const auto& bp : _p.patches)
+    level_fixed |= bp.condition.type == BoundaryType::Outflow;
   if (!level_fixed)
   {
     PetscScalar* q;

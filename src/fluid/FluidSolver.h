@@ -43,6 +43,19 @@ struct BoundaryCondition
   std::function<double(const Vec3&)> pressure_profile;
 };
 
+/// A boundary condition on part of a grid face: the cells with transverse
+/// indices lo <= index < hi in the face's two other directions (in the
+/// order d+1, d+2 mod 3). Later patches override earlier ones and the face's
+/// own condition.
+struct BoundaryPatch
+{
+  /// Face 0..5: xi-, xi+, eta-, eta+, zeta-, zeta+
+  int face = 0;
+  /// Cell index ranges [lo, hi) along directions (d+1) % 3 and (d+2) % 3
+  std::array<std::array<std::int32_t, 2>, 2> range{};
+  BoundaryCondition condition;
+};
+
 /// Fluid solver parameters, SI units.
 struct FluidParameters
 {
@@ -67,6 +80,8 @@ struct FluidParameters
   double velocity_scale = 1.0;
   /// Boundary conditions of the faces xi-, xi+, eta-, eta+, zeta-, zeta+
   std::array<BoundaryCondition, 6> boundary{};
+  /// Conditions on parts of faces, over the face conditions
+  std::vector<BoundaryPatch> patches;
   /// Optional volume source per unit mass: (continuity [1/s], momentum
   /// [m/s^2]) at a point, subtracted from the residual as V s (manufactured
   /// solutions)
@@ -176,6 +191,9 @@ private:
   {
     return _p.boundary[2 * d + side];
   }
+  /// The condition on the boundary face of direction d, side, in the column
+  /// of cell c (patches first)
+  const BoundaryCondition& bc(int d, int side, const Idx3& c) const;
   ac::State local_state(std::int32_t i, std::int32_t j, std::int32_t k) const
   {
     const auto id = 4 * _grid->ghosted()(i, j, k);

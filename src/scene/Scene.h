@@ -179,6 +179,16 @@ enum class Reconstruction
   FirstOrder
 };
 
+/// A condition on part of a face ([[fluid.patch]]): cells lo <= index < hi
+/// along the face's two other directions, in the order (d+1, d+2) mod 3 of
+/// the face's direction d (zmin/zmax: x then y).
+struct FluidPatch
+{
+  int face = 0; ///< index into face_names
+  FluidBoundary condition;
+  std::array<std::array<int, 2>, 2> range{};
+};
+
 /// The fluid solver of a scene ([fluid]); density and viscosity from [gas]
 /// unless given.
 struct FluidSceneParameters
@@ -204,6 +214,7 @@ struct FluidSceneParameters
   double kappa = 1.0 / 3.0;
   FluidGridParameters grid;
   std::array<FluidBoundary, 6> boundary{};
+  std::vector<FluidPatch> patches;
 };
 
 /// A straight sampling line: `points` points from `from` to `to` [m].

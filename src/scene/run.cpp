@@ -172,6 +172,17 @@ FluidRunResult run_fluid(const Scene& s)
     p.boundary[f].velocity = b.velocity;
     p.boundary[f].pressure = b.pressure;
   }
+  for (const FluidPatch& fp : s.fluid.patches)
+  {
+    fluid::BoundaryPatch bp;
+    bp.face = fp.face;
+    bp.range = {
+        {{fp.range[0][0], fp.range[0][1]}, {fp.range[1][0], fp.range[1][1]}}};
+    bp.condition.type = static_cast<fluid::BoundaryType>(fp.condition.type);
+    bp.condition.velocity = fp.condition.velocity;
+    bp.condition.pressure = fp.condition.pressure;
+    p.patches.push_back(bp);
+  }
   const double l_ref = std::max(
       {sg.length[0], sg.cells[1] > 1 ? sg.length[1] : 0.0, sg.length[2]});
   r.reynolds = r.velocity_scale * l_ref * r.density / r.viscosity;

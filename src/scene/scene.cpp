@@ -599,6 +599,113 @@ std::vector<KeySpec> make_specs()
         [f](Scene & s) -> auto& { return s.fluid.boundary[f].pressure; }, "Pa",
         any_real, "outflow pressure"));
   }
+  k.push_back(
+      {"fluid.patch", "",
+       "an array of tables {face, type, velocity, pressure, range = [[lo, "
+       "hi], [lo, hi]]}",
+       "conditions on parts of faces (cells lo <= i < hi along the face's "
+       "other two directions, (d+1, d+2) mod 3)",
+       [](const toml::node& n, Draft& d) -> std::string
+       {
+         const auto* a = n.as_array();
+         if (!a)
+           return "expected an array of tables [[fluid.patch]]";
+         d.scene.fluid.patches.clear();
+         for (std::size_t i = 0; i < a->size(); ++i)
+         {
+           const auto* t = a->get(i)->as_table();
+           if (!t)
+             return "expected an array of tables [[fluid.patch]]";
+           FluidPatch fp;
+           bool have_face = false, have_range = false;
+           for (auto&& [key, v] : *t)
+           {
+             const std::string kk(key.str());
+             if (kk == "face" && v.is_string())
+             {
+               for (int f = 0; f < 6; ++f)
+                 if (v.as_string()->get() == face_names[f])
+                 {
+                   fp.face = f;
+                   have_face = true;
+                 }
+               if (!have_face)
+                 return fmt::format("patch {}: face = {}: allowed one of "
+                                    "xmin, xmax, ymin, ymax, zmin, zmax",
+                                    i + 1, node_text(v));
+             }
+             else if (kk == "type" && v.is_string())
+             {
+               bool ok = false;
+               for (auto& [name, value] : boundary_types)
+                 if (name == v.as_string()->get()
+                     && value != FluidBoundaryType::Periodic)
+                 {
+                   fp.condition.type = value;
+                   ok = true;
+                 }
+               if (!ok)
+                 return fmt::format("patch {}: type = {}: allowed wall, "
+                                    "inflow, outflow, extrapolation, symmetry",
+                                    i + 1, node_text(v));
+             }
+             else if (kk == "velocity" && v.is_array()
+                      && v.as_array()->size() == 3)
+             {
+               for (std::size_t c = 0; c < 3; ++c)
+               {
+                 auto r = as_real(*v.as_array()->get(c));
+                 if (!r)
+                   return fmt::format(
+                       "patch {}: velocity must be three numbers [m/s]", i + 1);
+                 fp.condition.velocity[c] = *r;
+               }
+             }
+             else if (kk == "pressure" && as_real(v))
+               fp.condition.pressure = *as_real(v);
+             else if (kk == "range" && v.is_array()
+                      && v.as_array()->size() == 2)
+             {
+               for (std::size_t r = 0; r < 2; ++r)
+               {
+                 const auto* ra = v.as_array()->get(r)->as_array();
+                 if (!ra || ra->size() != 2 || !ra->get(0)->is_integer()
+                     || !ra->get(1)->is_integer())
+                   return fmt::format("patch {}: range must be [[lo, hi], "
+                                      "[lo, hi]] of integers",
+                                      i + 1);
+                 fp.range[r]
+                     = {static_cast<int>(ra->get(0)->as_integer()->get()),
+                        static_cast<int>(ra->get(1)->as_integer()->get())};
+               }
+               have_range = true;
+             }
+             else
+               return fmt::format(
+                   "patch {}: key '{}' = {} is not allowed; a patch has face, "
+                   "type, velocity [m/s], pressure [Pa] and range",
+                   i + 1, kk, node_text(v));
+           }
+           if (!have_face || !have_range)
+             return fmt::format("patch {}: face and range are required", i + 1);
+           d.scene.fluid.patches.push_back(fp);
+         }
+         return {};
+       },
+       [](const Draft& d)
+       {
+         std::string s = "[";
+         for (auto& p : d.scene.fluid.patches)
+           s += fmt::format(
+               "{}{{ face = \"{}\", type = \"{}\", velocity = [{}, {}, {}], "
+               "pressure = {}, range = [[{}, {}], [{}, {}]] }}",
+               s.size() > 1 ? ", " : "", face_names[p.face],
+               choice_name(boundary_types, p.condition.type),
+               p.condition.velocity[0], p.condition.velocity[1],
+               p.condition.velocity[2], p.condition.pressure, p.range[0][0],
+               p.range[0][1], p.range[1][0], p.range[1][1]);
+         return s + "]";
+       }});
   // [effects]
   auto effect = [&k](const std::string& name, auto member, std::string doc)
   {
@@ -1001,6 +1108,24 @@ void cross_checks(Draft& d, const std::string& where,
           "needs at least 2 cells",
           where, s.fluid.grid.cells[0], s.fluid.grid.cells[1],
           s.fluid.grid.cells[2]));
+  }
+  for (std::size_t m = 0; m < s.fluid.patches.size(); ++m)
+  {
+    const auto& fp = s.fluid.patches[m];
+    const int dd = fp.face / 2;
+    for (int t = 0; t < 2; ++t)
+    {
+      const int e = (dd + 1 + t) % 3;
+      const int ncell = s.fluid.grid.cells[e];
+      if (!(0 <= fp.range[t][0] && fp.range[t][0] < fp.range[t][1]
+            && fp.range[t][1] <= ncell))
+        errors.push_back(fmt::format(
+            "{}: key 'fluid.patch' (patch {} on {}): range [{}, {}) along "
+            "{} lies outside the grid of {} cells there; allowed: 0 <= lo < "
+            "hi <= {}",
+            where, m + 1, face_names[fp.face], fp.range[t][0], fp.range[t][1],
+            "xyz"[e], ncell, ncell));
+    }
   }
   if (s.plate.model == PlateModel::Fe)
     errors.push_back(fmt::format(

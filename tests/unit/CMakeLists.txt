@@ -33,7 +33,7 @@ foreach(case typo_key:thicknes negative_thickness:film.thickness
              missing_mesh:plate.mesh wrong_type:film.length
              syntax_error:TOML zero_elements:plate.elements negative_dt:time.dt
              negative_light:light.amplitude fluid_beta:fluid.beta
-             fluid_periodic:periodic)
+             fluid_periodic:periodic fluid_patch:outside.the.grid)
   string(REPLACE ":" ";" _pair ${case})
   list(GET _pair 0 _name)
   list(GET _pair 1 _key)

@@ -250,3 +250,66 @@ TEST(FluidGrid, OGridIsClosedAndFillsThePolygonalAnnulus)
       EXPECT_NEAR(g.face(0, 0, o.lo[1], o.lo[2])[c],
                   g.face(0, p.cells[0], o.lo[1], o.lo[2])[c], 1e-14);
 }
+
+TEST(FluidSolver, BoundaryPatchesOnIndexRanges)
+{
+  BoxGridParameters gp;
+  gp.cells = {8, 1, 6};
+  gp.length = {1.0, 0.1, 1.0};
+  auto g = std::make_shared<Grid>(MPI_COMM_WORLD, gp.cells,
+                                  std::array<bool, 3>{false, false, false},
+                                  box_nodes(gp));
+  FluidParameters base;
+  base.viscosity = 0.01;
+  base.boundary[2].type = base.boundary[3].type = BoundaryType::Symmetry;
+  auto residual_with = [&](const FluidParameters& p)
+  {
+    FluidSolver s(g, p);
+    s.set(
+        [](const Vec3& x) -> std::array<double, 4> {
+          return {x[0] * x[2], std::sin(x[2]), 0.0, x[0] - x[2]};
+        });
+    return s.residual();
+  };
+  // the lid as a face condition, and as a patch over the whole face
+  FluidParameters face = base;
+  face.boundary[5].velocity = {1.0, 0.0, 0.0};
+  FluidParameters patch = base;
+  BoundaryPatch lid;
+  lid.face = 5;
+  lid.range = {{{0, 8}, {0, 1}}}; // directions x (d+1) and y (d+2) of z
+  lid.condition.velocity = {1.0, 0.0, 0.0};
+  patch.patches = {lid};
+  const auto r_face = residual_with(face);
+  const auto r_patch = residual_with(patch);
+  for (std::size_t m = 0; m < r_face.size(); ++m)
+    EXPECT_EQ(r_face[m], r_patch[m]) << m;
+  // half a lid changes exactly the top cells under it
+  patch.patches[0].range = {{{0, 4}, {0, 1}}};
+  const auto r_half = residual_with(patch);
+  const auto r_none = residual_with(base);
+  const Box& o = g->owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+    {
+      const auto id = 4 * o(i, 0, k);
+      const bool under = k == 5 && i < 4;
+      const double diff = std::abs(r_half[id + 1] - r_none[id + 1]);
+      if (under)
+        EXPECT_GT(diff, 1e-6) << i << " " << k;
+      else if (k < 4)
+        EXPECT_EQ(diff, 0.0) << i << " " << k;
+    }
+  // a patch outside the grid is refused, naming it
+  patch.patches[0].range = {{{2, 9}, {0, 1}}};
+  try
+  {
+    FluidSolver s(g, patch);
+    FAIL() << "a patch outside the grid was accepted";
+  }
+  catch (const lcefsi::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("outside the grid"), std::string::npos)
+        << e.what();
+  }
+}
