@@ -3,17 +3,22 @@
 # scene, compare the centre-line profiles with Ghia et al. (1982) and print
 # max |error|, pseudo-iterations and wall time as a Markdown table.
 # Usage: bench/cavity_accuracy.sh RE "N1 N2 ..." [LCEFSI]   (RE = 100, 400, 1000)
+# Also appends the rows to $LCEFSI_BENCH_CSV (default out/bench/cavity_accuracy.csv);
+# /usr/bin/python3 scripts/plot_cavity_cost.py draws error against wall time from it.
 set -euo pipefail
 re=${1:-100}; grids=${2:-"17 33 65"}
 root=$(cd "$(dirname "$0")/.." && pwd)
 lcefsi=${3:-$root/build/lcefsi}
 work=$(mktemp -d)
+csv=${LCEFSI_BENCH_CSV:-$root/out/bench/cavity_accuracy.csv}
+mkdir -p "$(dirname "$csv")"
+[ -f "$csv" ] || echo "re,n,err_u,err_v,iterations,wall_s,us_per_cell_iteration" >"$csv"
 echo "| Re | grid | max err u | max err v | pseudo-iterations | wall [s] | us/cell-it |"
 echo "|---|---|---|---|---|---|---|"
 for n in $grids; do
   "$lcefsi" run "$root/scenes/cavity_re$re.toml" --out "$work/$n" \
     --set "fluid.grid.cells=[$n,1,$n]" >/dev/null 2>&1 || true
-  /usr/bin/python3 - "$work/$n" "$root/tests/data" "$re" "$n" <<'PY'
+  /usr/bin/python3 - "$work/$n" "$root/tests/data" "$re" "$n" "$csv" <<'PY'
 import csv, json, sys
 out, data, re, n = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 def table(f):
@@ -34,6 +39,8 @@ ev = max(abs(interp(f"{out}/line_v_horizontal.csv", "x", float(r["x"]), "u3") - 
 res = json.load(open(f"{out}/results.json"))
 conv = "" if res["converged"] else " (not converged)"
 print(f"| {re} | {n} x {n} | {eu:.4f} | {ev:.4f} | {res['iterations']}{conv} | {res['wall_time_s']['total']:.1f} | {res['us_per_cell_iteration']:.2f} |")
+with open(sys.argv[5], "a") as f:
+    f.write(f"{re},{n},{eu:.6g},{ev:.6g},{res['iterations']},{res['wall_time_s']['total']:.6g},{res['us_per_cell_iteration']:.6g}\n")
 PY
 done
 rm -rf "$work"
