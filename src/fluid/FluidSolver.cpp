@@ -307,7 +307,8 @@ ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
     du.row(l) = dv.transpose();
   }
   // grad u (rows x_m, columns components) = X^-1 dU
-  const Eigen::Matrix3d grad = x.partialPivLu().solve(du);
+  // closed-form 3 x 3 inverse: X is a well-conditioned cell-spacing matrix
+  const Eigen::Matrix3d grad = x.inverse() * du;
   const Vec3d s = v3(gr.face(d, i, j, k));
   State f;
   f[0] = 0.0;

@@ -18,14 +18,17 @@ template <typename Rhs>
 void block_thomas(const std::vector<Block>& a, std::vector<Block>& b,
                   std::vector<Block>& c, std::vector<Rhs>& r, std::size_t n)
 {
-  Eigen::PartialPivLU<Block> lu(b[0]);
-  c[0] = lu.solve(c[0]);
-  r[0] = lu.solve(r[0]);
+  // Closed-form 4 x 4 inverses (Eigen's cofactor kernel): the blocks carry
+  // the pseudo-time diagonal V / dtau and are well conditioned; a pivoted
+  // LU per block cost 3x more (profile in the README).
+  Block inv = b[0].inverse();
+  c[0] = inv * c[0];
+  r[0] = inv * r[0];
   for (std::size_t t = 1; t < n; ++t)
   {
-    lu.compute(b[t] - a[t] * c[t - 1]);
-    c[t] = lu.solve(c[t]);
-    r[t] = lu.solve(Rhs(r[t] - a[t] * r[t - 1]));
+    inv = (b[t] - a[t] * c[t - 1]).inverse();
+    c[t] = inv * c[t];
+    r[t] = inv * Rhs(r[t] - a[t] * r[t - 1]);
   }
   for (std::size_t t = n - 1; t-- > 0;)
     r[t] -= c[t] * r[t + 1];
