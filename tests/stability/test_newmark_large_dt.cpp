@@ -3,7 +3,7 @@
 //
 // [time] Hard cases stay stable: average acceleration with time steps far
 // beyond every period of the plate (unconditional stability).
-#include "../common/petsc_eigen.h"
+#include "../common/plate_helpers.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
 #include "time/Newmark.h"
@@ -18,13 +18,6 @@ using dolfinx::la::petsc::Vector;
 
 namespace
 {
-double energy(const Plate& p, Vec u, Vec v)
-{
-  const Eigen::MatrixXd M = test::dense(p.mass());
-  const Eigen::MatrixXd K = test::dense(p.stiffness());
-  const Eigen::VectorXd uu = test::dense(u), vv = test::dense(v);
-  return 0.5 * vv.dot(M * vv) + 0.5 * uu.dot(K * uu);
-}
 
 void run(double damping, double dt_over_t1, bool expect_conserved)
 {
@@ -35,13 +28,13 @@ void run(double damping, double dt_over_t1, bool expect_conserved)
   VecWAXPY(u0.vec(), 1.0, modes[1].shape.vec(), modes[0].shape.vec());
   time::Newmark nm(p.mass(), p.damping(), p.stiffness());
   nm.initialize(u0.vec(), v0.vec(), zero.vec());
-  const double e0 = energy(p, u0.vec(), v0.vec());
+  const double e0 = test::energy(p, u0.vec(), v0.vec());
   const double dt = dt_over_t1 * 2 * std::numbers::pi / modes[0].omega;
   double prev = e0;
   for (int n = 0; n < 500; ++n)
   {
     ASSERT_NO_THROW(nm.step(dt, zero.vec()));
-    const double e = energy(p, nm.u(), nm.v());
+    const double e = test::energy(p, nm.u(), nm.v());
     ASSERT_TRUE(std::isfinite(e));
     if (expect_conserved)
       // Round-off of a step ~ eps cond(S), cond(S) ~ cond(K) ~ 1e9 here

@@ -4,7 +4,7 @@
 // [time] Newmark (average acceleration) on the spline plate: energy
 // conservation, second order in dt, modal damping decay.
 #include "../common/ConvergenceTable.h"
-#include "../common/petsc_eigen.h"
+#include "../common/plate_helpers.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
 #include "time/Newmark.h"
@@ -25,13 +25,6 @@ PlateGeometry film(double damping)
   return {5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.33, damping};
 }
 
-double energy(const Plate& p, Vec u, Vec v)
-{
-  const Eigen::MatrixXd M = test::dense(p.mass());
-  const Eigen::MatrixXd K = test::dense(p.stiffness());
-  const Eigen::VectorXd uu = test::dense(u), vv = test::dense(v);
-  return 0.5 * vv.dot(M * vv) + 0.5 * uu.dot(K * uu);
-}
 } // namespace
 
 TEST(Newmark, UndampedEnergyIsConserved)
@@ -44,28 +37,21 @@ TEST(Newmark, UndampedEnergyIsConserved)
   Vector f(p.create_vector(), false), u0(p.create_vector(), false),
       v0(p.create_vector(), false), zero(p.create_vector(), false);
   p.pressure_load([](Point x) { return 1.0 + 1e3 * x[0]; }, f.vec());
-  KSP ksp;
-  KSPCreate(PETSC_COMM_SELF, &ksp);
-  KSPSetType(ksp, KSPPREONLY);
-  PC pc;
-  KSPGetPC(ksp, &pc);
-  PCSetType(pc, PCLU);
-  KSPSetOperators(ksp, p.stiffness(), p.stiffness());
-  KSPSolve(ksp, f.vec(), u0.vec());
-  KSPDestroy(&ksp);
+  VecCopy(test::solve_static(p, f.vec()).vec(), u0.vec());
 
   time::Newmark nm(p.mass(), nullptr, p.stiffness());
   nm.initialize(u0.vec(), v0.vec(), zero.vec());
-  const double e0 = energy(p, u0.vec(), v0.vec());
+  const double e0 = test::energy(p, u0.vec(), v0.vec());
   const double dt = 2 * std::numbers::pi / modes[0].omega / 40;
   double worst = 0.0;
   for (int n = 0; n < 1000; ++n)
   {
     nm.step(dt, zero.vec());
     if (n % 50 == 49)
-      worst = std::max(worst, std::abs(energy(p, nm.u(), nm.v()) / e0 - 1.0));
+      worst = std::max(worst,
+                       std::abs(test::energy(p, nm.u(), nm.v()) / e0 - 1.0));
   }
-  worst = std::max(worst, std::abs(energy(p, nm.u(), nm.v()) / e0 - 1.0));
+  worst = std::max(worst, std::abs(test::energy(p, nm.u(), nm.v()) / e0 - 1.0));
   std::printf("energy drift over 1000 steps: %.2e\n", worst);
   EXPECT_LT(worst, 1e-10);
 }

@@ -5,6 +5,7 @@
 // beam theory and closed-form photo-bending.
 #include "../common/ConvergenceTable.h"
 #include "../common/csv.h"
+#include "../common/plate_helpers.h"
 #include "common/petsc.h"
 #include "photo/photostrain.h"
 #include "plate/SplinePlate.h"
@@ -37,21 +38,6 @@ PlateGeometry square(double nu)
   return {1e-2, 1e-2, 1e-4, 1000.0, 2e9, nu, 0.0};
 }
 
-/// Solve K w = f for the plate.
-dolfinx::la::petsc::Vector solve_static(const Plate& p, Vec f)
-{
-  dolfinx::la::petsc::Vector w(p.create_vector(), false);
-  KSP ksp;
-  KSPCreate(PETSC_COMM_SELF, &ksp);
-  KSPSetType(ksp, KSPPREONLY);
-  PC pc;
-  KSPGetPC(ksp, &pc);
-  PCSetType(pc, PCLU);
-  KSPSetOperators(ksp, p.stiffness(), p.stiffness());
-  KSPSolve(ksp, f, w.vec());
-  KSPDestroy(&ksp);
-  return w;
-}
 } // namespace
 
 TEST(PlateSpline, SquareCantileverAgainstLeissa)
@@ -149,7 +135,7 @@ TEST(PlateSpline, UniformPhotoMomentBendsExactly)
   const double M = 2.5e-3; // N
   dolfinx::la::petsc::Vector f(p.create_vector(), false);
   p.photo_moment_load({M, 0.0, 0.0}, f.vec());
-  auto w = solve_static(p, f.vec());
+  auto w = test::solve_static(p, f.vec());
   const double D = p.flexural_rigidity();
   const double tip = M * g.length * g.length / (2 * D);
   double worst = 0.0;
@@ -182,7 +168,7 @@ TEST(PlateSpline, PhotoBentStripMatchesBeamTheory)
     const auto r = photo::resultants({g.youngs_modulus, nu}, m, 0.0);
     dolfinx::la::petsc::Vector f(p.create_vector(), false);
     p.photo_moment_load(r.moment, f.vec());
-    auto w = solve_static(p, f.vec());
+    auto w = test::solve_static(p, f.vec());
     const double beam = -6.0 * m[1] * g.length * g.length / (h * h * h);
     const double tip = p.evaluate(w.vec(), {g.length, 0.5 * g.width});
     const double err = std::abs(tip / beam - 1.0);
