@@ -153,12 +153,12 @@ std::array<double, 4> mms_source(const Vec3& x)
 }
 
 /// RMS errors (u, p) of the manufactured solution on a skewed grid of n x n
-std::array<double, 2> mms_errors(int n)
+std::array<double, 2> mms_errors(int n, bool three_d = false)
 {
   BoxGridParameters g;
-  g.cells = {n, 1, n};
+  g.cells = {n, three_d ? n : 1, n};
   g.origin = {0.2, 0.0, -0.1};
-  g.length = {1.3, 0.1, 1.1};
+  g.length = {1.3, three_d ? 0.9 : 0.1, 1.1};
   auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
                                      std::array<bool, 3>{false, false, false},
                                      perturbed_box_nodes(g, 0.06));
@@ -177,7 +177,8 @@ std::array<double, 2> mms_errors(int n)
       return {e[1], e[2], e[3]};
     };
   }
-  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  if (!three_d)
+    p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
   // one outflow face fixes the pressure level (with velocity given on every
   // face, the discrete boundary mass flux of the exact field is not exactly
   // zero and no steady state would exist)
@@ -197,24 +198,28 @@ std::array<double, 2> mms_errors(int n)
   {
     double a[2] = {0, 0}, b[2];
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-      {
-        a[0] += s.cell_state(i, 0, k)[0] - mms_exact(grid->centre(i, 0, k))[0];
-        a[1] += 1;
-      }
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        {
+          a[0]
+              += s.cell_state(i, j, k)[0] - mms_exact(grid->centre(i, j, k))[0];
+          a[1] += 1;
+        }
     MPI_Allreduce(a, b, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     pmean = -b[0] / b[1];
     std::printf("MMS n = %d: mean pressure offset %.3e\n", n, -pmean);
   }
   for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-    for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-    {
-      const auto q = s.cell_state(i, 0, k);
-      const auto e = mms_exact(grid->centre(i, 0, k));
-      sums[0] += std::pow(q[1] - e[1], 2) + std::pow(q[3] - e[3], 2);
-      sums[1] += std::pow(q[0] - (e[0] - pmean), 2);
-      sums[2] += 1.0;
-    }
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto q = s.cell_state(i, j, k);
+        const auto e = mms_exact(grid->centre(i, j, k));
+        sums[0] += std::pow(q[1] - e[1], 2) + std::pow(q[2], 2)
+                   + std::pow(q[3] - e[3], 2);
+        sums[1] += std::pow(q[0] - (e[0] - pmean), 2);
+        sums[2] += 1.0;
+      }
   MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   std::printf("MMS n = %d: %d iterations, %.2f s\n", n, r.iterations,
               r.wall_time_s);
@@ -279,4 +284,22 @@ TEST(FluidPoiseuille, PeriodicChannelDrivenByABodyForce)
   std::printf("periodic channel: %d iterations, max error %.2e\n", r.iterations,
               all);
   EXPECT_LT(all, 1e-9);
+}
+
+TEST(FluidManufactured, SecondOrderOnASkewed3DGrid)
+{
+  // The same field on a genuinely 3-D curvilinear grid (all three
+  // directions perturbed and swept), velocity given on the y faces too.
+  test::ConvergenceTable tu("3-D manufactured solution, RMS velocity error");
+  test::ConvergenceTable tp("3-D manufactured solution, RMS pressure error");
+  for (int n : {6, 12, 18})
+  {
+    const auto e = mms_errors(n, true);
+    tu.add(n, e[0]);
+    tp.add(n, e[1]);
+  }
+  tu.print();
+  tp.print();
+  EXPECT_GE(tu.fitted_order(), 1.8);
+  EXPECT_GE(tp.fitted_order(), 1.5);
 }
