@@ -7,6 +7,7 @@
 #include "common/petsc.h"
 #include "fluid/impl/block_tridiagonal.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <petscdmda.h>
@@ -834,6 +835,7 @@ SteadyResult FluidSolver::solve_steady()
   timer.start();
   std::array<double, 4> r0{};
   const Box& o = _grid->owned();
+  auto last_report = std::chrono::steady_clock::now();
   for (int it = 0;; ++it)
   {
     update_ghosts();
@@ -854,6 +856,21 @@ SteadyResult FluidSolver::solve_steady()
     res.residual = norms;
     res.iterations = it;
     res.history.emplace_back(it, worst);
+    // progress on rank 0 about every 5 s, with a guess of the iterations
+    // left from the mean convergence rate so far
+    if (std::chrono::steady_clock::now() - last_report
+        > std::chrono::seconds(5))
+    {
+      last_report = std::chrono::steady_clock::now();
+      const double drop = worst_rel > 0.0 ? worst_rel : 1.0;
+      const double rate = it > 0 ? std::log(drop) / it : 0.0;
+      const std::string left
+          = rate < 0.0 ? fmt::format("~{:.0f}", std::log(_p.rtol / drop) / rate)
+                       : std::string("?");
+      log::info("fluid: pseudo-iteration {}, residual {:.3e} (drop {:.2e} of "
+                "{:.0e}), {} iterations left at the mean rate",
+                it, worst, drop, _p.rtol, left);
+    }
     if (!finite)
     {
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
