@@ -1481,6 +1481,13 @@ std::string describe(const Scene& scene)
         fluid_viscosity(scene),
         u * l * fluid_density(scene) / fluid_viscosity(scene),
         fluid_beta(scene), scene.fluid.cfl);
+    // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
+    const double us = g.cells[1] == 1 ? 1.8 : 2.3;
+    const double cells
+        = static_cast<double>(g.cells[0]) * g.cells[1] * g.cells[2];
+    out += fmt::format("  estimated cost         {:.3g} s per 1000 "
+                       "pseudo-iterations ({} us per cell-iteration)\n",
+                       1e-3 * us * cells, us);
   }
   if (e.structure)
   {
@@ -1495,10 +1502,29 @@ std::string describe(const Scene& scene)
           "divisions\n",
           scene.plate.degree, n[0], n[1]);
     out += "  time                   Newmark (average acceleration)\n";
-    out += fmt::format(
-        "  steps                  {} of {:.6g} s to {:.6g} s\n",
-        static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9)),
-        scene.time.dt, scene.time.end);
+    const long steps
+        = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
+    out += fmt::format("  steps                  {} of {:.6g} s to {:.6g} s\n",
+                       steps, scene.time.dt, scene.time.end);
+    if (scene.plate.model == PlateModel::Spline)
+    {
+      // Newmark step time measured by bench/bench_plate (one core):
+      // 0.031, 0.12, 0.80, 6.3 ms at 99, 323, 1155, 4355 unknowns;
+      // interpolated log-log.
+      constexpr std::array<double, 4> bn = {99, 323, 1155, 4355};
+      constexpr std::array<double, 4> bt
+          = {0.031e-3, 0.123e-3, 0.80e-3, 6.31e-3};
+      const double un = static_cast<double>(n[0] + 1) * (n[1] + 3);
+      int m = 0;
+      while (m < 2 && un > bn[m + 1])
+        ++m;
+      const double slope
+          = std::log(bt[m + 1] / bt[m]) / std::log(bn[m + 1] / bn[m]);
+      const double t_step = bt[m] * std::pow(un / bn[m], slope);
+      out += fmt::format("  estimated cost         {:.3g} s of time stepping "
+                         "(bench_plate timings)\n",
+                         steps * t_step);
+    }
   }
   return out;
 }
