@@ -185,11 +185,22 @@ KeySpec int_key(std::string key, Ref ref, int lo, int hi, std::string doc)
           { return fmt::format("{}", ref(const_cast<Scene&>(d.scene))); }};
 }
 
-template <typename Ref>
-KeySpec int_pair_key(std::string key, Ref ref, int lo, int hi, std::string doc)
+/// The TOML spelling [a, b, ...] of a numeric array.
+template <typename T, std::size_t N>
+std::string array_text(const std::array<T, N>& v)
 {
-  std::string allowed
-      = fmt::format("an array of two integers in [{}, {}]", lo, hi);
+  std::string t = "[";
+  for (std::size_t i = 0; i < N; ++i)
+    t += fmt::format("{}{}", i == 0 ? "" : ", ", v[i]);
+  return t + "]";
+}
+
+/// An array of N integers, each in [lo, hi].
+template <std::size_t N, typename Ref>
+KeySpec int_array_key(std::string key, Ref ref, int lo, int hi, std::string doc)
+{
+  std::string allowed = fmt::format("an array of {} integers in [{}, {}]",
+                                    N == 2 ? "two" : "three", lo, hi);
   return {key,
           "",
           allowed,
@@ -197,10 +208,10 @@ KeySpec int_pair_key(std::string key, Ref ref, int lo, int hi, std::string doc)
           [ref, lo, hi, allowed](const toml::node& n, Draft& d) -> std::string
           {
             const auto* a = n.as_array();
-            if (!a || a->size() != 2)
+            if (!a || a->size() != N)
               return "expected " + allowed;
-            std::array<int, 2> out{};
-            for (std::size_t i = 0; i < 2; ++i)
+            std::array<int, N> out{};
+            for (std::size_t i = 0; i < N; ++i)
             {
               const auto* e = a->get(i);
               if (!e->is_integer())
@@ -214,10 +225,7 @@ KeySpec int_pair_key(std::string key, Ref ref, int lo, int hi, std::string doc)
             return {};
           },
           [ref](const Draft& d)
-          {
-            const auto& v = ref(const_cast<Scene&>(d.scene));
-            return fmt::format("[{}, {}]", v[0], v[1]);
-          }};
+          { return array_text(ref(const_cast<Scene&>(d.scene))); }};
 }
 
 template <typename Ref>
@@ -249,45 +257,7 @@ KeySpec real3_key(std::string key, Ref ref, std::string unit, Bounds b,
             return {};
           },
           [ref](const Draft& d)
-          {
-            const auto& v = ref(const_cast<Scene&>(d.scene));
-            return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
-          }};
-}
-
-template <typename Ref>
-KeySpec int3_key(std::string key, Ref ref, int lo, int hi, std::string doc)
-{
-  std::string allowed
-      = fmt::format("an array of three integers in [{}, {}]", lo, hi);
-  return {key,
-          "",
-          allowed,
-          doc,
-          [ref, lo, hi, allowed](const toml::node& n, Draft& d) -> std::string
-          {
-            const auto* a = n.as_array();
-            if (!a || a->size() != 3)
-              return "expected " + allowed;
-            std::array<int, 3> out{};
-            for (std::size_t i = 0; i < 3; ++i)
-            {
-              const auto* e = a->get(i);
-              if (!e->is_integer())
-                return "expected " + allowed;
-              const auto v = e->as_integer()->get();
-              if (v < lo || v > hi)
-                return "must be " + allowed;
-              out[i] = static_cast<int>(v);
-            }
-            ref(d.scene) = out;
-            return {};
-          },
-          [ref](const Draft& d)
-          {
-            const auto& v = ref(const_cast<Scene&>(d.scene));
-            return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
-          }};
+          { return array_text(ref(const_cast<Scene&>(d.scene))); }};
 }
 
 /// A number, or a word meaning "derive it" (stored as nullopt).
@@ -452,10 +422,10 @@ std::vector<KeySpec> make_specs()
       [](Draft& d, PlateModel m) { d.scene.plate.model = m; },
       [](const Draft& d) { return d.scene.plate.model; },
       "plate discretisation: cubic B-splines or finite elements"));
-  k.push_back(int_pair_key("plate.elements", LCEFSI_REF(plate.elements), 1,
-                           4096,
-                           "spline: intervals (N_x, N_y); fe: mesh "
-                           "divisions along x and y"));
+  k.push_back(int_array_key<2>("plate.elements", LCEFSI_REF(plate.elements), 1,
+                               4096,
+                               "spline: intervals (N_x, N_y); fe: mesh "
+                               "divisions along x and y"));
   k.push_back(int_key("plate.degree", LCEFSI_REF(plate.degree), 2, 3,
                       "fe only: Lagrange degree (C0 interior penalty)"));
   k.push_back({"plate.mesh", "", "a path to an existing gmsh .msh file",
@@ -568,8 +538,9 @@ std::vector<KeySpec> make_specs()
       [](Draft& d, FluidGridType t) { d.scene.fluid.grid.type = t; },
       [](const Draft& d) { return d.scene.fluid.grid.type; },
       "grid generator"));
-  k.push_back(int3_key("fluid.grid.cells", LCEFSI_REF(fluid.grid.cells), 1,
-                       100000, "cells along x, y, z (y = 1: a 2-D scene)"));
+  k.push_back(int_array_key<3>("fluid.grid.cells", LCEFSI_REF(fluid.grid.cells),
+                               1, 100000,
+                               "cells along x, y, z (y = 1: a 2-D scene)"));
   k.push_back(real3_key("fluid.grid.origin", LCEFSI_REF(fluid.grid.origin), "m",
                         any_real, "lower corner of the box"));
   k.push_back(real3_key("fluid.grid.length", LCEFSI_REF(fluid.grid.length), "m",
