@@ -488,6 +488,23 @@ void FluidSolver::compute_residual()
           }
         }
   }
+  // physical-time term on the momentum rows (Eq. 19): V (a0 Q + a1 Q^n +
+  // a2 Q^(n-1)), the weights already divided by dt
+  if (_bdf[0] != 0.0)
+  {
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        {
+          const auto id = 4 * o(i, j, k);
+          const auto ig = 4 * gr.ghosted()(i, j, k);
+          const double v = gr.volume(i, j, k);
+          for (int c = 1; c < 4; ++c)
+            _r[id + c] += v
+                          * (_bdf[0] * _ql[ig + c] + _bdf[1] * _qn[id + c]
+                             + _bdf[2] * _qnm1[id + c]);
+        }
+  }
 }
 
 void FluidSolver::compute_pseudo_time_steps()
@@ -570,7 +587,9 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         a[t] = -lo.ap - lo.nv * ip;
         b[t] = up.ap - lo.am + (up.nv + lo.nv) * ip;
         c[t] = up.am - up.nv * ip;
-        b[t].diagonal().array() += gr.volume(ci[0], ci[1], ci[2]) / _dtau[id];
+        const double vol = gr.volume(ci[0], ci[1], ci[2]);
+        for (int q = 0; q < 4; ++q)
+          b[t](q, q) += diagonal(id, vol, q);
         r[t] = State(rhs[4 * id], rhs[4 * id + 1], rhs[4 * id + 2],
                      rhs[4 * id + 3]);
       }
@@ -828,11 +847,42 @@ const std::vector<double>& FluidSolver::residual()
   return _r;
 }
 
-SteadyResult FluidSolver::solve_steady()
+std::pair<Idx3, double> FluidSolver::worst_cell() const
 {
-  SteadyResult res;
-  Timer timer;
-  timer.start();
+  const Box& o = _grid->owned();
+  struct
+  {
+    double v;
+    int rank;
+  } mine{-1.0, 0}, all{};
+  MPI_Comm_rank(_grid->comm(), &mine.rank);
+  Idx where{o.lo[0], o.lo[1], o.lo[2]};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        for (int c = 0; c < 4; ++c)
+        {
+          const double v = _r[4 * o(i, j, k) + c] / _grid->volume(i, j, k);
+          const double m = std::isfinite(v)
+                               ? std::abs(v)
+                               : std::numeric_limits<double>::max();
+          if (m > mine.v)
+          {
+            mine.v = m;
+            where = {i, j, k};
+          }
+        }
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, _grid->comm());
+  MPI_Bcast(where.data(), 3, MPI_INT32_T, all.rank, _grid->comm());
+  return {where, all.v};
+}
+
+FluidSolver::PseudoRun
+FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
+                            std::vector<std::pair<int, double>>* history,
+                            bool progress, const std::string& where)
+{
+  PseudoRun res;
   std::array<double, 4> r0{};
   const Box& o = _grid->owned();
   auto last_report = std::chrono::steady_clock::now();
@@ -842,79 +892,63 @@ SteadyResult FluidSolver::solve_steady()
     LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
     compute_residual();
     const auto norms = residual_norms(_r);
+    // an equation has converged when its residual dropped by rtol or is
+    // below the floor atol; the drop is measured over the equations whose
+    // first residual was above the floor (the others start converged)
     double worst = 0.0, worst_rel = 0.0;
-    bool finite = true;
+    bool finite = true, done = true;
     for (int c = 0; c < 4; ++c)
     {
       if (it == 0)
         r0[c] = norms[c];
       finite &= std::isfinite(norms[c]);
       worst = std::max(worst, norms[c]);
-      if (r0[c] > 0.0)
+      if (r0[c] > atol)
         worst_rel = std::max(worst_rel, norms[c] / r0[c]);
+      done &= norms[c] <= std::max(rtol * r0[c], atol);
     }
     res.residual = norms;
     res.iterations = it;
-    res.history.emplace_back(it, worst);
+    res.worst = worst;
+    res.drop = worst_rel;
+    if (history)
+      history->emplace_back(it, worst);
     // progress on rank 0 about every 5 s, with a guess of the iterations
     // left from the mean convergence rate so far
-    if (std::chrono::steady_clock::now() - last_report
-        > std::chrono::seconds(5))
+    if (progress
+        && std::chrono::steady_clock::now() - last_report
+               > std::chrono::seconds(5))
     {
       last_report = std::chrono::steady_clock::now();
       const double drop = worst_rel > 0.0 ? worst_rel : 1.0;
       const double rate = it > 0 ? std::log(drop) / it : 0.0;
       const std::string left
-          = rate < 0.0 ? fmt::format("~{:.0f}", std::log(_p.rtol / drop) / rate)
+          = rate < 0.0 ? fmt::format("~{:.0f}", std::log(rtol / drop) / rate)
                        : std::string("?");
       log::info("fluid: pseudo-iteration {}, residual {:.3e} (drop {:.2e} of "
                 "{:.0e}), {} iterations left at the mean rate",
-                it, worst, drop, _p.rtol, left);
+                it, worst, drop, rtol, left);
     }
     if (!finite)
     {
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
       _ql = nullptr;
-      // name the worst cell (collectively)
-      struct
-      {
-        double v;
-        int rank;
-      } mine{0.0, 0}, all{};
-      MPI_Comm_rank(_grid->comm(), &mine.rank);
-      Idx where{0, 0, 0};
-      for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-        for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-          for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-            for (int c = 0; c < 4; ++c)
-            {
-              const double v = _r[4 * o(i, j, k) + c];
-              const double m = std::isfinite(v)
-                                   ? std::abs(v)
-                                   : std::numeric_limits<double>::max();
-              if (m > mine.v)
-              {
-                mine.v = m;
-                where = {i, j, k};
-              }
-            }
-      MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, _grid->comm());
-      MPI_Bcast(where.data(), 3, MPI_INT32_T, all.rank, _grid->comm());
+      const auto [cell, value] = worst_cell();
       throw Divergence(fmt::format(
-          "fluid: non-finite residual at pseudo-iteration {}, worst cell ({}, "
-          "{}, {}); residual norms (continuity, momentum) = ({:.3e}, {:.3e}, "
-          "{:.3e}, {:.3e})",
-          it, where[0], where[1], where[2], norms[0], norms[1], norms[2],
+          "fluid: non-finite residual {}at pseudo-iteration {}, worst cell "
+          "({}, {}, {}); residual norms (continuity, momentum) = ({:.3e}, "
+          "{:.3e}, {:.3e}, {:.3e})",
+          where, it, cell[0], cell[1], cell[2], norms[0], norms[1], norms[2],
           norms[3]));
     }
-    if (worst_rel <= _p.rtol || worst <= _p.atol)
+    if (done)
     {
       res.converged = true;
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
       _ql = nullptr;
       break;
     }
-    if (it >= _p.max_iterations)
+    if (it >= max_iterations)
     {
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
       _ql = nullptr;
@@ -935,9 +969,9 @@ SteadyResult FluidSolver::solve_steady()
             for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
             {
               const auto id = o(i, j, k);
-              const double dv = _grid->volume(i, j, k) / _dtau[id];
+              const double v = _grid->volume(i, j, k);
               for (int c = 0; c < 4; ++c)
-                _x2[4 * id + c] = dv * _x1[4 * id + c];
+                _x2[4 * id + c] = diagonal(id, v, c) * _x1[4 * id + c];
             }
       sweep(d, _x2, _x1);
       last = d;
@@ -950,6 +984,11 @@ SteadyResult FluidSolver::solve_steady()
       q[m] += _x1[m];
     LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
   }
+  return res;
+}
+
+void FluidSolver::fix_pressure_level()
+{
   // With no outflow the pressure level is free (only gradients enter the
   // momentum balance, and the residual is gauge invariant): fix it so the
   // volume-weighted mean pressure is zero, independently of the iteration
@@ -959,29 +998,96 @@ SteadyResult FluidSolver::solve_steady()
     level_fixed |= b.type == BoundaryType::Outflow;
   for (const auto& bp : _p.patches)
     level_fixed |= bp.condition.type == BoundaryType::Outflow;
-  if (!level_fixed)
-  {
-    PetscScalar* q;
-    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
-    double sums[2] = {0.0, 0.0}, all[2];
-    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-        {
-          const double v = _grid->volume(i, j, k);
-          sums[0] += v * q[4 * o(i, j, k)];
-          sums[1] += v;
-        }
-    MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, _grid->comm());
-    const double mean = all[0] / all[1];
-    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-          q[4 * o(i, j, k)] -= mean;
-    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
-  }
+  if (level_fixed)
+    return;
+  const Box& o = _grid->owned();
+  PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+  double sums[2] = {0.0, 0.0}, all[2];
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const double v = _grid->volume(i, j, k);
+        sums[0] += v * q[4 * o(i, j, k)];
+        sums[1] += v;
+      }
+  MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, _grid->comm());
+  const double mean = all[0] / all[1];
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        q[4 * o(i, j, k)] -= mean;
+  LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+}
+
+SteadyResult FluidSolver::solve_steady()
+{
+  SteadyResult res;
+  Timer timer;
+  timer.start();
+  _bdf = {0.0, 0.0, 0.0};
+  const PseudoRun run = pseudo_iterate(_p.rtol, _p.atol, _p.max_iterations,
+                                       &res.history, true, "");
+  res.iterations = run.iterations;
+  res.converged = run.converged;
+  res.residual = run.residual;
+  fix_pressure_level();
   timer.stop();
   res.wall_time_s = timer.seconds();
+  return res;
+}
+
+void FluidSolver::start_unsteady(double t0)
+{
+  _time = t0;
+  _step = 0;
+  _dt_last = 0.0;
+  const PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
+  _qn.assign(q, q + _r.size());
+  _qnm1 = _qn;
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
+}
+
+StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
+{
+  LCEFSI_CHECK(dt > 0.0 && std::isfinite(dt),
+               "fluid: time step dt = {} s must be > 0", dt);
+  LCEFSI_CHECK(!_qn.empty(), "fluid: advance() before start_unsteady()");
+  // BDF weights over dt (notes Sec. 4): BDF1 on the first step, then
+  // variable-step BDF2 with w = dt_n / dt_(n-1)
+  if (_step == 0)
+    _bdf = {1.0 / dt, -1.0 / dt, 0.0};
+  else
+  {
+    const double w = dt / _dt_last;
+    _bdf = {(1.0 + 2.0 * w) / ((1.0 + w) * dt), -(1.0 + w) / dt,
+            w * w / ((1.0 + w) * dt)};
+  }
+  StepResult res;
+  res.step = _step + 1;
+  const PseudoRun run
+      = pseudo_iterate(p.rtol, p.atol, p.max_subiterations, nullptr, false,
+                       fmt::format("in time step {} ", res.step));
+  res.subiterations = run.iterations;
+  res.converged = run.converged;
+  res.residual = run.residual;
+  res.residual_max = run.worst;
+  res.residual_drop = run.drop;
+  res.worst_cell = worst_cell().first;
+  fix_pressure_level();
+  // shift the time levels
+  const PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
+  std::swap(_qnm1, _qn);
+  _qn.assign(q, q + _r.size());
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
+  _time += dt;
+  _dt_last = dt;
+  ++_step;
+  _bdf = {0.0, 0.0, 0.0};
+  res.time = _time;
   return res;
 }
 

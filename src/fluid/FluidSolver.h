@@ -103,6 +103,36 @@ struct SteadyResult
   double wall_time_s = 0.0;
 };
 
+/// Sub-iteration control of a physical time step (dual time stepping).
+struct DualTimeParameters
+{
+  /// Stop when every equation's residual fell by this factor from the
+  /// step's first sub-iteration [-]
+  double rtol = 1e-3;
+  /// ... or when every residual is below this floor [m/s^2]
+  double atol = 1e-10;
+  /// Sub-iteration limit per step
+  int max_subiterations = 50;
+};
+
+/// Outcome of one physical time step.
+struct StepResult
+{
+  /// Step number (1 = the first step from the initial state)
+  int step = 0;
+  /// Time at the end of the step [s]
+  double time = 0.0;
+  /// Sub-iterations taken
+  int subiterations = 0;
+  bool converged = false;
+  /// Final residual norms per equation (continuity, momentum x, y, z)
+  std::array<double, 4> residual{};
+  /// Largest of them, and its drop relative to the first sub-iteration
+  double residual_max = 0.0, residual_drop = 0.0;
+  /// Cell with the largest |R| / V at the end of the step
+  Idx3 worst_cell{};
+};
+
 /// @brief Artificial-compressibility finite-volume solver for incompressible
 /// Navier-Stokes on a curvilinear structured grid (paper Eqs. 14-17; notes
 /// Secs. 1-6).
@@ -149,6 +179,22 @@ public:
   /// @throws lcefsi::Divergence naming iteration, cell and residual on NaN
   SteadyResult solve_steady();
 
+  /// @brief Start physical time stepping at time t0 from the current state.
+  void start_unsteady(double t0);
+
+  /// @brief Advance one physical step of size dt (notes Sec. 4): BDF2 on
+  /// the momentum rows (BDF1 on the first step after start_unsteady, and
+  /// variable-step BDF2 weights when dt changes), pseudo-time
+  /// sub-iterations of the AF-ADI scheme until the residual dropped by
+  /// p.rtol or fell below p.atol, or p.max_subiterations. A step that ends
+  /// unconverged is returned as such (the caller decides).
+  /// @throws lcefsi::Divergence naming step, sub-iteration, cell and
+  /// residual on a non-finite residual
+  StepResult advance(double dt, const DualTimeParameters& p);
+
+  /// @return Physical time [s] of the current state
+  double time() const { return _time; }
+
   /// @return The grid
   const Grid& grid() const { return *_grid; }
   /// @return Parameters
@@ -183,6 +229,28 @@ public:
   std::array<double, 4> residual_norms(const std::vector<double>& r) const;
 
 private:
+  /// Result of a run of pseudo-iterations
+  struct PseudoRun
+  {
+    int iterations = 0;
+    bool converged = false;
+    std::array<double, 4> residual{};
+    double worst = 0.0, drop = 1.0;
+  };
+  /// Pseudo-iterate until the residual dropped by rtol or fell below atol,
+  /// or max_iterations; `history` (optional) receives every residual
+  PseudoRun pseudo_iterate(double rtol, double atol, int max_iterations,
+                           std::vector<std::pair<int, double>>* history,
+                           bool progress, const std::string& where);
+  /// Cell with the largest |R_c| / V over all ranks (non-finite first)
+  std::pair<Idx3, double> worst_cell() const;
+  /// Set the volume-mean pressure to zero when no outflow fixes it
+  void fix_pressure_level();
+  /// Diagonal V / dtau + V a0 / dt I_p of cell (owned index id), row c
+  double diagonal(std::int64_t id, double volume, int c) const
+  {
+    return volume / _dtau[id] + (c > 0 ? volume * _bdf[0] : 0.0);
+  }
   void update_ghosts();
   void compute_residual();
   void compute_pseudo_time_steps();
@@ -213,6 +281,12 @@ private:
   const PetscScalar* _ql = nullptr; ///< local array during an iteration
   std::vector<double> _r, _dtau, _x1, _x2, _dq;
   std::vector<double> _source; ///< V s per owned cell, empty if none
+  // dual time stepping: BDF weights over dt (0 in steady runs), Q at the
+  // two previous time levels (owned cells), time, step and last dt
+  std::array<double, 3> _bdf{0.0, 0.0, 0.0};
+  std::vector<double> _qn, _qnm1;
+  double _time = 0.0, _dt_last = 0.0;
+  int _step = 0;
 };
 
 } // namespace lcefsi::fluid

@@ -6,7 +6,8 @@ add_executable(verification_tests
   test_newmark.cpp
   test_film.cpp
   test_fluid_steady.cpp
-  test_fluid_cavity.cpp)
+  test_fluid_cavity.cpp
+  test_fluid_unsteady.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(verification_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
@@ -23,3 +24,5 @@ lcefsi_add_test(NAME verification_fluid_cavity LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCavity.*)
 lcefsi_add_test(NAME verification_fluid_manufactured LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidManufactured.*)
+lcefsi_add_test(NAME verification_fluid_taylor_green LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.*)

@@ -1,0 +1,204 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [fluid] Dual time stepping: the decaying Taylor-Green vortex on a periodic
+// box, observed order 2 in space and 2 in time.
+#include "../common/ConvergenceTable.h"
+#include "fluid/FluidSolver.h"
+#include "fluid/generators.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <memory>
+#include <numbers>
+
+using namespace lcefsi;
+using namespace lcefsi::fluid;
+
+namespace
+{
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+// 2-D Taylor-Green vortex in the x-z plane (exact Navier-Stokes solution):
+// u = -cos x sin z F, w = sin x cos z F, p / rho = -(cos 2x + cos 2z) F^2 / 4,
+// F = exp(-2 nu t).
+std::array<double, 4> exact(const Vec3& x, double nu, double t)
+{
+  const double f = std::exp(-2.0 * nu * t);
+  return {-0.25 * (std::cos(2 * x[0]) + std::cos(2 * x[2])) * f * f,
+          -std::cos(x[0]) * std::sin(x[2]) * f, 0.0,
+          std::sin(x[0]) * std::cos(x[2]) * f};
+}
+
+struct Vortex
+{
+  std::shared_ptr<Grid> grid;
+  std::unique_ptr<FluidSolver> solver;
+};
+
+// beta sets the pseudo-sound speed: larger beta converges the sub-iterations
+// faster (98 sub-iterations a step at beta = 16 against 200 at 4, CFL 10,
+// 16^2, a drop of 1e-9) but adds upwind dissipation (spatial error x3 at
+// beta = 64)
+Vortex vortex(int n, double nu, double beta)
+{
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  g.length = {two_pi, 0.1, two_pi};
+  Vortex v;
+  v.grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                  std::array<bool, 3>{true, false, true},
+                                  box_nodes(g));
+  FluidParameters p;
+  p.density = 1.0;
+  p.viscosity = nu;
+  p.beta = beta;
+  p.cfl = 10.0;
+  using B = BoundaryType;
+  p.boundary[0].type = p.boundary[1].type = B::Periodic;
+  p.boundary[4].type = p.boundary[5].type = B::Periodic;
+  p.boundary[2].type = p.boundary[3].type = B::Symmetry;
+  v.solver = std::make_unique<FluidSolver>(v.grid, p);
+  v.solver->set([nu](const Vec3& x) { return exact(x, nu, 0.0); });
+  return v;
+}
+
+/// Run to time `end` with `steps` steps, sub-iterations converged far below
+/// the truncation error.
+void run(FluidSolver& s, double end, int steps)
+{
+  DualTimeParameters dt;
+  dt.rtol = 1e-9;
+  dt.atol = 1e-10;
+  dt.max_subiterations = 1000;
+  s.start_unsteady(0.0);
+  for (int m = 0; m < steps; ++m)
+  {
+    const StepResult r = s.advance(end / steps, dt);
+    ASSERT_TRUE(r.converged)
+        << "step " << r.step << " residual " << r.residual_max;
+  }
+  EXPECT_NEAR(s.time(), end, 1e-12 * end);
+}
+
+/// RMS velocity error against the exact solution at time t.
+double velocity_error(const FluidSolver& s, double nu, double t)
+{
+  const Grid& g = s.grid();
+  const Box& o = g.owned();
+  double a[2] = {0, 0};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto q = s.cell_state(i, j, k);
+        const auto x = exact(g.centre(i, j, k), nu, t);
+        a[0] += std::pow(q[1] - x[1], 2) + std::pow(q[3] - x[3], 2);
+        a[1] += 1.0;
+      }
+  double b[2];
+  MPI_Allreduce(a, b, 2, MPI_DOUBLE, MPI_SUM, g.comm());
+  return std::sqrt(b[0] / b[1]);
+}
+
+/// RMS (velocity, pressure - its mean) difference between two states of
+/// the same grid.
+std::array<double, 2> difference(const FluidSolver& a, const FluidSolver& b)
+{
+  const Box& o = a.grid().owned();
+  double s[4] = {0, 0, 0, 0};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto qa = a.cell_state(i, j, k), qb = b.cell_state(i, j, k);
+        s[0] += (qa.tail<3>() - qb.tail<3>()).squaredNorm();
+        s[1] += qa[0] - qb[0];
+        s[2] += std::pow(qa[0] - qb[0], 2);
+        s[3] += 1.0;
+      }
+  double g[4];
+  MPI_Allreduce(s, g, 4, MPI_DOUBLE, MPI_SUM, a.grid().comm());
+  const double mean = g[1] / g[3];
+  return {std::sqrt(g[0] / g[3]),
+          std::sqrt(std::max(0.0, g[2] / g[3] - mean * mean))};
+}
+
+/// RMS of the pressure error with its mean removed.
+double pressure_error(const FluidSolver& s, double nu, double t)
+{
+  const Grid& g = s.grid();
+  const Box& o = g.owned();
+  double a[3] = {0, 0, 0};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const double d
+            = s.cell_state(i, j, k)[0] - exact(g.centre(i, j, k), nu, t)[0];
+        a[0] += d;
+        a[1] += d * d;
+        a[2] += 1.0;
+      }
+  double b[3];
+  MPI_Allreduce(a, b, 3, MPI_DOUBLE, MPI_SUM, g.comm());
+  const double mean = b[0] / b[2];
+  return std::sqrt(std::max(0.0, b[1] / b[2] - mean * mean));
+}
+
+} // namespace
+
+// Space: grids 12, 24, 48 at dt = 0.02, small enough that the BDF2 error
+// (~ (2 nu dt)^2 relative, 1e-6 here) is far below the spatial error.
+TEST(FluidTaylorGreen, SecondOrderInSpace)
+{
+  const double nu = 0.1, end = 0.2;
+  test::ConvergenceTable tu("Taylor-Green velocity, space (t = 0.2)");
+  test::ConvergenceTable tp("Taylor-Green pressure, space (t = 0.2)");
+  for (int n : {12, 24, 48})
+  {
+    Vortex v = vortex(n, nu, 4.0);
+    run(*v.solver, end, 10);
+    tu.add(n, velocity_error(*v.solver, nu, end));
+    tp.add(n, pressure_error(*v.solver, nu, end));
+  }
+  tu.print();
+  tp.print();
+  // MUSCL (van Albada, kappa 1/3) and central viscous terms: order 2 (the
+  // coarse levels are pre-asymptotic; 0.2 of slack on the last rate)
+  EXPECT_GT(tu.last_rate(), 1.8);
+  EXPECT_GT(tp.last_rate(), 1.8);
+}
+
+// Time: one grid, steps 4, 8, 16, 32 over the same interval; successive
+// differences between the solutions converge at the order of BDF2 (the
+// spatial error cancels). A large viscosity makes the decay fast.
+TEST(FluidTaylorGreen, SecondOrderInTime)
+{
+  const double nu = 0.5, end = 1.0;
+  std::vector<std::unique_ptr<FluidSolver>> keep;
+  std::vector<std::shared_ptr<Grid>> grids;
+  test::ConvergenceTable tu("Taylor-Green velocity, time (differences)");
+  test::ConvergenceTable tp("Taylor-Green pressure, time (differences)");
+  for (int steps : {4, 8, 16, 32})
+  {
+    Vortex v = vortex(16, nu, 16.0);
+    run(*v.solver, end, steps);
+    if (!keep.empty())
+    {
+      const auto d = difference(*keep.back(), *v.solver);
+      tu.add(steps, d[0]);
+      tp.add(steps, d[1]);
+    }
+    grids.push_back(v.grid);
+    keep.push_back(std::move(v.solver));
+  }
+  tu.print();
+  tp.print();
+  EXPECT_NEAR(tu.last_rate(), 2.0, 0.15);
+  EXPECT_NEAR(tp.last_rate(), 2.0, 0.25);
+  // and the solution itself against the exact decay on this grid: the
+  // spatial error of a 16-cell grid, a few percent
+  EXPECT_LT(velocity_error(*keep.back(), nu, end),
+            0.05 * std::exp(-2 * nu * end));
+}
