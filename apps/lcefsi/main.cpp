@@ -63,18 +63,40 @@ int cmd_run(const Options& o)
   const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
   const std::filesystem::path out
       = o.out_dir.empty() ? scene.output.dir : std::filesystem::path(o.out_dir);
-  lcefsi::log::info("scene {}: film {} x {} x {} m, plate {} {} x {}, "
-                    "dt {} s to {} s, output {}",
-                    scene.file.string(), scene.film.length, scene.film.width,
-                    scene.film.thickness,
-                    lcefsi::scene::to_string(scene.plate.model),
-                    scene.plate.elements[0], scene.plate.elements[1],
-                    scene.time.dt, scene.time.end, out.string());
   if (scene.effects.fluid && !scene.effects.structure)
   {
+    lcefsi::log::info("scene {}: {} flow, output {}", scene.file.string(),
+                      scene.fluid.mode == lcefsi::scene::FluidMode::Unsteady
+                          ? fmt::format("unsteady ({} s steps to {} s)",
+                                        scene.time.dt, scene.time.end)
+                          : std::string("steady"),
+                      out.string());
     const auto f = lcefsi::scene::run_fluid(scene);
     if (lcefsi::Runtime::rank() == 0)
       lcefsi::io::write_fluid_run(out, scene, f);
+    if (f.unsteady)
+    {
+      std::string walls;
+      for (const auto& w : f.walls)
+        walls += fmt::format(
+            "wall {:<16} cd mean {:.4f}, cl amplitude {:.4f}, St {}\n", w.name,
+            w.drag_coefficient_mean, w.lift_coefficient_amplitude,
+            w.strouhal ? fmt::format("{:.4f}", *w.strouhal) : "-");
+      print(fmt::format(
+          "flow                  {} cells, Re {:.6g}, beta {:.6g} m^2/s^2\n"
+          "time steps            {} to t = {:.6g} s, {} sub-iterations "
+          "({:.1f} a step){}\n"
+          "{}"
+          "cost                  {:.3f} s wall\n"
+          "written               {}/results.json, steps.csv{}\n",
+          f.cells, f.reynolds, f.beta, f.time.size(),
+          f.time.empty() ? 0.0 : f.time.back(), f.iterations,
+          f.time.empty() ? 0.0 : double(f.iterations) / f.time.size(),
+          f.converged ? "" : ", some steps NOT converged", walls,
+          f.wall_time_s.at("total"), out.string(),
+          f.walls.empty() ? "" : ", forces.csv"));
+      return f.converged ? 0 : 2;
+    }
     print(fmt::format(
         "flow                  {} cells, Re {:.6g}, beta {:.6g} m^2/s^2\n"
         "pseudo-iterations     {} ({}), residual drop to {:.3e}\n"
@@ -92,6 +114,13 @@ int cmd_run(const Options& o)
         out.string(), f.lines.empty() ? "" : ", line_*.csv"));
     return f.converged ? 0 : 2;
   }
+  lcefsi::log::info("scene {}: film {} x {} x {} m, plate {} {} x {}, "
+                    "dt {} s to {} s, output {}",
+                    scene.file.string(), scene.film.length, scene.film.width,
+                    scene.film.thickness,
+                    lcefsi::scene::to_string(scene.plate.model),
+                    scene.plate.elements[0], scene.plate.elements[1],
+                    scene.time.dt, scene.time.end, out.string());
   const auto r = lcefsi::scene::run(scene);
   if (lcefsi::Runtime::rank() == 0)
     lcefsi::io::write_run(out, scene, r);

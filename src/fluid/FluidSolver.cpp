@@ -265,6 +265,17 @@ void FluidSolver::update_ghosts()
             ug = um - 2.0 * s.dot(um) * s;
             break;
           }
+          case BoundaryType::Farfield:
+          {
+            // ghost = linear mirror of the characteristic face state
+            const Vec3d sf = v3(_grid->face(d, f[0], f[1], f[2]));
+            const State q1(pm, um[0], um[1], um[2]);
+            const State qb
+                = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf, nullptr);
+            pg = 2.0 * qb[0] - pm;
+            ug = 2.0 * qb.tail<3>() - um;
+            break;
+          }
           case BoundaryType::Periodic:
             break;
           }
@@ -276,8 +287,26 @@ void FluidSolver::update_ghosts()
   LCEFSI_PETSC_CHECK(VecRestoreArray(_q_local, &q));
 }
 
-ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
-                                         std::int32_t k) const
+ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
+                                      const State& q1, const Vec3d& s_out,
+                                      Block* p_out) const
+{
+  // Q_b = Q_ref + P_out (Q_1 - Q_ref) with P_out the projectors of the
+  // waves leaving the domain through the face (eigenvalues > 0 along the
+  // outward normal), evaluated at the interior state (notes Eq. 29)
+  const State qref(b.pressure / _p.density, b.velocity[0], b.velocity[1],
+                   b.velocity[2]);
+  const ac::Spectrum sp = ac::spectrum(q1, s_out, 0.0, _p.beta);
+  Block p = sp.p_plus;
+  if (sp.u_hat > 0.0)
+    p += sp.p_tangent;
+  if (p_out)
+    *p_out = p;
+  return qref + p * (q1 - qref);
+}
+
+Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
+                                           std::int32_t j, std::int32_t k) const
 {
   // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u from
   // the same differences of centres and velocities (notes Eq. 17), exact for
@@ -309,8 +338,14 @@ ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
   }
   // grad u (rows x_m, columns components) = X^-1 dU
   // closed-form 3 x 3 inverse: X is a well-conditioned cell-spacing matrix
-  const Eigen::Matrix3d grad = x.inverse() * du;
-  const Vec3d s = v3(gr.face(d, i, j, k));
+  return x.inverse() * du;
+}
+
+ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
+                                         std::int32_t k) const
+{
+  const Eigen::Matrix3d grad = face_gradient(d, i, j, k);
+  const Vec3d s = v3(_grid->face(d, i, j, k));
   State f;
   f[0] = 0.0;
   f.tail<3>() = _nu * (grad.transpose() * s);
@@ -376,6 +411,12 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
     qb.tail<3>() = q1.tail<3>() - n.dot(q1.tail<3>()) * n;
     break;
   }
+  case BoundaryType::Farfield:
+  {
+    const Vec3d sf = v3(_grid->face(d, cf[0], cf[1], cf[2]));
+    qb = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf, nullptr);
+    break;
+  }
   case BoundaryType::Extrapolation:
   case BoundaryType::Periodic:
     break;
@@ -391,6 +432,16 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
   Block m = Block::Identity();
   switch (b.type)
   {
+  case BoundaryType::Farfield:
+  {
+    Idx ci = cf;
+    if (side == 1)
+      ci[d] -= 1;
+    const Vec3d sf = v3(_grid->face(d, cf[0], cf[1], cf[2]));
+    farfield_state(b, local_state(ci[0], ci[1], ci[2]),
+                   side == 0 ? Vec3d(-sf) : sf, &m);
+    break;
+  }
   case BoundaryType::Wall:
   case BoundaryType::Inflow:
     m.bottomRightCorner<3, 3>().setZero();
@@ -806,6 +857,70 @@ FluidSolver::sample(const std::vector<Vec3>& points)
   return out;
 }
 
+WallForce FluidSolver::wall_force(const std::string& name)
+{
+  update_ghosts();
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
+  const Grid& gr = *_grid;
+  const Box& o = gr.owned();
+  const auto& n = gr.n_cells();
+  double sum[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (int d = 0; d < 3; ++d)
+  {
+    if (gr.periodic()[d] || _skip[d])
+      continue;
+    for (int side = 0; side < 2; ++side)
+    {
+      const std::int32_t cd = side == 0 ? 0 : n[d] - 1;
+      if (cd < o.lo[d] || cd >= o.lo[d] + o.n[d])
+        continue;
+      const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+      for (std::int32_t t2 = o.lo[e2]; t2 < o.lo[e2] + o.n[e2]; ++t2)
+        for (std::int32_t t1 = o.lo[e1]; t1 < o.lo[e1] + o.n[e1]; ++t1)
+        {
+          Idx ci;
+          ci[d] = cd;
+          ci[e1] = t1;
+          ci[e2] = t2;
+          const BoundaryCondition& b = bc(d, side, ci);
+          if (b.type != BoundaryType::Wall || b.name != name)
+            continue;
+          Idx cf = ci;
+          cf[d] = side == 0 ? 0 : n[d];
+          const Idx ci2 = shifted(ci, d, side == 0 ? 1 : -1);
+          // S from the wall into the fluid
+          const Vec3d s
+              = (side == 0 ? 1.0 : -1.0) * v3(gr.face(d, cf[0], cf[1], cf[2]));
+          const double p1 = local_state(ci[0], ci[1], ci[2])[0];
+          const double p2
+              = n[d] >= 2 ? local_state(ci2[0], ci2[1], ci2[2])[0] : p1;
+          const double pw = 1.5 * p1 - 0.5 * p2;
+          const Eigen::Matrix3d g = face_gradient(d, cf[0], cf[1], cf[2]);
+          // (grad u + grad u^T) S with g(m, c) = du_c / dx_m
+          const Vec3d tv = _nu * (g.transpose() * s + g * s);
+          for (int c = 0; c < 3; ++c)
+          {
+            sum[c] += -_p.density * pw * s[c];
+            sum[3 + c] += _p.density * tv[c];
+          }
+          sum[6] += s.norm();
+        }
+    }
+  }
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+  _ql = nullptr;
+  double all[7];
+  MPI_Allreduce(sum, all, 7, MPI_DOUBLE, MPI_SUM, gr.comm());
+  WallForce f;
+  for (int c = 0; c < 3; ++c)
+  {
+    f.pressure[c] = all[c];
+    f.viscous[c] = all[3 + c];
+  }
+  f.area = all[6];
+  return f;
+}
+
 std::vector<double> FluidSolver::gather() const
 {
   DM dm = _grid->cell_dm();
@@ -892,21 +1007,22 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
     LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
     compute_residual();
     const auto norms = residual_norms(_r);
-    // an equation has converged when its residual dropped by rtol or is
-    // below the floor atol; the drop is measured over the equations whose
-    // first residual was above the floor (the others start converged)
-    double worst = 0.0, worst_rel = 0.0;
-    bool finite = true, done = true;
+    // the residuals of all four equations share a unit (R / V in m/s^2):
+    // converged when the largest has dropped by rtol from the largest of
+    // the first iteration, or fell below the floor atol (a per-equation
+    // drop would chase the round-off of an equation that starts at zero)
+    double worst = 0.0;
+    bool finite = true;
     for (int c = 0; c < 4; ++c)
     {
       if (it == 0)
         r0[c] = norms[c];
       finite &= std::isfinite(norms[c]);
       worst = std::max(worst, norms[c]);
-      if (r0[c] > atol)
-        worst_rel = std::max(worst_rel, norms[c] / r0[c]);
-      done &= norms[c] <= std::max(rtol * r0[c], atol);
     }
+    const double worst0 = *std::max_element(r0.begin(), r0.end());
+    const double worst_rel = worst0 > 0.0 ? worst / worst0 : 0.0;
+    const bool done = worst <= std::max(rtol * worst0, atol);
     res.residual = norms;
     res.iterations = it;
     res.worst = worst;
@@ -995,9 +1111,11 @@ void FluidSolver::fix_pressure_level()
   // path and of the decomposition.
   bool level_fixed = false;
   for (const auto& b : _p.boundary)
-    level_fixed |= b.type == BoundaryType::Outflow;
+    level_fixed
+        |= b.type == BoundaryType::Outflow || b.type == BoundaryType::Farfield;
   for (const auto& bp : _p.patches)
-    level_fixed |= bp.condition.type == BoundaryType::Outflow;
+    level_fixed |= bp.condition.type == BoundaryType::Outflow
+                   || bp.condition.type == BoundaryType::Farfield;
   if (level_fixed)
     return;
   const Box& o = _grid->owned();

@@ -26,7 +26,10 @@ enum class BoundaryType
   Outflow,       ///< pressure given, velocity extrapolated
   Extrapolation, ///< zero gradient of p and u (simple radiation)
   Symmetry,      ///< slip plane: u.n = 0, zero tangential stress
-  Periodic       ///< set by the grid
+  Periodic,      ///< set by the grid
+  Farfield       ///< characteristic far field: incoming waves from the
+                 ///< free stream (velocity, pressure), outgoing from inside
+                 ///< (notes Eq. 29)
 };
 
 /// A boundary condition on one of the six grid faces.
@@ -41,6 +44,23 @@ struct BoundaryCondition
   double pressure = 0.0;
   /// Optional outflow pressure profile p(x) [Pa] at boundary face centres
   std::function<double(const Vec3&)> pressure_profile;
+  /// Name of a wall for force reports (empty: not reported)
+  std::string name;
+};
+
+/// Force of the fluid on a wall, SI units.
+struct WallForce
+{
+  /// Pressure part and viscous part [N]
+  Vec3 pressure{0.0, 0.0, 0.0}, viscous{0.0, 0.0, 0.0};
+  /// Wetted area [m^2]
+  double area = 0.0;
+  /// Total force [N]
+  Vec3 total() const
+  {
+    return {pressure[0] + viscous[0], pressure[1] + viscous[1],
+            pressure[2] + viscous[2]};
+  }
 };
 
 /// A boundary condition on part of a grid face: the cells with transverse
@@ -192,6 +212,14 @@ public:
   /// residual on a non-finite residual
   StepResult advance(double dt, const DualTimeParameters& p);
 
+  /// @brief Force of the fluid on the wall faces named `name` (notes
+  /// Eq. 35): rho (-p S + nu (grad u + grad u^T) S) with S pointing from the
+  /// wall into the fluid, the wall pressure extrapolated linearly from the
+  /// first two cells and grad u from the wall-face differences (second
+  /// order in the wall-normal direction, Eq. 37).
+  /// @note Collective
+  WallForce wall_force(const std::string& name);
+
   /// @return Physical time [s] of the current state
   double time() const { return _time; }
 
@@ -269,6 +297,12 @@ private:
   }
   ac::State face_viscous_flux(int d, std::int32_t i, std::int32_t j,
                               std::int32_t k) const;
+  /// grad u on face (i-1/2, j, k) of direction d: row m = d/dx_m
+  Eigen::Matrix3d face_gradient(int d, std::int32_t i, std::int32_t j,
+                                std::int32_t k) const;
+  /// Far-field face state and its derivative P_out = dQ_b / dQ_1
+  ac::State farfield_state(const BoundaryCondition& b, const ac::State& q1,
+                           const ac::Vec3d& s_out, ac::Block* p_out) const;
   ac::State boundary_state(int d, int side, const Idx3& interior,
                            const Idx3& second, const Idx3& face) const;
   ac::Block boundary_state_derivative(int d, int side, const Idx3& face) const;

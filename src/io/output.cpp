@@ -98,7 +98,59 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["beta_m2_s2"] = r.beta;
   j["velocity_scale_m_s"] = r.velocity_scale;
   j["reynolds"] = r.reynolds;
+  j["reference_length_m"] = r.reference_length;
   j["wall_time_s"] = r.wall_time_s;
+  if (r.unsteady)
+  {
+    j["mode"] = "unsteady";
+    j["steps"] = r.time.size();
+    j["time_s"] = r.time.empty() ? 0.0 : r.time.back();
+    long unconverged = 0;
+    int most = 0;
+    for (std::size_t i = 0; i < r.time.size(); ++i)
+    {
+      unconverged += r.step_converged[i] ? 0 : 1;
+      most = std::max(most, r.subiterations[i]);
+    }
+    j["subiterations_total"] = r.iterations;
+    j["subiterations_mean"]
+        = r.time.empty() ? 0.0 : double(r.iterations) / r.time.size();
+    j["subiterations_max"] = most;
+    j["unconverged_steps"] = unconverged;
+    j["analysis_window_s"] = r.analysis_window_s;
+    json walls = json::object();
+    for (const auto& w : r.walls)
+    {
+      json o;
+      o["drag_coefficient_mean"] = w.drag_coefficient_mean;
+      o["lift_coefficient_mean"] = w.lift_coefficient_mean;
+      o["lift_coefficient_amplitude"] = w.lift_coefficient_amplitude;
+      o["frequency_hz"] = w.frequency_hz ? json(*w.frequency_hz) : json();
+      o["strouhal"] = w.strouhal ? json(*w.strouhal) : json();
+      walls[w.name] = o;
+    }
+    j["walls"] = walls;
+    // the headline numbers of the first named wall
+    if (!r.walls.empty())
+    {
+      const auto& w = r.walls.front();
+      j["strouhal"] = w.strouhal ? json(*w.strouhal) : json();
+      j["drag_coefficient_mean"] = w.drag_coefficient_mean;
+      j["lift_coefficient_amplitude"] = w.lift_coefficient_amplitude;
+    }
+  }
+  else
+  {
+    j["mode"] = "steady";
+    json walls = json::object();
+    for (const auto& w : r.walls)
+      walls[w.name] = {{"force", w.force.back()},
+                       {"drag_coefficient", w.cd.back()},
+                       {"lift_coefficient", w.cl.back()}};
+    j["walls"] = walls;
+    if (!r.walls.empty())
+      j["drag_coefficient"] = r.walls.front().cd.back();
+  }
   j["us_per_cell_iteration"]
       = r.iterations > 0 ? 1e6 * r.wall_time_s.at("fluid")
                                / (static_cast<double>(r.cells) * r.iterations)
@@ -111,6 +163,31 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
     csv.print("iteration,residual\n");
     for (auto& [it, res] : r.history)
       csv.print("{},{:.6e}\n", it, res);
+  }
+  if (r.unsteady)
+  {
+    auto steps = fmt::output_file((dir / "steps.csv").string());
+    steps.print("step,time_s,subiterations,residual,converged\n");
+    for (std::size_t i = 0; i < r.time.size(); ++i)
+      steps.print("{},{:.9e},{},{:.6e},{}\n", i + 1, r.time[i],
+                  r.subiterations[i], r.step_residual[i],
+                  r.step_converged[i] ? 1 : 0);
+    if (!r.walls.empty())
+    {
+      auto csv = fmt::output_file((dir / "forces.csv").string());
+      csv.print("time_s");
+      for (const auto& w : r.walls)
+        csv.print(",{0}_fx,{0}_fy,{0}_fz,{0}_cd,{0}_cl", w.name);
+      csv.print("\n");
+      for (std::size_t i = 0; i < r.time.size(); ++i)
+      {
+        csv.print("{:.9e}", r.time[i]);
+        for (const auto& w : r.walls)
+          csv.print(",{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}", w.force[i][0],
+                    w.force[i][1], w.force[i][2], w.cd[i], w.cl[i]);
+        csv.print("\n");
+      }
+    }
   }
   if (r.grid && !r.field.empty())
     write_xdmf(dir, "fluid", *r.grid, r.field);

@@ -87,6 +87,8 @@ struct GasParameters
   double mean_free_path = 65.3e-9;
   /// Specific gas constant R [J/(kg K)]
   double gas_constant = 287.055;
+  /// Length Delta of the Knudsen number [m]; nullopt = film.length
+  std::optional<double> knudsen_length;
 };
 
 enum class MeshMotion
@@ -130,8 +132,9 @@ struct TimeParameters
 
 enum class FluidGridType
 {
-  Box,         ///< Cartesian box, tanh clustering per direction
-  PerturbedBox ///< box with a smooth interior perturbation (tests)
+  Box,          ///< Cartesian box, tanh clustering per direction
+  PerturbedBox, ///< box with a smooth interior perturbation (tests)
+  OGrid         ///< O-grid around a circle: i around, j span, k radial
 };
 
 /// The fluid grid: 2-D scenes lie in the x-z plane with one cell along y.
@@ -148,6 +151,10 @@ struct FluidGridParameters
   std::array<double, 3> clustering = {0.0, 0.0, 0.0};
   /// perturbed_box: perturbation amplitude relative to the edge length [-]
   double perturbation = 0.05;
+  /// o_grid: circle radius and outer radius [m] (centre at origin, span
+  /// length[1])
+  double radius = 0.5;
+  double outer_radius = 10.0;
 };
 
 enum class FluidBoundaryType
@@ -157,7 +164,8 @@ enum class FluidBoundaryType
   Outflow,
   Extrapolation,
   Symmetry,
-  Periodic
+  Periodic,
+  Farfield
 };
 
 /// A condition on one of the six grid faces xmin, xmax, ymin, ymax, zmin,
@@ -167,8 +175,10 @@ struct FluidBoundary
   FluidBoundaryType type = FluidBoundaryType::Wall;
   /// Wall or inflow velocity [m/s]
   std::array<double, 3> velocity = {0.0, 0.0, 0.0};
-  /// Outflow pressure [Pa]
+  /// Outflow or far-field pressure [Pa]
   double pressure = 0.0;
+  /// Wall name for force reports ("" = not reported)
+  std::string name;
 };
 
 enum class Reconstruction
@@ -189,10 +199,24 @@ struct FluidPatch
   std::array<std::array<int, 2>, 2> range{};
 };
 
+enum class FluidMode
+{
+  Steady,  ///< pseudo-time iterations to a steady state
+  Unsteady ///< dual time stepping over [time]
+};
+
+/// What a time step that misses its sub-iteration tolerance does.
+enum class UnconvergedStep
+{
+  Stop, ///< stop the run with the diagnosis
+  Warn  ///< log a warning and go on
+};
+
 /// The fluid solver of a scene ([fluid]); density and viscosity from [gas]
 /// unless given.
 struct FluidSceneParameters
 {
+  FluidMode mode = FluidMode::Steady;
   /// Density [kg/m^3]; nullopt = ideal gas p / (R T) of [gas]
   std::optional<double> density;
   /// Dynamic viscosity [Pa s]; nullopt = gas.viscosity
@@ -209,6 +233,16 @@ struct FluidSceneParameters
   double absolute_tolerance = 1e-14;
   /// Pseudo-iteration limit
   int max_iterations = 20000;
+  /// unsteady: sub-iterations per time step, their relative residual drop
+  /// (the floor is absolute_tolerance) and what an unconverged step does
+  int subiterations = 30;
+  double subiteration_tolerance = 1e-3;
+  UnconvergedStep on_unconverged_step = UnconvergedStep::Stop;
+  /// Initial velocity [m/s] (uniform)
+  std::array<double, 3> initial_velocity = {0.0, 0.0, 0.0};
+  /// Reference length of force coefficients and Reynolds number [m];
+  /// nullopt = o_grid: the diameter, box: the largest edge
+  std::optional<double> reference_length;
   Reconstruction reconstruction = Reconstruction::VanAlbada;
   /// MUSCL kappa [-]
   double kappa = 1.0 / 3.0;
@@ -303,6 +337,19 @@ std::string to_string(FluidBoundaryType t);
 double fluid_density(const Scene& scene);
 /// @return Dynamic viscosity [Pa s] of the scene's fluid
 double fluid_viscosity(const Scene& scene);
+/// @return Reference length [m] of coefficients and Reynolds number
+double fluid_reference_length(const Scene& scene);
+/// Gas state of a scene: ideal-gas density and Veijola's effective
+/// viscosity.
+struct GasState
+{
+  double density = 0.0;   ///< rho_e = p_e / (R T) [kg/m^3]
+  double viscosity = 0.0; ///< mu_e [Pa s] (mu_f without rarefaction)
+  double knudsen = 0.0;   ///< Kn = (lambda_amb / Delta) (p_amb / p_e) [-]
+  double length = 0.0;    ///< Delta [m]
+};
+/// @return The scene's gas state (rarefaction as its effects say)
+GasState gas_state(const Scene& scene);
 /// @return Velocity scale [m/s] (given, or the largest boundary speed)
 double fluid_velocity_scale(const Scene& scene);
 /// @return beta [m^2/s^2] (given, or 4 U_ref^2)

@@ -112,6 +112,126 @@ std::vector<double> film_modes_hz(const Scene& scene)
   return hz;
 }
 
+namespace
+{
+/// Append the force of the fluid on every named wall (per unit span in a
+/// 2-D scene) and its drag and lift coefficients to r.walls.
+void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
+                        FluidRunResult& r)
+{
+  if (r.walls.empty())
+    for (const auto& b : s.fluid.boundary)
+      if (!b.name.empty()
+          && std::none_of(r.walls.begin(), r.walls.end(),
+                          [&](const WallSeries& w)
+                          { return w.name == b.name; }))
+        r.walls.push_back({.name = b.name});
+  const bool two_d = solver.skipped(1);
+  const double span = s.fluid.grid.length[1];
+  const double q_ref = 0.5 * r.density * r.velocity_scale * r.velocity_scale
+                       * r.reference_length * (two_d ? 1.0 : span);
+  for (auto& w : r.walls)
+  {
+    const fluid::WallForce f = solver.wall_force(w.name);
+    std::array<double, 3> ft = f.total();
+    if (two_d)
+      for (auto& c : ft)
+        c /= span;
+    w.force.push_back(ft);
+    w.cd.push_back(ft[0] / q_ref);
+    w.cl.push_back(ft[2] / q_ref);
+  }
+}
+
+/// Dual time stepping over [time] with the force history of every named
+/// wall and, over the second half of the run, its statistics.
+void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r)
+{
+  r.unsteady = true;
+  const double dt = s.time.dt;
+  const long n_steps
+      = static_cast<long>(std::ceil(s.time.end / dt - 1e-9 /* round-off */));
+  fluid::DualTimeParameters dp;
+  dp.rtol = s.fluid.subiteration_tolerance;
+  dp.atol = s.fluid.absolute_tolerance;
+  dp.max_subiterations = s.fluid.subiterations;
+  solver.start_unsteady(0.0);
+  auto last_report = std::chrono::steady_clock::now();
+  long unconverged = 0;
+  for (long n = 1; n <= n_steps; ++n)
+  {
+    const fluid::StepResult st = solver.advance(dt, dp);
+    r.time.push_back(st.time);
+    r.subiterations.push_back(st.subiterations);
+    r.step_residual.push_back(st.residual_max);
+    r.step_converged.push_back(st.converged);
+    r.iterations += st.subiterations;
+    r.residual = st.residual;
+    if (!st.converged)
+    {
+      ++unconverged;
+      const std::string msg = fmt::format(
+          "fluid: time step {} (t = {:.6g} s) missed its tolerance after {} "
+          "sub-iterations: residual {:.3e} m/s^2, drop {:.2e} of {:.1e} asked "
+          "(floor {:.1e}), worst cell ({}, {}, {})",
+          st.step, st.time, st.subiterations, st.residual_max, st.residual_drop,
+          dp.rtol, dp.atol, st.worst_cell[0], st.worst_cell[1],
+          st.worst_cell[2]);
+      if (s.fluid.on_unconverged_step == UnconvergedStep::Stop)
+        throw Divergence(msg
+                         + "; raise fluid.subiterations or "
+                           "fluid.subiteration_tolerance, or set "
+                           "fluid.on_unconverged_step = \"warn\"");
+      log::warn("{}", msg);
+    }
+    record_wall_forces(s, solver, r);
+    if (std::chrono::steady_clock::now() - last_report
+        > std::chrono::seconds(5))
+    {
+      last_report = std::chrono::steady_clock::now();
+      std::string forces;
+      for (auto& w : r.walls)
+        forces += fmt::format(", {} cd {:.4f} cl {:.4f}", w.name, w.cd.back(),
+                              w.cl.back());
+      log::info("fluid: step {} of {}, t = {:.6g} s, {} sub-iterations, "
+                "residual {:.2e}{}",
+                n, n_steps, st.time, st.subiterations, st.residual_max, forces);
+    }
+  }
+  r.converged = unconverged == 0;
+  // statistics over the second half of the run
+  const double t1 = r.time.back(), t0 = 0.5 * t1;
+  r.analysis_window_s = {t0, t1};
+  for (auto& w : r.walls)
+  {
+    double sd = 0.0, sl = 0.0;
+    int m = 0;
+    for (std::size_t i = 0; i < r.time.size(); ++i)
+      if (r.time[i] >= t0)
+      {
+        sd += w.cd[i];
+        sl += w.cl[i];
+        ++m;
+      }
+    w.drag_coefficient_mean = sd / m;
+    w.lift_coefficient_mean = sl / m;
+    const auto [lo, hi] = signal::range(r.time, w.cl, t0, t1);
+    w.lift_coefficient_amplitude = 0.5 * (hi - lo);
+    // a lift swing below 1e-6 of the dynamic pressure is no oscillation
+    if (w.lift_coefficient_amplitude > 1e-6)
+    {
+      const auto period = signal::crossing_period(
+          r.time, w.cl, w.lift_coefficient_mean, t0, t1);
+      if (period)
+      {
+        w.frequency_hz = 1.0 / *period;
+        w.strouhal = *w.frequency_hz * r.reference_length / r.velocity_scale;
+      }
+    }
+  }
+}
+} // namespace
+
 FluidRunResult run_fluid(const Scene& s)
 {
   LCEFSI_CHECK(s.effects.fluid && !s.effects.structure,
@@ -131,10 +251,26 @@ FluidRunResult run_fluid(const Scene& s)
   std::array<bool, 3> periodic{};
   for (int d = 0; d < 3; ++d)
     periodic[d] = s.fluid.boundary[2 * d].type == FluidBoundaryType::Periodic;
-  const fluid::NodeFunction nodes
-      = sg.type == FluidGridType::Box
-            ? fluid::box_nodes(bp)
-            : fluid::perturbed_box_nodes(bp, sg.perturbation);
+  fluid::NodeFunction nodes;
+  switch (sg.type)
+  {
+  case FluidGridType::Box:
+    nodes = fluid::box_nodes(bp);
+    break;
+  case FluidGridType::PerturbedBox:
+    nodes = fluid::perturbed_box_nodes(bp, sg.perturbation);
+    break;
+  case FluidGridType::OGrid:
+  {
+    fluid::OGridParameters op;
+    op.cells = bp.cells;
+    op.radius = sg.radius;
+    op.outer_radius = sg.outer_radius;
+    op.span = sg.length[1];
+    nodes = fluid::o_grid_nodes(op);
+    break;
+  }
+  }
   auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, bp.cells, periodic,
                                             nodes);
   t_grid.stop();
@@ -171,7 +307,9 @@ FluidRunResult run_fluid(const Scene& s)
     p.boundary[f].type = static_cast<fluid::BoundaryType>(b.type);
     p.boundary[f].velocity = b.velocity;
     p.boundary[f].pressure = b.pressure;
+    p.boundary[f].name = b.name;
   }
+  p.initial_velocity = s.fluid.initial_velocity;
   for (const FluidPatch& fp : s.fluid.patches)
   {
     fluid::BoundaryPatch bp;
@@ -183,8 +321,7 @@ FluidRunResult run_fluid(const Scene& s)
     bp.condition.pressure = fp.condition.pressure;
     p.patches.push_back(bp);
   }
-  const double l_ref = std::max(
-      {sg.length[0], sg.cells[1] > 1 ? sg.length[1] : 0.0, sg.length[2]});
+  const double l_ref = r.reference_length = fluid_reference_length(s);
   r.reynolds = r.velocity_scale * l_ref * r.density / r.viscosity;
   log::info("fluid: {} x {} x {} cells, rho {:.6g} kg/m^3, mu {:.6g} Pa s, "
             "Re {:.6g}, beta {:.6g} m^2/s^2, CFL {}",
@@ -193,16 +330,27 @@ FluidRunResult run_fluid(const Scene& s)
   fluid::FluidSolver solver(grid, p);
 
   t_solve.start();
-  const auto sr = solver.solve_steady();
+  if (s.fluid.mode == FluidMode::Unsteady)
+    run_unsteady(s, solver, r);
+  else
+  {
+    const auto sr = solver.solve_steady();
+    r.iterations = sr.iterations;
+    r.converged = sr.converged;
+    r.residual = sr.residual;
+    r.history = sr.history;
+    if (!sr.converged)
+      log::warn("fluid: not converged after {} pseudo-iterations (residual "
+                "{:.3e}, drop asked {:.1e})",
+                sr.iterations, sr.history.back().second, p.rtol);
+    record_wall_forces(s, solver, r);
+    for (auto& w : r.walls)
+    {
+      w.drag_coefficient_mean = w.cd.back();
+      w.lift_coefficient_mean = w.cl.back();
+    }
+  }
   t_solve.stop();
-  r.iterations = sr.iterations;
-  r.converged = sr.converged;
-  r.residual = sr.residual;
-  r.history = sr.history;
-  if (!sr.converged)
-    log::warn("fluid: not converged after {} pseudo-iterations (residual "
-              "{:.3e}, drop asked {:.1e})",
-              sr.iterations, sr.history.back().second, p.rtol);
 
   t_probe.start();
   for (const LineProbe& lp : s.output.lines)

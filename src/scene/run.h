@@ -80,9 +80,37 @@ struct LineSamples
   std::vector<std::array<double, 4>> values;
 };
 
+/// Force history and its statistics for one named wall (unsteady runs).
+struct WallSeries
+{
+  std::string name;
+  /// Force of the fluid on the wall per step: per unit span [N/m] in a 2-D
+  /// scene, [N] in 3-D; drag along x, lift along z
+  std::vector<std::array<double, 3>> force;
+  /// Drag and lift coefficients per step: F / (rho U^2 L_ref / 2) (times
+  /// the span in 3-D)
+  std::vector<double> cd, cl;
+  /// Over the analysis window (the second half of the run):
+  double drag_coefficient_mean = 0.0;
+  double lift_coefficient_mean = 0.0;
+  double lift_coefficient_amplitude = 0.0; ///< half the peak-to-peak swing
+  std::optional<double> frequency_hz;      ///< of the lift oscillation
+  std::optional<double> strouhal;          ///< f L_ref / U_ref
+};
+
 /// Outcome of a pure flow run (effects.fluid, no structure).
 struct FluidRunResult
 {
+  /// Unsteady runs: time of each step [s], sub-iterations, final residual
+  /// and convergence of each step, the force history of every named wall
+  bool unsteady = false;
+  std::vector<double> time;
+  std::vector<int> subiterations;
+  std::vector<double> step_residual;
+  std::vector<bool> step_converged;
+  std::vector<WallSeries> walls;
+  std::array<double, 2> analysis_window_s = {0.0, 0.0};
+  double reference_length = 0.0;
   std::int64_t cells = 0;
   int iterations = 0;
   bool converged = false;
@@ -100,7 +128,10 @@ struct FluidRunResult
   std::vector<double> field;
 };
 
-/// @brief Run a pure flow scene to its steady state.
+/// @brief Run a pure flow scene: to its steady state, or in time (dual time
+/// stepping) when fluid.mode = "unsteady".
+/// @throws lcefsi::Divergence naming step, cell and residual when a step
+/// misses its tolerance and fluid.on_unconverged_step = "stop"
 /// @note Collective on MPI_COMM_WORLD
 FluidRunResult run_fluid(const Scene& scene);
 

@@ -358,6 +358,30 @@ KeySpec bool_key(std::string key, Set set, Get get, std::string doc)
           [get](const Draft& d) { return get(d) ? "true" : "false"; }};
 }
 
+/// A name: letters, digits and '_' (empty = none).
+template <typename Ref>
+KeySpec name_key(std::string key, Ref ref, std::string doc)
+{
+  const std::string allowed = "a name of letters, digits and '_', or \"\"";
+  return {key,
+          "",
+          allowed,
+          doc,
+          [ref, allowed](const toml::node& n, Draft& d) -> std::string
+          {
+            if (!n.is_string())
+              return "expected " + allowed;
+            const std::string& v = n.as_string()->get();
+            for (char c : v)
+              if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+                return "must be " + allowed;
+            ref(d.scene) = v;
+            return {};
+          },
+          [ref](const Draft& d)
+          { return "\"" + ref(const_cast<Scene&>(d.scene)) + "\""; }};
+}
+
 const Choices<PlateModel> plate_models
     = {{"spline", PlateModel::Spline}, {"fe", PlateModel::Fe}};
 const Choices<photo::ScheduleKind> schedules
@@ -375,14 +399,20 @@ const Choices<Coupling> couplings = {{"strong", Coupling::Strong},
 
 const Choices<FluidGridType> grid_types
     = {{"box", FluidGridType::Box},
-       {"perturbed_box", FluidGridType::PerturbedBox}};
+       {"perturbed_box", FluidGridType::PerturbedBox},
+       {"o_grid", FluidGridType::OGrid}};
+const Choices<FluidMode> fluid_modes
+    = {{"steady", FluidMode::Steady}, {"unsteady", FluidMode::Unsteady}};
+const Choices<UnconvergedStep> unconverged_steps
+    = {{"stop", UnconvergedStep::Stop}, {"warn", UnconvergedStep::Warn}};
 const Choices<FluidBoundaryType> boundary_types
     = {{"wall", FluidBoundaryType::Wall},
        {"inflow", FluidBoundaryType::Inflow},
        {"outflow", FluidBoundaryType::Outflow},
        {"extrapolation", FluidBoundaryType::Extrapolation},
        {"symmetry", FluidBoundaryType::Symmetry},
-       {"periodic", FluidBoundaryType::Periodic}};
+       {"periodic", FluidBoundaryType::Periodic},
+       {"farfield", FluidBoundaryType::Farfield}};
 const Choices<Reconstruction> reconstructions
     = {{"van_albada", Reconstruction::VanAlbada},
        {"minmod", Reconstruction::Minmod},
@@ -501,7 +531,18 @@ std::vector<KeySpec> make_specs()
                        "lambda_amb: mean free path at 101325 Pa"));
   k.push_back(real_key("gas.gas_constant", LCEFSI_REF(gas.gas_constant),
                        "J/(kg K)", positive, "R: specific gas constant"));
+  k.push_back(real_or_word_key("gas.knudsen_length",
+                               LCEFSI_REF(gas.knudsen_length), "m", positive,
+                               "film",
+                               "Delta of Kn = (lambda / Delta) (p_amb / p_e); "
+                               "\"film\" = film.length"));
   // [fluid]
+  k.push_back(enum_key<FluidMode>(
+      "fluid.mode", fluid_modes,
+      [](Draft& d, FluidMode m) { d.scene.fluid.mode = m; },
+      [](const Draft& d) { return d.scene.fluid.mode; },
+      "steady: pseudo-time to a steady state; unsteady: dual time stepping "
+      "over [time]"));
   k.push_back(real_or_word_key("fluid.density", LCEFSI_REF(fluid.density),
                                "kg/m^3", positive, "gas",
                                "fluid density; \"gas\" = p / (R T) of [gas]"));
@@ -525,6 +566,26 @@ std::vector<KeySpec> make_specs()
                        non_negative, "absolute residual floor"));
   k.push_back(int_key("fluid.max_iterations", LCEFSI_REF(fluid.max_iterations),
                       1, 100000000, "pseudo-iteration limit"));
+  k.push_back(int_key("fluid.subiterations", LCEFSI_REF(fluid.subiterations), 1,
+                      100000, "unsteady: sub-iteration limit per step"));
+  k.push_back(real_key("fluid.subiteration_tolerance",
+                       LCEFSI_REF(fluid.subiteration_tolerance), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 1.0},
+                       "unsteady: relative residual drop that ends a step"));
+  k.push_back(enum_key<UnconvergedStep>(
+      "fluid.on_unconverged_step", unconverged_steps,
+      [](Draft& d, UnconvergedStep u)
+      { d.scene.fluid.on_unconverged_step = u; },
+      [](const Draft& d) { return d.scene.fluid.on_unconverged_step; },
+      "unsteady: a step short of its tolerance stops the run or warns"));
+  k.push_back(real3_key("fluid.initial_velocity",
+                        LCEFSI_REF(fluid.initial_velocity), "m/s", any_real,
+                        "uniform initial velocity"));
+  k.push_back(real_or_word_key(
+      "fluid.reference_length", LCEFSI_REF(fluid.reference_length), "m",
+      positive, "auto",
+      "length of Re and force coefficients; \"auto\" = o_grid diameter or "
+      "largest box edge"));
   k.push_back(enum_key<Reconstruction>(
       "fluid.reconstruction", reconstructions,
       [](Draft& d, Reconstruction r) { d.scene.fluid.reconstruction = r; },
@@ -552,6 +613,11 @@ std::vector<KeySpec> make_specs()
                        LCEFSI_REF(fluid.grid.perturbation), "",
                        Bounds{Bounds::Kind::Closed, 0.0, 0.2},
                        "perturbed_box: amplitude / edge length"));
+  k.push_back(real_key("fluid.grid.radius", LCEFSI_REF(fluid.grid.radius), "m",
+                       positive, "o_grid: circle radius (centre at origin)"));
+  k.push_back(real_key("fluid.grid.outer_radius",
+                       LCEFSI_REF(fluid.grid.outer_radius), "m", positive,
+                       "o_grid: outer radius"));
   for (int f = 0; f < 6; ++f)
   {
     const std::string base = std::string("fluid.boundary.") + face_names[f];
@@ -568,7 +634,11 @@ std::vector<KeySpec> make_specs()
     k.push_back(real_key(
         base + ".pressure",
         [f](Scene & s) -> auto& { return s.fluid.boundary[f].pressure; }, "Pa",
-        any_real, "outflow pressure"));
+        any_real, "outflow or far-field pressure"));
+    k.push_back(name_key(
+        base + ".name",
+        [f](Scene & s) -> auto& { return s.fluid.boundary[f].name; },
+        "wall name: its force is reported"));
   }
   k.push_back(
       {"fluid.patch", "",
@@ -1080,6 +1150,27 @@ void cross_checks(Draft& d, const std::string& where,
           where, s.fluid.grid.cells[0], s.fluid.grid.cells[1],
           s.fluid.grid.cells[2]));
   }
+  if (s.fluid.grid.type == FluidGridType::OGrid)
+  {
+    const auto& g = s.fluid.grid;
+    if (!(g.outer_radius > g.radius))
+      errors.push_back(fmt::format(
+          "{}: keys 'fluid.grid.radius' = {} and 'fluid.grid.outer_radius' = "
+          "{}: allowed outer_radius > radius",
+          where, g.radius, g.outer_radius));
+    if (fb[0].type != FluidBoundaryType::Periodic)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.grid.type' = \"o_grid\" runs around the circle "
+          "along x (i): fluid.boundary.xmin.type and xmax.type must be "
+          "\"periodic\" (zmin is the circle, zmax the outer boundary)",
+          where));
+  }
+  for (int f = 0; f < 6; ++f)
+    if (!fb[f].name.empty() && fb[f].type != FluidBoundaryType::Wall)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.boundary.{}.name' = \"{}\" names a {} face; only "
+          "walls have forces (allowed: type = \"wall\", or no name)",
+          where, face_names[f], fb[f].name, to_string(fb[f].type)));
   for (std::size_t m = 0; m < s.fluid.patches.size(); ++m)
   {
     const auto& fp = s.fluid.patches[m];
@@ -1276,15 +1367,45 @@ std::string to_string(FluidBoundaryType t)
   return choice_name(boundary_types, t);
 }
 
+GasState gas_state(const Scene& s)
+{
+  // Veijola, Kuisma, Lahdenpera & Ryhanen (1995), Sensors and Actuators A
+  // 48, 239-248: mu_e = mu / (1 + 9.638 Kn^1.159), a fit valid for
+  // 0 <= Kn <= 880; lambda_amb is the mean free path at p_amb.
+  constexpr double veijola_a = 9.638; // [-]
+  constexpr double veijola_b = 1.159; // [-]
+  constexpr double p_amb = 101325.0;  // [Pa], standard atmosphere
+  const GasParameters& g = s.gas;
+  GasState st;
+  st.density = g.pressure / (g.gas_constant * g.temperature);
+  st.length = g.knudsen_length.value_or(s.film.length);
+  st.knudsen = (g.mean_free_path / st.length) * (p_amb / g.pressure);
+  st.viscosity
+      = s.effects.rarefaction
+            ? g.viscosity / (1.0 + veijola_a * std::pow(st.knudsen, veijola_b))
+            : g.viscosity;
+  return st;
+}
+
 double fluid_density(const Scene& s)
 {
-  return s.fluid.density.value_or(s.gas.pressure
-                                  / (s.gas.gas_constant * s.gas.temperature));
+  return s.fluid.density.value_or(gas_state(s).density);
 }
 
 double fluid_viscosity(const Scene& s)
 {
-  return s.fluid.viscosity.value_or(s.gas.viscosity);
+  return s.fluid.viscosity.value_or(gas_state(s).viscosity);
+}
+
+double fluid_reference_length(const Scene& s)
+{
+  const auto& g = s.fluid.grid;
+  if (s.fluid.reference_length)
+    return *s.fluid.reference_length;
+  if (g.type == FluidGridType::OGrid)
+    return 2.0 * g.radius;
+  return std::max(
+      {g.length[0], g.cells[1] > 1 ? g.length[1] : 0.0, g.length[2]});
 }
 
 double fluid_velocity_scale(const Scene& s)
@@ -1293,8 +1414,8 @@ double fluid_velocity_scale(const Scene& s)
     return *s.fluid.velocity_scale;
   double u = 0.0;
   for (auto& b : s.fluid.boundary)
-    if (b.type == FluidBoundaryType::Wall
-        || b.type == FluidBoundaryType::Inflow)
+    if (b.type == FluidBoundaryType::Wall || b.type == FluidBoundaryType::Inflow
+        || b.type == FluidBoundaryType::Farfield)
       u = std::max(u, std::hypot(b.velocity[0], b.velocity[1], b.velocity[2]));
   return u;
 }
@@ -1355,7 +1476,10 @@ std::string describe(const Scene& scene)
   const Effects& fx = scene.effects;
   auto used = [&](const std::string& t)
   {
-    if (t == "film" || t == "plate" || t == "light" || t == "time")
+    if (t == "time")
+      return fx.structure
+             || (fx.fluid && scene.fluid.mode == FluidMode::Unsteady);
+    if (t == "film" || t == "plate" || t == "light")
       return fx.structure;
     if (t == "fluid" || t == "gas")
       return fx.fluid;
@@ -1439,8 +1563,15 @@ std::string describe(const Scene& scene)
   {
     const auto& g = scene.fluid.grid;
     const double u = fluid_velocity_scale(scene);
-    const double l = std::max(
-        {g.length[0], g.cells[1] > 1 ? g.length[1] : 0.0, g.length[2]});
+    const double l = fluid_reference_length(scene);
+    const GasState gs = gas_state(scene);
+    out += fmt::format(
+        "  gas                    rho_e {:.6g} kg/m^3 (ideal gas{}), mu_e "
+        "{:.6g} Pa s, Kn {:.4g} (Delta {:.4g} m), rarefaction {}\n",
+        gs.density,
+        scene.fluid.density ? ", not used: fluid.density given" : "",
+        gs.viscosity, gs.knudsen, gs.length,
+        scene.effects.rarefaction ? "on" : "off");
     out += fmt::format(
         "  fluid                  artificial-compressibility finite volumes, "
         "{} x {} x {} cells ({}), AF-ADI\n"
@@ -1459,6 +1590,17 @@ std::string describe(const Scene& scene)
     out += fmt::format("  estimated cost         {:.3g} s per 1000 "
                        "pseudo-iterations ({} us per cell-iteration)\n",
                        1e-3 * us * cells, us);
+    if (scene.fluid.mode == FluidMode::Unsteady)
+    {
+      const long steps
+          = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
+      out += fmt::format("  time                   dual time stepping (BDF2), "
+                         "{} steps of {:.6g} s to {:.6g} s, at most {} "
+                         "sub-iterations each: at most {:.3g} s\n",
+                         steps, scene.time.dt, scene.time.end,
+                         scene.fluid.subiterations,
+                         1e-6 * us * cells * steps * scene.fluid.subiterations);
+    }
   }
   if (e.structure)
   {

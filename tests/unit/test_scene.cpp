@@ -5,6 +5,8 @@
 #include "common/error.h"
 #include "scene/Scene.h"
 
+#include <fmt/format.h>
+
 #include <gtest/gtest.h>
 #include <string>
 
@@ -223,4 +225,46 @@ TEST(Scene, DescribeNamesEveryKey)
       << d;
   EXPECT_EQ(d.find("grid.cells"), std::string::npos) << d;
   EXPECT_NE(d.find("99 unknowns"), std::string::npos) << d;
+}
+
+// The gas of a fluid scene: rho_e = p_e / (R T) and Veijola's
+// mu_e = mu_f / (1 + 9.638 Kn^1.159), Kn = (lambda / Delta)(101325 Pa / p_e),
+// against values worked by hand (R = 287.055 J/(kg K), T = 293.15 K,
+// mu_f = 1.82e-5 Pa s, lambda = 65.3 nm, Delta = film.length = 5 mm).
+TEST(Scene, GasDensityAndRarefiedViscosity)
+{
+  const std::string base = R"(
+[fluid]
+velocity_scale = 1.0
+[fluid.boundary.zmax]
+type = "wall"
+velocity = [1.0, 0.0, 0.0]
+)";
+  struct Row
+  {
+    double p, rho, kn, mu;
+  };
+  for (const Row& r : {Row{101325.0, 1.204097, 1.306000e-05, 1.819962e-05},
+                       Row{1000.0, 1.188352e-02, 1.323304e-03, 1.811944e-05},
+                       Row{10.0, 1.188352e-04, 1.323304e-01, 9.456126e-06}})
+  {
+    const Scene s = load_from_string(
+        base + fmt::format("[gas]\npressure = {}\n", r.p), "gas.toml");
+    ASSERT_TRUE(s.effects.rarefaction);
+    const GasState g = gas_state(s);
+    EXPECT_NEAR(g.density / r.rho, 1.0, 1e-6) << r.p;
+    EXPECT_NEAR(g.knudsen / r.kn, 1.0, 1e-6) << r.p;
+    EXPECT_NEAR(g.viscosity / r.mu, 1.0, 1e-6) << r.p;
+    EXPECT_DOUBLE_EQ(fluid_density(s), g.density);
+    EXPECT_DOUBLE_EQ(fluid_viscosity(s), g.viscosity);
+  }
+  // effects.rarefaction = false: the continuum viscosity at any pressure
+  const Scene off = load_from_string(
+      base + "[gas]\npressure = 10.0\n[effects]\nrarefaction = false\n",
+      "gas.toml");
+  EXPECT_DOUBLE_EQ(fluid_viscosity(off), 1.82e-5);
+  // a given Knudsen length replaces the film length
+  const Scene l = load_from_string(
+      base + "[gas]\npressure = 1000.0\nknudsen_length = 5e-4\n", "gas.toml");
+  EXPECT_NEAR(gas_state(l).knudsen / 1.323304e-02, 1.0, 1e-6);
 }

@@ -26,3 +26,5 @@ lcefsi_add_test(NAME verification_fluid_manufactured LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidManufactured.*)
 lcefsi_add_test(NAME verification_fluid_taylor_green LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.*)
+lcefsi_add_test(NAME verification_fluid_cylinder_steady LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCylinder.Steady*)

@@ -61,6 +61,8 @@ Channel channel(int nx, int nz, double clustering)
   p.boundary[1].pressure = 0.0;
   p.boundary[2].type = p.boundary[3].type = B::Symmetry;
   p.boundary[4].type = p.boundary[5].type = B::Wall;
+  p.boundary[4].name = "bottom";
+  p.boundary[5].name = "top";
   c.solver = std::make_unique<FluidSolver>(c.grid, p);
   return c;
 }
@@ -102,6 +104,34 @@ TEST(FluidPoiseuille, ExactParabolaIsADiscreteSteadyState)
               norms[0], norms[1], norms[2], norms[3]);
   for (double n : norms)
     EXPECT_LT(n, 1e-12);
+}
+
+TEST(FluidPoiseuille, WallForcesOfTheExactState)
+{
+  // Shear on each wall mu du/dz = 4 mu U / H over L x W along +x; pressure
+  // on the bottom wall pushes it down with int p dA = 8 mu U L^2 W / (2 H^2)
+  // (rho = 1), on the top wall up; both exact on a uniform grid (quadratic
+  // ghosts, linear pressure extrapolation).
+  auto c = channel(8, 8, 0.0);
+  c.solver->set(
+      [](const Vec3& x) -> std::array<double, 4> {
+        return {p_exact(x), u_exact(x), 0.0, 0.0};
+      });
+  const double w = 0.1, shear = 4.0 * nu * U / H * L * w;
+  const double push = 8.0 * nu * U * L * L * w / (2.0 * H * H);
+  const WallForce b = c.solver->wall_force("bottom");
+  const WallForce t = c.solver->wall_force("top");
+  std::printf("bottom wall: pressure (%.6g, %.3g, %.6g), viscous (%.6g, "
+              "%.3g, %.6g) N; exact shear %.6g, push %.6g\n",
+              b.pressure[0], b.pressure[1], b.pressure[2], b.viscous[0],
+              b.viscous[1], b.viscous[2], shear, push);
+  EXPECT_NEAR(b.viscous[0], shear, 1e-12);
+  EXPECT_NEAR(t.viscous[0], shear, 1e-12);
+  EXPECT_NEAR(b.pressure[2], -push, 1e-12);
+  EXPECT_NEAR(t.pressure[2], push, 1e-12);
+  EXPECT_NEAR(b.viscous[2], 0.0, 1e-12);
+  EXPECT_NEAR(b.area, L * w, 1e-12);
+  EXPECT_EQ(c.solver->wall_force("nothing").area, 0.0);
 }
 
 TEST(FluidPoiseuille, ConvergesToTheExactParabolaFromRest)

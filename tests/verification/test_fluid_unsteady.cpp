@@ -4,6 +4,7 @@
 // [fluid] Dual time stepping: the decaying Taylor-Green vortex on a periodic
 // box, observed order 2 in space and 2 in time.
 #include "../common/ConvergenceTable.h"
+#include "../common/csv.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
@@ -201,4 +202,70 @@ TEST(FluidTaylorGreen, SecondOrderInTime)
   // spatial error of a 16-cell grid, a few percent
   EXPECT_LT(velocity_error(*keep.back(), nu, end),
             0.05 * std::exp(-2 * nu * end));
+}
+
+namespace
+{
+/// Reference C_D at a Reynolds number from tests/data/cylinder_steady_drag.csv
+/// (Fornberg 1980, Dennis & Chang 1970).
+std::array<double, 2> reference_drag(double re)
+{
+  auto cols = test::read_csv(std::string(LCEFSI_TEST_DATA_DIR)
+                             + "/cylinder_steady_drag.csv");
+  for (std::size_t i = 0; i < cols["re"].size(); ++i)
+    if (std::abs(cols["re"][i] - re) < 1e-9)
+      return {cols["fornberg"][i], cols["dennis_chang"][i]};
+  ADD_FAILURE() << "no reference drag at Re " << re;
+  return {0.0, 0.0};
+}
+} // namespace
+
+// Steady flow past a circular cylinder at Re = 20 on the O-grid (64 around,
+// 48 radial, far field at 30 radii): C_D against Fornberg (2.000) and
+// Dennis & Chang (2.045). Measured: 2.162 here, 2.105 at 128 x 96 (first
+// order in the grid: the wall pressure is the first cell's, dp/dn = 0), so
+// the tolerance is 8 % of the mean reference.
+TEST(FluidCylinder, SteadyDragAtRe20)
+{
+  OGridParameters g;
+  g.cells = {64, 1, 48};
+  g.radius = 0.5;
+  g.outer_radius = 15.0;
+  g.span = 0.1;
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{true, false, false},
+                                     o_grid_nodes(g));
+  FluidParameters p;
+  p.density = 1.0;
+  p.viscosity = 1.0 / 20.0;
+  p.beta = 4.0;
+  p.cfl = 10.0;
+  p.rtol = 1e-8;
+  p.max_iterations = 5000;
+  using B = BoundaryType;
+  p.boundary[0].type = p.boundary[1].type = B::Periodic;
+  p.boundary[2].type = p.boundary[3].type = B::Symmetry;
+  p.boundary[4].type = B::Wall;
+  p.boundary[4].name = "cylinder";
+  p.boundary[5].type = B::Farfield;
+  p.boundary[5].velocity = {1.0, 0.0, 0.0};
+  p.initial_velocity = {1.0, 0.0, 0.0};
+  FluidSolver s(grid, p);
+  const auto r = s.solve_steady();
+  ASSERT_TRUE(r.converged);
+  const WallForce f = s.wall_force("cylinder");
+  const double q = 0.5 * 1.0 * 1.0 * 1.0 * g.span; // rho U^2 D / 2 x span
+  const double cd = f.total()[0] / q, cl = f.total()[2] / q;
+  const auto ref = reference_drag(20.0);
+  const double mean = 0.5 * (ref[0] + ref[1]);
+  std::printf("cylinder Re 20: C_D %.4f (pressure %.4f, viscous %.4f), C_L "
+              "%.2e; Fornberg %.4f, Dennis & Chang %.4f; %d iterations\n",
+              cd, f.pressure[0] / q, f.viscous[0] / q, cl, ref[0], ref[1],
+              r.iterations);
+  EXPECT_NEAR(cd, mean, 0.08 * mean);
+  // symmetric flow: no lift
+  EXPECT_LT(std::abs(cl), 1e-6);
+  // the wetted area is the circle's perimeter times the span
+  EXPECT_NEAR(f.area, std::numbers::pi * g.span,
+              2e-3 * std::numbers::pi * g.span);
 }
