@@ -25,6 +25,8 @@ lcefsi_add_test(NAME verification_fluid_cavity LABELS verification
 lcefsi_add_test(NAME verification_fluid_manufactured LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidManufactured.*)
 lcefsi_add_test(NAME verification_fluid_taylor_green LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.SecondOrder*)
 lcefsi_add_test(NAME verification_fluid_cylinder_steady LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCylinder.Steady*)
+lcefsi_add_test(NAME verification_fluid_taylor_green_mpi LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.Decomposed* NP 2)

@@ -41,15 +41,14 @@ struct Vortex
 // faster (98 sub-iterations a step at beta = 16 against 200 at 4, CFL 10,
 // 16^2, a drop of 1e-9) but adds upwind dissipation (spatial error x3 at
 // beta = 64)
-Vortex vortex(int n, double nu, double beta)
+Vortex vortex(int n, double nu, double beta, MPI_Comm comm = MPI_COMM_WORLD)
 {
   BoxGridParameters g;
   g.cells = {n, 1, n};
   g.length = {two_pi, 0.1, two_pi};
   Vortex v;
-  v.grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
-                                  std::array<bool, 3>{true, false, true},
-                                  box_nodes(g));
+  v.grid = std::make_shared<Grid>(
+      comm, g.cells, std::array<bool, 3>{true, false, true}, box_nodes(g));
   FluidParameters p;
   p.density = 1.0;
   p.viscosity = nu;
@@ -202,6 +201,47 @@ TEST(FluidTaylorGreen, SecondOrderInTime)
   // spatial error of a 16-cell grid, a few percent
   EXPECT_LT(velocity_error(*keep.back(), nu, end),
             0.05 * std::exp(-2 * nu * end));
+}
+
+// MPI: the vortex on all ranks (domain decomposed) against the same vortex
+// solved whole on every rank (MPI_COMM_SELF), step by step. The decomposition
+// changes the ADI lines (subdomain coupling lagged), so the two agree to the
+// sub-iteration tolerance: a residual of 1e-10 m/s^2 over a step of 0.05 s
+// moves u by about 1e-11 m/s; 1e-8 leaves room for the accumulation.
+TEST(FluidTaylorGreen, DecomposedEqualsWholeStepByStep)
+{
+  const double nu = 0.1;
+  Vortex all = vortex(16, nu, 16.0, MPI_COMM_WORLD);
+  Vortex one = vortex(16, nu, 16.0, MPI_COMM_SELF);
+  DualTimeParameters dt;
+  dt.rtol = 1e-12;
+  dt.atol = 1e-10;
+  dt.max_subiterations = 2000;
+  all.solver->start_unsteady(0.0);
+  one.solver->start_unsteady(0.0);
+  const Box& o = all.grid->owned();
+  double worst_all_steps = 0.0;
+  for (int step = 1; step <= 6; ++step)
+  {
+    ASSERT_TRUE(all.solver->advance(0.05, dt).converged);
+    ASSERT_TRUE(one.solver->advance(0.05, dt).converged);
+    double worst = 0.0;
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+          worst = std::max(worst, (all.solver->cell_state(i, j, k)
+                                   - one.solver->cell_state(i, j, k))
+                                      .lpNorm<Eigen::Infinity>());
+    double g = 0.0;
+    MPI_Allreduce(&worst, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    worst_all_steps = std::max(worst_all_steps, g);
+    EXPECT_LT(g, 1e-8) << "step " << step;
+  }
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::printf("Taylor-Green on %d ranks against one: max |dQ| %.2e over 6 "
+              "steps\n",
+              size, worst_all_steps);
 }
 
 namespace
