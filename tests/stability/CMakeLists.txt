@@ -3,3 +3,9 @@ add_executable(stability_tests ../unit/main.cpp test_newmark_large_dt.cpp)
 target_link_libraries(stability_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 lcefsi_add_test(NAME stability_newmark LABELS stability
   COMMAND $<TARGET_FILE:stability_tests> --gtest_filter=StabilityNewmark.*)
+add_test(NAME stability_fluid_unconvergeable_step
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unconvergeable_step.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/cylinder_re100.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/unconvergeable)
+set_tests_properties(stability_fluid_unconvergeable_step PROPERTIES
+  LABELS stability ENVIRONMENT "${LCEFSI_MPI_ENV}")
