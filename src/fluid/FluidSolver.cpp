@@ -87,6 +87,7 @@ FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
                    m + 1, lo, hi, e, nc[e], nc[e]);
     }
   }
+  build_bodies();
   LCEFSI_PETSC_CHECK(DMCreateGlobalVector(_grid->cell_dm(), &_q));
   LCEFSI_PETSC_CHECK(DMCreateLocalVector(_grid->cell_dm(), &_q_local));
   const auto n = _grid->owned().size();
@@ -110,6 +111,152 @@ FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
             _source[4 * o(i, j, k) + c] = v * sv[c];
         }
   }
+}
+
+void FluidSolver::build_bodies()
+{
+  const auto& nc = _grid->n_cells();
+  for (std::size_t m = 0; m < _p.blanked.size(); ++m)
+  {
+    const BlankedBlock& b = _p.blanked[m];
+    for (int d = 0; d < 3; ++d)
+      LCEFSI_CHECK(0 <= b.lo[d] && b.lo[d] < b.hi[d] && b.hi[d] <= nc[d],
+                   "fluid: blanked block {} covers cells [{}, {}) along "
+                   "direction {}, outside the grid's {} cells; allowed: 0 <= "
+                   "lo < hi <= {}",
+                   m + 1, b.lo[d], b.hi[d], d, nc[d], nc[d]);
+  }
+  for (std::size_t m = 0; m < _p.internal_walls.size(); ++m)
+  {
+    const InternalWall& w = _p.internal_walls[m];
+    LCEFSI_CHECK(w.direction >= 0 && w.direction < 3,
+                 "fluid: internal wall {} has direction {}; allowed 0, 1, 2",
+                 m + 1, w.direction);
+    const int d = w.direction;
+    LCEFSI_CHECK(w.index >= 1 && w.index < nc[d],
+                 "fluid: internal wall {} lies on grid surface {} of "
+                 "direction {}; allowed: an interior surface 1 .. {}",
+                 m + 1, w.index, d, nc[d] - 1);
+    for (int t = 0; t < 2; ++t)
+    {
+      const int e = (d + 1 + t) % 3;
+      LCEFSI_CHECK(0 <= w.range[t][0] && w.range[t][0] < w.range[t][1]
+                       && w.range[t][1] <= nc[e],
+                   "fluid: internal wall {} covers cells [{}, {}) along "
+                   "direction {}, outside the grid's {} cells",
+                   m + 1, w.range[t][0], w.range[t][1], e, nc[e]);
+    }
+  }
+  _bodies = !_p.blanked.empty() || !_p.internal_walls.empty();
+  if (!_bodies)
+    return;
+  const Box& g = _grid->ghosted();
+  _blank.assign(g.size(), 0);
+  std::vector<int> block_of(g.size(), -1);
+  for (std::size_t m = 0; m < _p.blanked.size(); ++m)
+    _wall_info.push_back({_p.blanked[m].name, v3(_p.blanked[m].velocity)});
+  for (const auto& w : _p.internal_walls)
+    _wall_info.push_back({w.name, v3(w.velocity)});
+  for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
+    for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
+      for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
+        for (std::size_t m = 0; m < _p.blanked.size(); ++m)
+        {
+          const BlankedBlock& b = _p.blanked[m];
+          if (i >= b.lo[0] && i < b.hi[0] && j >= b.lo[1] && j < b.hi[1]
+              && k >= b.lo[2] && k < b.hi[2])
+          {
+            _blank[g(i, j, k)] = 1;
+            block_of[g(i, j, k)] = static_cast<int>(m);
+          }
+        }
+  for (int d = 0; d < 3; ++d)
+  {
+    _wall_face[d].assign(g.size(), -1);
+    for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
+      for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
+        for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
+        {
+          const Idx cn = {i, j, k};
+          const Idx cp = shifted(cn, d, -1);
+          if (!g.contains(cp[0], cp[1], cp[2]))
+            continue;
+          const auto in = g(i, j, k), ip = g(cp[0], cp[1], cp[2]);
+          if (_blank[in] != _blank[ip])
+            _wall_face[d][in] = static_cast<std::int16_t>(
+                _blank[in] ? block_of[in] : block_of[ip]);
+          for (std::size_t m = 0; m < _p.internal_walls.size(); ++m)
+          {
+            const InternalWall& w = _p.internal_walls[m];
+            if (w.direction != d || cn[d] != w.index)
+              continue;
+            bool in_range = true;
+            for (int t = 0; t < 2; ++t)
+            {
+              const int e = (d + 1 + t) % 3;
+              in_range &= cn[e] >= w.range[t][0] && cn[e] < w.range[t][1];
+            }
+            if (in_range)
+              _wall_face[d][in]
+                  = static_cast<std::int16_t>(_p.blanked.size() + m);
+          }
+        }
+  }
+}
+
+std::pair<ac::Vec3d, ac::Vec3d> FluidSolver::neighbour(const Idx3& c, int l,
+                                                       int dir) const
+{
+  const Idx nb = shifted(c, l, dir);
+  const Grid& gr = *_grid;
+  const Idx face = dir > 0 ? nb : c; // face (face - 1/2) between c and nb
+  const int w = wall_at(l, face);
+  if (w < 0)
+    return {Vec3d(local_state(nb[0], nb[1], nb[2]).tail<3>()),
+            v3(gr.centre(nb[0], nb[1], nb[2]))};
+  const Vec3d uc = local_state(c[0], c[1], c[2]).tail<3>();
+  const Vec3d xc = v3(gr.centre(c[0], c[1], c[2]));
+  const Vec3d xf = v3(gr.face_centre(l, face[0], face[1], face[2]));
+  return {2.0 * _wall_info[w].velocity - uc, 2.0 * xf - xc};
+}
+
+Eigen::Matrix3d FluidSolver::wall_gradient(int d, const Idx3& cf, const Idx3& c,
+                                           const Vec3d& uw) const
+{
+  const Grid& gr = *_grid;
+  const bool lower = c == cf; // the wall is the lower face of c
+  const int away = lower ? 1 : -1;
+  const Vec3d u1 = local_state(c[0], c[1], c[2]).tail<3>();
+  // second cell away from the wall, or the linear ghost if a wall is there
+  const auto [u2, x2] = neighbour(c, d, away);
+  (void)x2;
+  const Vec3d ug = (8.0 * uw - 6.0 * u1 + u2) / 3.0;
+  const Vec3d x1 = v3(gr.centre(c[0], c[1], c[2]));
+  const Vec3d xg = 2.0 * v3(gr.face_centre(d, cf[0], cf[1], cf[2])) - x1;
+  Eigen::Matrix3d x, du;
+  for (int l = 0; l < 3; ++l)
+  {
+    Vec3d dx, dv;
+    if (l == d)
+    {
+      dx = lower ? Vec3d(x1 - xg) : Vec3d(xg - x1);
+      dv = lower ? Vec3d(u1 - ug) : Vec3d(ug - u1);
+    }
+    else
+    {
+      // along the wall: its velocity is uniform, so no tangential change;
+      // the spacing from the fluid cell's neighbours (centres are defined
+      // for ghost cells too)
+      const Idx a = shifted(c, l, 1), b = shifted(c, l, -1);
+      dx = 0.5
+           * (v3(gr.centre(a[0], a[1], a[2]))
+              - v3(gr.centre(b[0], b[1], b[2])));
+      dv.setZero();
+    }
+    x.row(l) = dx.transpose();
+    du.row(l) = dv.transpose();
+  }
+  return x.inverse() * du;
 }
 
 FluidSolver::~FluidSolver()
@@ -326,6 +473,15 @@ Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
       dx = centre(cn) - centre(cp);
       dv = vel(cn) - vel(cp);
     }
+    else if (_bodies)
+    {
+      const auto [upp, xpp] = neighbour(cp, l, 1);
+      const auto [upm, xpm] = neighbour(cp, l, -1);
+      const auto [unp, xnp] = neighbour(cn, l, 1);
+      const auto [unm, xnm] = neighbour(cn, l, -1);
+      dx = 0.25 * (xpp + xnp - xpm - xnm);
+      dv = 0.25 * (upp + unp - upm - unm);
+    }
     else
     {
       const Idx pp = shifted(cp, l, 1), pm = shifted(cp, l, -1),
@@ -506,13 +662,52 @@ void FluidSolver::compute_residual()
           }
           else
           {
-            // MUSCL states either side of the face
-            const State qpp = local_state(cp[0] - (d == 0), cp[1] - (d == 1),
-                                          cp[2] - (d == 2));
+            const int w = wall_at(d, cn);
+            if (w >= 0 || blanked(cn) || blanked(cp))
+            {
+              // a wall inside the grid: each fluid side sees its own wall
+              // face, with its own pressure and viscous stress
+              if (w < 0)
+                continue; // both cells blanked
+              const Vec3d uw = _wall_info[w].velocity;
+              for (int side = 0; side < 2; ++side)
+              {
+                const Idx c = side == 0 ? cp : cn;
+                if (blanked(c) || !o.contains(c[0], c[1], c[2]))
+                  continue;
+                State qb = local_state(c[0], c[1], c[2]);
+                qb.tail<3>() = uw;
+                State fw = ac::flux(qb, s, 0.0, beta);
+                fw.tail<3>()
+                    -= _nu * (wall_gradient(d, cn, c, uw).transpose() * s);
+                const auto id = 4 * o(c[0], c[1], c[2]);
+                for (int q = 0; q < 4; ++q)
+                  _r[id + q] += side == 0 ? fw[q] : -fw[q];
+              }
+              continue;
+            }
+            // MUSCL states either side of the face (mirrored across a wall
+            // behind either cell)
             const State qp = local_state(cp[0], cp[1], cp[2]);
             const State qn = local_state(cn[0], cn[1], cn[2]);
-            const State qnn = local_state(cn[0] + (d == 0), cn[1] + (d == 1),
-                                          cn[2] + (d == 2));
+            auto behind = [&](const Idx& c, int dir, const State& qc)
+            {
+              const Idx nb = shifted(c, d, dir);
+              const int wb = wall_at(d, dir > 0 ? nb : c);
+              if (wb < 0)
+                return local_state(nb[0], nb[1], nb[2]);
+              State m = qc;
+              m.tail<3>() = 2.0 * _wall_info[wb].velocity - qc.tail<3>();
+              return m;
+            };
+            const State qpp
+                = _bodies ? behind(cp, -1, qp)
+                          : local_state(cp[0] - (d == 0), cp[1] - (d == 1),
+                                        cp[2] - (d == 2));
+            const State qnn
+                = _bodies ? behind(cn, 1, qn)
+                          : local_state(cn[0] + (d == 0), cn[1] + (d == 1),
+                                        cn[2] + (d == 2));
             State ql = qp, qr = qn;
             for (int c = 0; c < 4; ++c)
             {
@@ -539,6 +734,14 @@ void FluidSolver::compute_residual()
           }
         }
   }
+  // blanked cells are not solved
+  if (_bodies)
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+          if (blanked({i, j, k}))
+            for (int c = 0; c < 4; ++c)
+              _r[4 * o(i, j, k) + c] = 0.0;
   // physical-time term on the momentum rows (Eq. 19): V (a0 Q + a1 Q^n +
   // a2 Q^(n-1)), the weights already divided by dt
   if (_bdf[0] != 0.0)
@@ -643,6 +846,51 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
           b[t](q, q) += diagonal(id, vol, q);
         r[t] = State(rhs[4 * id], rhs[4 * id + 1], rhs[4 * id + 2],
                      rhs[4 * id + 3]);
+      }
+      // Walls inside the grid cut the line: both sides get the wall's
+      // implicit closure (as at a physical wall); blanked cells are rows
+      // of the identity with no correction.
+      if (_bodies)
+      {
+        for (int t = 0; t < len; ++t)
+        {
+          const Idx ci = cell(o.lo[d] + t);
+          if (blanked(ci))
+          {
+            a[t].setZero();
+            c[t].setZero();
+            b[t].setIdentity();
+            r[t].setZero();
+          }
+        }
+        for (int t = 1; t < len; ++t)
+        {
+          const Idx cn = cell(o.lo[d] + t), cp = cell(o.lo[d] + t - 1);
+          const int w = wall_at(d, cn);
+          if (w < 0)
+            continue;
+          const FaceBlocks& f = fb[t];
+          const Vec3d s = v3(gr.face(d, cn[0], cn[1], cn[2]));
+          Block bw = Block::Zero();
+          bw(0, 0) = 1.0; // the wall state takes p from its cell
+          const Block vis = 2.0 * f.nv * ip;
+          if (!blanked(cp))
+          {
+            State qb = local_state(cp[0], cp[1], cp[2]);
+            qb.tail<3>() = _wall_info[w].velocity;
+            b[t - 1] += -f.ap + ac::jacobian(qb, s, 0.0, _p.beta) * bw + vis
+                        - f.nv * ip;
+          }
+          if (!blanked(cn))
+          {
+            State qb = local_state(cn[0], cn[1], cn[2]);
+            qb.tail<3>() = _wall_info[w].velocity;
+            b[t] += f.am - ac::jacobian(qb, s, 0.0, _p.beta) * bw + vis
+                    - f.nv * ip;
+          }
+          c[t - 1].setZero();
+          a[t].setZero();
+        }
       }
       // A periodic line held whole by this rank is cyclic (notes Eq. 25).
       if (per && len == n[d])
@@ -907,6 +1155,48 @@ WallForce FluidSolver::wall_force(const std::string& name)
         }
     }
   }
+  // walls inside the grid: every fluid side of a named wall face
+  if (_bodies)
+    for (int d = 0; d < 3; ++d)
+    {
+      if (_skip[d])
+        continue;
+      for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2] + (d == 2); ++k)
+        for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1] + (d == 1); ++j)
+          for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0] + (d == 0); ++i)
+          {
+            const Idx cn = {i, j, k};
+            const int w = wall_at(d, cn);
+            if (w < 0 || _wall_info[w].name != name)
+              continue;
+            const Idx cp = shifted(cn, d, -1);
+            const Vec3d uw = _wall_info[w].velocity;
+            for (int side = 0; side < 2; ++side)
+            {
+              const Idx c = side == 0 ? cp : cn;
+              if (blanked(c) || !o.contains(c[0], c[1], c[2]))
+                continue;
+              // S from the wall into this side's fluid
+              const Vec3d s
+                  = (side == 0 ? -1.0 : 1.0) * v3(gr.face(d, i, j, k));
+              const Idx c2 = shifted(c, d, side == 0 ? -1 : 1);
+              const double p1 = local_state(c[0], c[1], c[2])[0];
+              const bool have2 = wall_at(d, side == 0 ? c : c2) < 0
+                                 && c2[d] >= 0 && c2[d] < n[d];
+              const double p2
+                  = have2 ? local_state(c2[0], c2[1], c2[2])[0] : p1;
+              const double pw = 1.5 * p1 - 0.5 * p2;
+              const Eigen::Matrix3d g = wall_gradient(d, cn, c, uw);
+              const Vec3d tv = _nu * (g.transpose() * s + g * s);
+              for (int q = 0; q < 3; ++q)
+              {
+                sum[q] += -_p.density * pw * s[q];
+                sum[3 + q] += _p.density * tv[q];
+              }
+              sum[6] += s.norm();
+            }
+          }
+    }
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
   _ql = nullptr;
   double all[7];

@@ -76,6 +76,32 @@ struct BoundaryPatch
   BoundaryCondition condition;
 };
 
+/// A solid block inside the grid: the cells lo <= (i, j, k) < hi are
+/// blanked (not solved), and the faces between them and fluid cells are
+/// no-slip walls (a square cylinder in an H-grid).
+struct BlankedBlock
+{
+  Idx3 lo{}, hi{};
+  /// Wall velocity [m/s]
+  Vec3 velocity = {0.0, 0.0, 0.0};
+  /// Name for force reports ("" = not reported)
+  std::string name;
+};
+
+/// A zero-thickness no-slip wall on the grid surface of direction d between
+/// cells index - 1 and index, over the cells lo <= c < hi of the two other
+/// directions (d+1, d+2) mod 3 (a flap or film). Each side sees its own
+/// wall: fluxes, MUSCL stencils, viscous differences and ADI lines do not
+/// reach across.
+struct InternalWall
+{
+  int direction = 2;
+  std::int32_t index = 1;
+  std::array<std::array<std::int32_t, 2>, 2> range{};
+  Vec3 velocity = {0.0, 0.0, 0.0};
+  std::string name;
+};
+
 /// Fluid solver parameters, SI units.
 struct FluidParameters
 {
@@ -102,6 +128,9 @@ struct FluidParameters
   std::array<BoundaryCondition, 6> boundary{};
   /// Conditions on parts of faces, over the face conditions
   std::vector<BoundaryPatch> patches;
+  /// Solid blocks and zero-thickness walls inside the grid
+  std::vector<BlankedBlock> blanked;
+  std::vector<InternalWall> internal_walls;
   /// Optional volume source per unit mass: (continuity [1/s], momentum
   /// [m/s^2]) at a point, subtracted from the residual as V s (manufactured
   /// solutions)
@@ -300,6 +329,34 @@ private:
   /// grad u on face (i-1/2, j, k) of direction d: row m = d/dx_m
   Eigen::Matrix3d face_gradient(int d, std::int32_t i, std::int32_t j,
                                 std::int32_t k) const;
+  // Bodies inside the grid (blanked blocks, internal walls)
+  struct WallInfo
+  {
+    std::string name;
+    ac::Vec3d velocity;
+  };
+  void build_bodies();
+  /// Wall on face (c - 1/2) of direction d, c a ghosted cell: its index in
+  /// _wall_info, or -1
+  int wall_at(int d, const Idx3& c) const
+  {
+    return _bodies && _grid->ghosted().contains(c[0], c[1], c[2])
+               ? _wall_face[d][_grid->ghosted()(c[0], c[1], c[2])]
+               : -1;
+  }
+  bool blanked(const Idx3& c) const
+  {
+    return _bodies && _grid->ghosted().contains(c[0], c[1], c[2])
+           && _blank[_grid->ghosted()(c[0], c[1], c[2])];
+  }
+  /// Velocity and centre of the neighbour of cell c along l (dir = +-1),
+  /// mirrored across a wall face in between (u_g = 2 u_w - u_c)
+  std::pair<ac::Vec3d, ac::Vec3d> neighbour(const Idx3& c, int l,
+                                            int dir) const;
+  /// grad u on a wall face (c_face - 1/2) of direction d from its fluid
+  /// cell c (quadratic ghost, Eq. 37; the wall velocity uniform)
+  Eigen::Matrix3d wall_gradient(int d, const Idx3& c_face, const Idx3& c,
+                                const ac::Vec3d& uw) const;
   /// Far-field face state and its derivative P_out = dQ_b / dQ_1
   ac::State farfield_state(const BoundaryCondition& b, const ac::State& q1,
                            const ac::Vec3d& s_out, ac::Block* p_out) const;
@@ -315,6 +372,10 @@ private:
   const PetscScalar* _ql = nullptr; ///< local array during an iteration
   std::vector<double> _r, _dtau, _x1, _x2, _dq;
   std::vector<double> _source; ///< V s per owned cell, empty if none
+  bool _bodies = false;
+  std::vector<WallInfo> _wall_info;
+  std::array<std::vector<std::int16_t>, 3> _wall_face;
+  std::vector<std::uint8_t> _blank;
   // dual time stepping: BDF weights over dt (0 in steady runs), Q at the
   // two previous time levels (owned cells), time, step and last dt
   std::array<double, 3> _bdf{0.0, 0.0, 0.0};

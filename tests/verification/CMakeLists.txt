@@ -30,3 +30,5 @@ lcefsi_add_test(NAME verification_fluid_cylinder_steady LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCylinder.Steady*)
 lcefsi_add_test(NAME verification_fluid_taylor_green_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.Decomposed* NP 2)
+lcefsi_add_test(NAME verification_fluid_bodies LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidBodies.* NP 2)

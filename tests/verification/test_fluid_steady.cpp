@@ -333,3 +333,139 @@ TEST(FluidManufactured, SecondOrderOnASkewed3DGrid)
   EXPECT_GE(tu.fitted_order(), 1.8);
   EXPECT_GE(tp.fitted_order(), 1.5);
 }
+
+namespace
+{
+// Two channels stacked in one grid, 0 <= z <= H, split at z = H/2 by a wall
+// inside the grid: (a) a zero-thickness internal wall, (b) blanked cells
+// filling the lower half (the upper channel alone). Each channel of height
+// h = H/2 carries u = 4 U z' (h - z') / h^2 with dp/dx = -8 mu U / h^2.
+struct SplitChannel
+{
+  std::shared_ptr<Grid> grid;
+  std::unique_ptr<FluidSolver> solver;
+};
+
+double u_split(const Vec3& x)
+{
+  const double h = 0.5 * H, zl = x[2] < h ? x[2] : x[2] - h;
+  return 4 * U * zl * (h - zl) / (h * h);
+}
+double p_split(const Vec3& x)
+{
+  const double h = 0.5 * H;
+  return 8 * nu * U * (L - x[0]) / (h * h);
+}
+
+SplitChannel split_channel(int nx, int nz, bool blank_lower_half)
+{
+  BoxGridParameters g;
+  g.cells = {nx, 1, nz};
+  g.length = {L, 0.1, H};
+  SplitChannel c;
+  c.grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                  std::array<bool, 3>{false, false, false},
+                                  box_nodes(g));
+  FluidParameters p;
+  p.density = 1.0;
+  p.viscosity = nu;
+  p.beta = 5.0;
+  p.cfl = 5.0;
+  p.rtol = 1e-12;
+  p.atol = 1e-13;
+  using B = BoundaryType;
+  p.boundary[0].type = B::Inflow;
+  p.boundary[0].profile = [](const Vec3& x) -> Vec3 {
+    return {u_split(x), 0, 0};
+  };
+  p.boundary[1].type = B::Outflow;
+  p.boundary[2].type = p.boundary[3].type = B::Symmetry;
+  p.boundary[4].type = p.boundary[5].type = B::Wall;
+  if (blank_lower_half)
+  {
+    BlankedBlock b;
+    b.lo = {0, 0, 0};
+    b.hi = {nx, 1, nz / 2};
+    b.name = "block";
+    p.blanked.push_back(b);
+  }
+  else
+  {
+    InternalWall w;
+    w.direction = 2;
+    w.index = nz / 2;
+    w.range = {{{0, nx}, {0, 1}}};
+    w.name = "splitter";
+    p.internal_walls.push_back(w);
+  }
+  c.solver = std::make_unique<FluidSolver>(c.grid, p);
+  return c;
+}
+
+/// Max |u - u_split|, |p - p_split| over the fluid cells
+std::array<double, 2> split_errors(const FluidSolver& s, bool upper_only)
+{
+  const Grid& g = s.grid();
+  const Box& o = g.owned();
+  std::array<double, 2> e{0, 0};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const Vec3& x = g.centre(i, j, k);
+        if (upper_only && x[2] < 0.5 * H)
+          continue;
+        const auto q = s.cell_state(i, j, k);
+        e[0] = std::max({e[0], std::abs(q[1] - u_split(x)), std::abs(q[3])});
+        e[1] = std::max(e[1], std::abs(q[0] - p_split(x)));
+      }
+  std::array<double, 2> all;
+  MPI_Allreduce(e.data(), all.data(), 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return all;
+}
+} // namespace
+
+// The internal wall: both channels converge to their exact parabolas (exact
+// on a uniform grid, as the one-channel case), and the splitter feels the
+// shear of both sides, 2 x 4 mu U / h over L x W, with no net pressure load.
+TEST(FluidBodies, InternalWallSplitsAChannelExactly)
+{
+  auto c = split_channel(8, 16, false);
+  const auto r = c.solver->solve_steady();
+  ASSERT_TRUE(r.converged) << r.iterations;
+  const auto e = split_errors(*c.solver, false);
+  const WallForce f = c.solver->wall_force("splitter");
+  const double w = 0.1, h = 0.5 * H;
+  std::printf("split channel: %d iterations, max error u %.2e, p %.2e; "
+              "splitter force viscous %.6g (exact %.6g), pressure z %.2e\n",
+              r.iterations, e[0], e[1], f.viscous[0],
+              2 * 4 * nu * U / h * L * w, f.pressure[2]);
+  EXPECT_LT(e[0], 1e-9);
+  EXPECT_LT(e[1], 1e-9);
+  EXPECT_NEAR(f.viscous[0], 2 * 4 * nu * U / h * L * w, 1e-9);
+  EXPECT_NEAR(f.pressure[2], 0.0, 1e-9);
+  EXPECT_NEAR(f.area, 2 * L * w, 1e-12);
+}
+
+// Blanked cells filling the lower half: the upper channel between the
+// block's top and the wall z = H carries its exact parabola; the block's
+// top face feels the shear and the pressure pushing it down.
+TEST(FluidBodies, BlankedBlockBoundsAChannelExactly)
+{
+  auto c = split_channel(8, 16, true);
+  const auto r = c.solver->solve_steady();
+  ASSERT_TRUE(r.converged) << r.iterations;
+  const auto e = split_errors(*c.solver, true);
+  const WallForce f = c.solver->wall_force("block");
+  const double w = 0.1, h = 0.5 * H;
+  const double push = 8 * nu * U * L * L * w / (2 * h * h);
+  std::printf("blanked half: %d iterations, max error u %.2e, p %.2e; block "
+              "force viscous x %.6g (exact %.6g), pressure z %.6g (exact "
+              "%.6g)\n",
+              r.iterations, e[0], e[1], f.viscous[0], 4 * nu * U / h * L * w,
+              f.pressure[2], -push);
+  EXPECT_LT(e[0], 1e-9);
+  EXPECT_LT(e[1], 1e-9);
+  EXPECT_NEAR(f.viscous[0], 4 * nu * U / h * L * w, 1e-9);
+  EXPECT_NEAR(f.pressure[2], -push, 1e-9);
+}
