@@ -127,7 +127,13 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
       o["lift_coefficient_amplitude"] = w.lift_coefficient_amplitude;
       o["frequency_hz"] = w.frequency_hz ? json(*w.frequency_hz) : json();
       o["strouhal"] = w.strouhal ? json(*w.strouhal) : json();
+      o["lift_mean"] = w.lift_mean;
+      o["lift_amplitude"] = w.lift_amplitude;
       walls[w.name] = o;
+      // per wall at the top level too: <name>_lift_mean, <name>_lift_amplitude
+      // [N/m of span in 2-D, N in 3-D]
+      j[w.name + "_lift_mean"] = w.lift_mean;
+      j[w.name + "_lift_amplitude"] = w.lift_amplitude;
     }
     j["walls"] = walls;
     // the headline numbers of the first named wall
@@ -135,6 +141,8 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
     {
       const auto& w = r.walls.front();
       j["strouhal"] = w.strouhal ? json(*w.strouhal) : json();
+      j["shedding_frequency_hz"]
+          = w.frequency_hz ? json(*w.frequency_hz) : json();
       j["drag_coefficient_mean"] = w.drag_coefficient_mean;
       j["lift_coefficient_amplitude"] = w.lift_coefficient_amplitude;
     }

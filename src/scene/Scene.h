@@ -212,6 +212,22 @@ enum class UnconvergedStep
   Warn  ///< log a warning and go on
 };
 
+enum class FluidBodyType
+{
+  Block, ///< blanked cells: a solid box with no-slip faces
+  Plate  ///< a zero-thickness no-slip wall on a grid surface
+};
+
+/// A rigid body inside a box grid ([[fluid.body]]), given by its corners
+/// [m] and snapped to the nearest grid lines; in a 2-D scene it spans the
+/// whole span (y ignored). A plate has zero extent along its normal.
+struct FluidBody
+{
+  std::string name;
+  FluidBodyType type = FluidBodyType::Block;
+  std::array<double, 3> min{}, max{};
+};
+
 /// The fluid solver of a scene ([fluid]); density and viscosity from [gas]
 /// unless given.
 struct FluidSceneParameters
@@ -249,6 +265,7 @@ struct FluidSceneParameters
   FluidGridParameters grid;
   std::array<FluidBoundary, 6> boundary{};
   std::vector<FluidPatch> patches;
+  std::vector<FluidBody> bodies;
 };
 
 /// A straight sampling line: `points` points from `from` to `to` [m].

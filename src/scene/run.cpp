@@ -16,6 +16,7 @@
 #include "time/Newmark.h"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -119,13 +120,20 @@ namespace
 void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
                         FluidRunResult& r)
 {
+  auto add = [&r](const std::string& name)
+  {
+    if (!name.empty()
+        && std::none_of(r.walls.begin(), r.walls.end(),
+                        [&](const WallSeries& w) { return w.name == name; }))
+      r.walls.push_back({.name = name});
+  };
   if (r.walls.empty())
+  {
     for (const auto& b : s.fluid.boundary)
-      if (!b.name.empty()
-          && std::none_of(r.walls.begin(), r.walls.end(),
-                          [&](const WallSeries& w)
-                          { return w.name == b.name; }))
-        r.walls.push_back({.name = b.name});
+      add(b.name);
+    for (const auto& b : s.fluid.bodies)
+      add(b.name);
+  }
   const bool two_d = solver.skipped(1);
   const double span = s.fluid.grid.length[1];
   const double q_ref = 0.5 * r.density * r.velocity_scale * r.velocity_scale
@@ -138,8 +146,94 @@ void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
       for (auto& c : ft)
         c /= span;
     w.force.push_back(ft);
+    w.q_ref = q_ref;
     w.cd.push_back(ft[0] / q_ref);
     w.cl.push_back(ft[2] / q_ref);
+  }
+}
+
+/// The bodies of a box-grid scene on the grid: corners snapped to the
+/// nearest grid lines (reported in the log).
+void place_bodies(const Scene& s, const fluid::NodeFunction& nodes,
+                  fluid::FluidParameters& p)
+{
+  const auto& g = s.fluid.grid;
+  auto at = [&](int c, std::int32_t m)
+  { return nodes(c == 0 ? m : 0, c == 1 ? m : 0, c == 2 ? m : 0)[c]; };
+  auto line = [&](int c, double x)
+  {
+    std::int32_t best = 0;
+    double dist = std::numeric_limits<double>::max();
+    for (std::int32_t m = 0; m <= g.cells[c]; ++m)
+      if (std::abs(at(c, m) - x) < dist)
+      {
+        dist = std::abs(at(c, m) - x);
+        best = m;
+      }
+    return best;
+  };
+  for (const FluidBody& b : s.fluid.bodies)
+  {
+    std::array<std::int32_t, 3> lo{}, hi{};
+    for (int c = 0; c < 3; ++c)
+    {
+      if (c == 1 && g.cells[1] == 1)
+      {
+        lo[c] = 0;
+        hi[c] = 1;
+        continue;
+      }
+      lo[c] = line(c, b.min[c]);
+      hi[c] = line(c, b.max[c]);
+    }
+    if (b.type == FluidBodyType::Block)
+    {
+      for (int c = 0; c < 3; ++c)
+        LCEFSI_CHECK(hi[c] > lo[c],
+                     "{}: body '{}' is thinner than a grid cell along "
+                     "direction {}: min {} m and max {} m snap to the same "
+                     "grid line; refine fluid.grid.cells",
+                     s.file.string(), b.name, c, b.min[c], b.max[c]);
+      fluid::BlankedBlock bb;
+      bb.lo = {lo[0], lo[1], lo[2]};
+      bb.hi = {hi[0], hi[1], hi[2]};
+      bb.name = b.name;
+      p.blanked.push_back(bb);
+      log::info("fluid: body '{}' (block) on cells [{}, {}) x [{}, {}) x [{}, "
+                "{}), x {:.6g}..{:.6g} m, z {:.6g}..{:.6g} m",
+                b.name, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], at(0, lo[0]),
+                at(0, hi[0]), at(2, lo[2]), at(2, hi[2]));
+    }
+    else
+    {
+      int d = 0;
+      for (int c = 0; c < 3; ++c)
+        if (!(c == 1 && g.cells[1] == 1) && b.min[c] == b.max[c])
+          d = c;
+      fluid::InternalWall w;
+      w.direction = d;
+      w.index = lo[d];
+      LCEFSI_CHECK(w.index >= 1 && w.index < g.cells[d],
+                   "{}: plate '{}' lies on the grid's boundary along "
+                   "direction {} ({} m); allowed: inside the grid",
+                   s.file.string(), b.name, d, b.min[d]);
+      for (int t = 0; t < 2; ++t)
+      {
+        const int e = (d + 1 + t) % 3;
+        LCEFSI_CHECK(hi[e] > lo[e],
+                     "{}: plate '{}' is narrower than a grid cell along "
+                     "direction {}: min {} m and max {} m snap to the same "
+                     "grid line; refine fluid.grid.cells",
+                     s.file.string(), b.name, e, b.min[e], b.max[e]);
+        w.range[t] = {lo[e], hi[e]};
+      }
+      w.name = b.name;
+      p.internal_walls.push_back(w);
+      log::info("fluid: body '{}' (plate) on grid surface {} of direction {} "
+                "at {:.6g} m, cells [{}, {}) x [{}, {})",
+                b.name, w.index, d, at(d, w.index), w.range[0][0],
+                w.range[0][1], w.range[1][0], w.range[1][1]);
+    }
   }
 }
 
@@ -217,6 +311,9 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r)
     w.lift_coefficient_mean = sl / m;
     const auto [lo, hi] = signal::range(r.time, w.cl, t0, t1);
     w.lift_coefficient_amplitude = 0.5 * (hi - lo);
+    // the same in force units
+    w.lift_mean = w.lift_coefficient_mean * w.q_ref;
+    w.lift_amplitude = w.lift_coefficient_amplitude * w.q_ref;
     // a lift swing below 1e-6 of the dynamic pressure is no oscillation
     if (w.lift_coefficient_amplitude > 1e-6)
     {
@@ -310,6 +407,7 @@ FluidRunResult run_fluid(const Scene& s)
     p.boundary[f].name = b.name;
   }
   p.initial_velocity = s.fluid.initial_velocity;
+  place_bodies(s, nodes, p);
   for (const FluidPatch& fp : s.fluid.patches)
   {
     fluid::BoundaryPatch bp;

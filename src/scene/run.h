@@ -90,10 +90,14 @@ struct WallSeries
   /// Drag and lift coefficients per step: F / (rho U^2 L_ref / 2) (times
   /// the span in 3-D)
   std::vector<double> cd, cl;
+  /// The coefficients' divisor rho U^2 L_ref / 2 (times the span in 3-D)
+  double q_ref = 0.0;
   /// Over the analysis window (the second half of the run):
   double drag_coefficient_mean = 0.0;
   double lift_coefficient_mean = 0.0;
   double lift_coefficient_amplitude = 0.0; ///< half the peak-to-peak swing
+  /// Lift (force along z) mean and half peak-to-peak swing [N/m in 2-D, N]
+  double lift_mean = 0.0, lift_amplitude = 0.0;
   std::optional<double> frequency_hz;      ///< of the lift oscillation
   std::optional<double> strouhal;          ///< f L_ref / U_ref
 };

@@ -747,6 +747,84 @@ std::vector<KeySpec> make_specs()
                p.range[0][1], p.range[1][0], p.range[1][1]);
          return s + "]";
        }});
+  k.push_back(
+      {"fluid.body", "",
+       "an array of tables {name, type = \"block\" or \"plate\", min = [x, "
+       "y, z], max = [x, y, z]}",
+       "rigid bodies inside a box grid, snapped to grid lines (a plate: zero "
+       "extent along its normal); their forces are reported",
+       [](const toml::node& n, Draft& d) -> std::string
+       {
+         const auto* a = n.as_array();
+         if (!a)
+           return "expected an array of tables [[fluid.body]]";
+         d.scene.fluid.bodies.clear();
+         for (std::size_t i = 0; i < a->size(); ++i)
+         {
+           const auto* t = a->get(i)->as_table();
+           if (!t)
+             return "expected an array of tables [[fluid.body]]";
+           FluidBody b;
+           bool have_min = false, have_max = false;
+           for (auto&& [key, v] : *t)
+           {
+             const std::string kk(key.str());
+             if (kk == "name" && v.is_string())
+               b.name = v.as_string()->get();
+             else if (kk == "type" && v.is_string()
+                      && (v.as_string()->get() == "block"
+                          || v.as_string()->get() == "plate"))
+               b.type = v.as_string()->get() == "block" ? FluidBodyType::Block
+                                                        : FluidBodyType::Plate;
+             else if ((kk == "min" || kk == "max") && v.is_array()
+                      && v.as_array()->size() == 3)
+             {
+               auto& x = kk == "min" ? b.min : b.max;
+               for (std::size_t c = 0; c < 3; ++c)
+               {
+                 auto r = as_real(*v.as_array()->get(c));
+                 if (!r || !std::isfinite(*r))
+                   return fmt::format("body {}: '{}' must be three numbers [m]",
+                                      i + 1, kk);
+                 x[c] = *r;
+               }
+               (kk == "min" ? have_min : have_max) = true;
+             }
+             else
+               return fmt::format(
+                   "body {}: key '{}' = {} is not allowed; a body has name (a "
+                   "word), type (\"block\" or \"plate\"), min and max (three "
+                   "numbers [m])",
+                   i + 1, kk, node_text(v));
+           }
+           bool ok_name = !b.name.empty();
+           for (char c : b.name)
+             ok_name &= std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+           if (!ok_name)
+             return fmt::format("body {}: name '{}' must be a non-empty word "
+                                "of letters, digits or '_'",
+                                i + 1, b.name);
+           if (!have_min || !have_max)
+             return fmt::format("body {}: min and max are required", i + 1);
+           for (auto& other : d.scene.fluid.bodies)
+             if (other.name == b.name)
+               return fmt::format("body name '{}' is used twice", b.name);
+           d.scene.fluid.bodies.push_back(b);
+         }
+         return {};
+       },
+       [](const Draft& d)
+       {
+         std::string s = "[";
+         for (auto& b : d.scene.fluid.bodies)
+           s += fmt::format("{}{{ name = \"{}\", type = \"{}\", min = [{}, {}, "
+                            "{}], max = [{}, {}, {}] }}",
+                            s.size() > 1 ? ", " : "", b.name,
+                            b.type == FluidBodyType::Block ? "block" : "plate",
+                            b.min[0], b.min[1], b.min[2], b.max[0], b.max[1],
+                            b.max[2]);
+         return s + "]";
+       }});
   // [effects]
   auto effect = [&k](const std::string& name, auto member, std::string doc)
   {
@@ -1164,6 +1242,48 @@ void cross_checks(Draft& d, const std::string& where,
           "along x (i): fluid.boundary.xmin.type and xmax.type must be "
           "\"periodic\" (zmin is the circle, zmax the outer boundary)",
           where));
+  }
+  for (std::size_t m = 0; m < s.fluid.bodies.size(); ++m)
+  {
+    const FluidBody& b = s.fluid.bodies[m];
+    const auto& g = s.fluid.grid;
+    if (g.type != FluidGridType::Box)
+    {
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.body' (body '{}'): bodies need fluid.grid.type = "
+          "\"box\"",
+          where, b.name));
+      continue;
+    }
+    int zero = 0, normal = -1;
+    for (int c = 0; c < 3; ++c)
+    {
+      if (c == 1 && g.cells[1] == 1)
+        continue; // the span of a 2-D scene
+      const double lo = g.origin[c], hi = g.origin[c] + g.length[c];
+      if (b.min[c] < lo || b.max[c] > hi || b.min[c] > b.max[c])
+        errors.push_back(fmt::format(
+            "{}: key 'fluid.body' (body '{}'): min[{}] = {}, max[{}] = {} m "
+            "lie outside the grid's [{}, {}] m or are reversed; allowed: {} "
+            "<= min <= max <= {}",
+            where, b.name, c, b.min[c], c, b.max[c], lo, hi, lo, hi));
+      if (b.max[c] == b.min[c])
+      {
+        ++zero;
+        normal = c;
+      }
+    }
+    (void)normal;
+    if (b.type == FluidBodyType::Plate && zero != 1)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.body' (body '{}'): a plate has zero extent along "
+          "exactly one direction (its normal), found {}",
+          where, b.name, zero));
+    if (b.type == FluidBodyType::Block && zero != 0)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.body' (body '{}'): a block needs min < max along "
+          "every direction; use type = \"plate\" for a zero-thickness wall",
+          where, b.name));
   }
   for (int f = 0; f < 6; ++f)
     if (!fb[f].name.empty() && fb[f].type != FluidBoundaryType::Wall)
