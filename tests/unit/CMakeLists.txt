@@ -33,7 +33,9 @@ foreach(case typo_key:thicknes negative_thickness:film.thickness
              missing_mesh:plate.mesh wrong_type:film.length
              syntax_error:TOML zero_elements:plate.elements negative_dt:time.dt
              negative_light:light.amplitude fluid_beta:fluid.beta
-             fluid_periodic:periodic fluid_patch:outside.the.grid)
+             fluid_periodic:periodic fluid_patch:outside.the.grid
+             fluid_body:body.'block'.*outside.the.grid fluid_plate:plate.has.zero.extent
+             fluid_name:fluid.boundary.xmin.name.*only.walls)
   string(REPLACE ":" ";" _pair ${case})
   list(GET _pair 0 _name)
   list(GET _pair 1 _key)
