@@ -32,3 +32,10 @@ lcefsi_add_test(NAME verification_fluid_taylor_green_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.Decomposed* NP 2)
 lcefsi_add_test(NAME verification_fluid_bodies LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidBodies.* NP 2)
+add_test(NAME verification_fluid_cylinder_re100
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cylinder_shedding.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/cylinder_re100.toml
+          ${PROJECT_SOURCE_DIR}/tests/data/cylinder_re100.csv
+          ${CMAKE_CURRENT_BINARY_DIR}/cylinder_re100)
+set_tests_properties(verification_fluid_cylinder_re100 PROPERTIES
+  LABELS verification ENVIRONMENT "${LCEFSI_MPI_ENV}")
