@@ -2,10 +2,10 @@
 # Cylinder at Re 100 on the scene's O-grid (64 x 48) with dt = 0.2 to t = 100
 # (shedding saturates near t = 70): Strouhal number and mean drag against the
 # published values in tests/data/cylinder_re100.csv.
-# Tolerances: St within 8 % of the mean published value (measured on this
-# grid: -5.5 %; -4.3 % at dt = 0.1); C_D within 5 % of it (measured -2.7 %);
-# the lift amplitude only has to show shedding (> 0.1; 0.245 here against
-# 0.25-0.34 published: the coarse wake damps it).
+# Tolerances from what this grid gives (unlimited kappa = 1/3 MUSCL): St
+# within 6 % of the mean published value (measured -3.5 %; -2.4 % at
+# dt = 0.1), C_D within 3 % (measured -0.9 %), the lift amplitude within 20 %
+# (measured +3 %; the published values spread from 0.25 to 0.34).
 # Usage: cylinder_shedding.sh LCEFSI SCENE DATA WORKDIR
 set -euo pipefail
 lcefsi=$1 scene=$2 data=$3 work=$4
@@ -22,9 +22,11 @@ def mean(k):
 st, cd, cl = r["strouhal"], r["drag_coefficient_mean"], r["lift_coefficient_amplitude"]
 st_ref, cd_ref = mean("strouhal"), mean("drag_coefficient_mean")
 print(f"St {st:.4f} (published mean {st_ref:.4f}, {100*(st/st_ref-1):+.1f} %), "
-      f"C_D {cd:.4f} ({cd_ref:.4f}, {100*(cd/cd_ref-1):+.1f} %), C_L amplitude {cl:.4f}; "
+      f"C_D {cd:.4f} ({cd_ref:.4f}, {100*(cd/cd_ref-1):+.1f} %), C_L amplitude {cl:.4f} "
+      f"({mean('lift_coefficient_amplitude'):.4f}); "
       f"{r['subiterations_mean']:.1f} sub-iterations a step, {r['unconverged_steps']} steps short "
       f"of the tolerance, {r['wall_time_s']['total']:.0f} s")
-ok = abs(st / st_ref - 1) < 0.08 and abs(cd / cd_ref - 1) < 0.05 and cl > 0.1
+cl_ref = mean("lift_coefficient_amplitude")
+ok = abs(st / st_ref - 1) < 0.06 and abs(cd / cd_ref - 1) < 0.03 and abs(cl / cl_ref - 1) < 0.2
 sys.exit(0 if ok else 1)
 PY
