@@ -45,9 +45,10 @@ struct Box
 ///
 /// Cells (i, j, k), 0 <= i < n_cells[0] etc., hold the solution on a DMDA
 /// with two ghost layers (box stencil): periodic directions wrap, the others
-/// have ghost cells outside the domain for boundary conditions. Nodes live on
-/// a companion DMDA with one more point per direction and the same
-/// decomposition.
+/// have ghost cells outside the domain for boundary conditions. Node
+/// positions come from a NodeFunction of the global node index, evaluated by
+/// each rank for the nodes its cells and ghosts need (no node vector is
+/// stored or exchanged; a moving grid will hold its local nodes instead).
 ///
 /// Metrics, per rank: the area vector S of every face bounding an owned cell
 /// (face i-1/2 of direction 0 is stored at cell index i, oriented along +xi),
