@@ -1,5 +1,6 @@
 # Stability: hard cases stay numerically stable or stop with a diagnosis.
-add_executable(stability_tests ../unit/main.cpp test_newmark_large_dt.cpp)
+add_executable(stability_tests ../unit/main.cpp test_newmark_large_dt.cpp
+  test_fluid_large_dt.cpp)
 target_link_libraries(stability_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 lcefsi_add_test(NAME stability_newmark LABELS stability
   COMMAND $<TARGET_FILE:stability_tests> --gtest_filter=StabilityNewmark.*)
@@ -9,3 +10,5 @@ add_test(NAME stability_fluid_unconvergeable_step
           ${CMAKE_CURRENT_BINARY_DIR}/unconvergeable)
 set_tests_properties(stability_fluid_unconvergeable_step PROPERTIES
   LABELS stability ENVIRONMENT "${LCEFSI_MPI_ENV}")
+lcefsi_add_test(NAME stability_fluid_large_dt LABELS stability
+  COMMAND $<TARGET_FILE:stability_tests> --gtest_filter=StabilityFluid.*)
