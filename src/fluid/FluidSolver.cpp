@@ -742,8 +742,8 @@ void FluidSolver::compute_residual()
           if (blanked({i, j, k}))
             for (int c = 0; c < 4; ++c)
               _r[4 * o(i, j, k) + c] = 0.0;
-  // physical-time term on the momentum rows (Eq. 19): V (a0 Q + a1 Q^n +
-  // a2 Q^(n-1)), the weights already divided by dt
+  // physical-time term on the momentum rows (Eq. 19): a0 V^(n+1) Q +
+  // a1 V^n Q^n + a2 V^(n-1) Q^(n-1), the weights already divided by dt
   if (_bdf[0] != 0.0)
   {
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
@@ -754,9 +754,8 @@ void FluidSolver::compute_residual()
           const auto ig = 4 * gr.ghosted()(i, j, k);
           const double v = gr.volume(i, j, k);
           for (int c = 1; c < 4; ++c)
-            _r[id + c] += v
-                          * (_bdf[0] * _ql[ig + c] + _bdf[1] * _qn[id + c]
-                             + _bdf[2] * _qnm1[id + c]);
+            _r[id + c] += v * _bdf[0] * _ql[ig + c] + _bdf[1] * _qn[id + c]
+                          + _bdf[2] * _qnm1[id + c];
         }
   }
 }
@@ -1446,6 +1445,24 @@ SteadyResult FluidSolver::solve_steady()
   return res;
 }
 
+void FluidSolver::store_time_level(const PetscScalar* q,
+                                   std::vector<double>& vq) const
+{
+  // V Q of every owned cell at this time level (the volume of the level:
+  // a moving grid supplies it from the geometric conservation law)
+  const Box& o = _grid->owned();
+  vq.assign(q, q + _r.size());
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto id = 4 * o(i, j, k);
+        const double v = _grid->volume(i, j, k);
+        for (int c = 0; c < 4; ++c)
+          vq[id + c] *= v;
+      }
+}
+
 void FluidSolver::start_unsteady(double t0)
 {
   _time = t0;
@@ -1453,7 +1470,7 @@ void FluidSolver::start_unsteady(double t0)
   _dt_last = 0.0;
   const PetscScalar* q;
   LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
-  _qn.assign(q, q + _r.size());
+  store_time_level(q, _qn);
   _qnm1 = _qn;
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
 }
@@ -1489,7 +1506,7 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
   const PetscScalar* q;
   LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
   std::swap(_qnm1, _qn);
-  _qn.assign(q, q + _r.size());
+  store_time_level(q, _qn);
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
   _time += dt;
   _dt_last = dt;

@@ -303,6 +303,8 @@ private:
   std::pair<Idx3, double> worst_cell() const;
   /// Set the volume-mean pressure to zero when no outflow fixes it
   void fix_pressure_level();
+  /// V Q of the owned cells at the current time level into vq
+  void store_time_level(const PetscScalar* q, std::vector<double>& vq) const;
   /// Diagonal V / dtau + V a0 / dt I_p of cell (owned index id), row c
   double diagonal(std::int64_t id, double volume, int c) const
   {
@@ -376,7 +378,7 @@ private:
   std::vector<WallInfo> _wall_info;
   std::array<std::vector<std::int16_t>, 3> _wall_face;
   std::vector<std::uint8_t> _blank;
-  // dual time stepping: BDF weights over dt (0 in steady runs), Q at the
+  // dual time stepping: BDF weights over dt (0 in steady runs), V Q at the
   // two previous time levels (owned cells), time, step and last dt
   std::array<double, 3> _bdf{0.0, 0.0, 0.0};
   std::vector<double> _qn, _qnm1;
