@@ -27,7 +27,7 @@ lcefsi_add_test(NAME verification_fluid_manufactured LABELS verification
 lcefsi_add_test(NAME verification_fluid_taylor_green LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.SecondOrder*)
 lcefsi_add_test(NAME verification_fluid_cylinder_steady LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCylinder.Steady*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidCylinder.Steady* NP 2)
 lcefsi_add_test(NAME verification_fluid_taylor_green_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.Decomposed* NP 2)
 lcefsi_add_test(NAME verification_fluid_bodies LABELS verification
