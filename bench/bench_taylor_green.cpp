@@ -9,7 +9,7 @@
 // spatial error dominates); sub-iterations per step and wall time. Prints a Markdown table and CSV rows
 // (prefix "csv,") for scripts/plot_error_cost.py.
 //
-//   build/bench/bench_taylor_green [N] [BETA] [CFL]
+//   build/bench/bench_taylor_green [N] [BETA] [CFL] [extrapolate]
 #include "common/Runtime.h"
 #include "common/Timer.h"
 #include "fluid/FluidSolver.h"
@@ -21,6 +21,7 @@
 #include <memory>
 #include <fmt/format.h>
 #include <numbers>
+#include <string>
 #include <vector>
 
 using namespace lcefsi;
@@ -42,6 +43,7 @@ int main(int argc, char** argv)
   const int n = argc > 1 ? std::atoi(argv[1]) : 32;
   const double beta = argc > 2 ? std::atof(argv[2]) : 16.0;
   const double cfl = argc > 3 ? std::atof(argv[3]) : 10.0;
+  const bool extrapolate = argc > 4 && std::string(argv[4]) == "extrapolate";
   Runtime rt(argc, argv);
   const double nu = 0.25, end = 1.0, two_pi = 2.0 * std::numbers::pi;
   BoxGridParameters g;
@@ -76,6 +78,7 @@ int main(int argc, char** argv)
       dp.rtol = rtol;
       dp.atol = 1e-12;
       dp.max_subiterations = 5000;
+      dp.extrapolate = extrapolate && rtol > 1e-9;
       const int steps = static_cast<int>(std::lround(end / dt));
       Timer t;
       t.start();

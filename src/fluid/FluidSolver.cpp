@@ -1490,6 +1490,26 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
     _bdf = {(1.0 + 2.0 * w) / ((1.0 + w) * dt), -(1.0 + w) / dt,
             w * w / ((1.0 + w) * dt)};
   }
+  // first sub-iterate: Q^n, or extrapolated linearly from Q^n and Q^(n-1)
+  // when the last step converged (extrapolating an unconverged step
+  // amplifies its error: the impulsive start of a cylinder diverged)
+  if (p.extrapolate && _step > 0 && _last_converged)
+  {
+    const double w = dt / _dt_last;
+    const Box& o = _grid->owned();
+    PetscScalar* q;
+    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        {
+          const auto id = 4 * o(i, j, k);
+          const double v = _grid->volume(i, j, k);
+          for (int c = 0; c < 4; ++c)
+            q[id + c] += w * (q[id + c] - _qnm1[id + c] / v);
+        }
+    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+  }
   StepResult res;
   res.step = _step + 1;
   const PseudoRun run
@@ -1501,6 +1521,7 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
   res.residual_max = run.worst;
   res.residual_drop = run.drop;
   res.worst_cell = worst_cell().first;
+  _last_converged = run.converged;
   fix_pressure_level();
   // shift the time levels
   const PetscScalar* q;

@@ -162,6 +162,9 @@ struct DualTimeParameters
   double atol = 1e-10;
   /// Sub-iteration limit per step
   int max_subiterations = 50;
+  /// Start the sub-iterations from Q^n + w (Q^n - Q^(n-1)), w = dt_n /
+  /// dt_(n-1), instead of Q^n
+  bool extrapolate = false;
 };
 
 /// Outcome of one physical time step.
@@ -384,6 +387,7 @@ private:
   std::vector<double> _qn, _qnm1;
   double _time = 0.0, _dt_last = 0.0;
   int _step = 0;
+  bool _last_converged = false;
 };
 
 } // namespace lcefsi::fluid

@@ -254,6 +254,9 @@ struct FluidSceneParameters
   int subiterations = 30;
   double subiteration_tolerance = 1e-3;
   UnconvergedStep on_unconverged_step = UnconvergedStep::Stop;
+  /// unsteady: start each step's sub-iterations from the linear
+  /// extrapolation of the last two time levels
+  bool extrapolate = false;
   /// Initial velocity [m/s] (uniform)
   std::array<double, 3> initial_velocity = {0.0, 0.0, 0.0};
   /// Reference length of force coefficients and Reynolds number [m];

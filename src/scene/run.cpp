@@ -249,6 +249,7 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r)
   dp.rtol = s.fluid.subiteration_tolerance;
   dp.atol = s.fluid.absolute_tolerance;
   dp.max_subiterations = s.fluid.subiterations;
+  dp.extrapolate = s.fluid.extrapolate;
   solver.start_unsteady(0.0);
   auto last_report = std::chrono::steady_clock::now();
   long unconverged = 0;

@@ -578,6 +578,11 @@ std::vector<KeySpec> make_specs()
       { d.scene.fluid.on_unconverged_step = u; },
       [](const Draft& d) { return d.scene.fluid.on_unconverged_step; },
       "unsteady: a step short of its tolerance stops the run or warns"));
+  k.push_back(bool_key(
+      "fluid.extrapolate",
+      [](Draft& d, bool v) { d.scene.fluid.extrapolate = v; },
+      [](const Draft& d) { return d.scene.fluid.extrapolate; },
+      "unsteady: first sub-iterate extrapolated from the last two steps"));
   k.push_back(real3_key("fluid.initial_velocity",
                         LCEFSI_REF(fluid.initial_velocity), "m/s", any_real,
                         "uniform initial velocity"));
