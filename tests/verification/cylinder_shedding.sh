@@ -3,8 +3,8 @@
 # (shedding saturates near t = 70): Strouhal number and mean drag against the
 # published values in tests/data/cylinder_re100.csv.
 # Tolerances from what this grid gives (unlimited kappa = 1/3 MUSCL): St
-# within 6 % of the mean published value (measured -3.5 %; -2.4 % at
-# dt = 0.1), C_D within 3 % (measured -0.9 %), the lift amplitude within 20 %
+# within 6 % of the mean published value (measured -3.7 %; -2.4 % at
+# dt = 0.1), C_D within 3 % (measured -1.0 %), the lift amplitude within 20 %
 # (measured +3 %; the published values spread from 0.25 to 0.34).
 # Usage: cylinder_shedding.sh LCEFSI SCENE DATA WORKDIR
 set -euo pipefail
