@@ -16,8 +16,8 @@
 #include "time/Newmark.h"
 
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace lcefsi::scene

@@ -98,8 +98,8 @@ struct WallSeries
   double lift_coefficient_amplitude = 0.0; ///< half the peak-to-peak swing
   /// Lift (force along z) mean and half peak-to-peak swing [N/m in 2-D, N]
   double lift_mean = 0.0, lift_amplitude = 0.0;
-  std::optional<double> frequency_hz;      ///< of the lift oscillation
-  std::optional<double> strouhal;          ///< f L_ref / U_ref
+  std::optional<double> frequency_hz; ///< of the lift oscillation
+  std::optional<double> strouhal;     ///< f L_ref / U_ref
 };
 
 /// Outcome of a pure flow run (effects.fluid, no structure).
