@@ -7,6 +7,7 @@
 #include "fluid/generators.h"
 
 #include <cmath>
+#include <functional>
 #include <gtest/gtest.h>
 #include <memory>
 
@@ -34,7 +35,11 @@ struct Channel
   std::unique_ptr<FluidSolver> solver;
 };
 
-Channel channel(int nx, int nz, double clustering)
+/// The channel with inflow u(x) = (inflow(x), 0, 0); `bodies` may add
+/// walls inside the grid.
+Channel channel(int nx, int nz, double clustering,
+                double (*inflow)(const Vec3&) = u_exact,
+                const std::function<void(FluidParameters&)>& bodies = {})
 {
   BoxGridParameters g;
   g.cells = {nx, 1, nz};
@@ -54,8 +59,8 @@ Channel channel(int nx, int nz, double clustering)
   p.max_iterations = 20000;
   using B = BoundaryType;
   p.boundary[0].type = B::Inflow;
-  p.boundary[0].profile = [](const Vec3& x) -> Vec3 {
-    return {u_exact(x), 0, 0};
+  p.boundary[0].profile = [inflow](const Vec3& x) -> Vec3 {
+    return {inflow(x), 0, 0};
   };
   p.boundary[1].type = B::Outflow;
   p.boundary[1].pressure = 0.0;
@@ -63,6 +68,8 @@ Channel channel(int nx, int nz, double clustering)
   p.boundary[4].type = p.boundary[5].type = B::Wall;
   p.boundary[4].name = "bottom";
   p.boundary[5].name = "top";
+  if (bodies)
+    bodies(p);
   c.solver = std::make_unique<FluidSolver>(c.grid, p);
   return c;
 }
@@ -340,12 +347,6 @@ namespace
 // inside the grid: (a) a zero-thickness internal wall, (b) blanked cells
 // filling the lower half (the upper channel alone). Each channel of height
 // h = H/2 carries u = 4 U z' (h - z') / h^2 with dp/dx = -8 mu U / h^2.
-struct SplitChannel
-{
-  std::shared_ptr<Grid> grid;
-  std::unique_ptr<FluidSolver> solver;
-};
-
 double u_split(const Vec3& x)
 {
   const double h = 0.5 * H, zl = x[2] < h ? x[2] : x[2] - h;
@@ -357,49 +358,29 @@ double p_split(const Vec3& x)
   return 8 * nu * U * (L - x[0]) / (h * h);
 }
 
-SplitChannel split_channel(int nx, int nz, bool blank_lower_half)
+Channel split_channel(int nx, int nz, bool blank_lower_half)
 {
-  BoxGridParameters g;
-  g.cells = {nx, 1, nz};
-  g.length = {L, 0.1, H};
-  SplitChannel c;
-  c.grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
-                                  std::array<bool, 3>{false, false, false},
-                                  box_nodes(g));
-  FluidParameters p;
-  p.density = 1.0;
-  p.viscosity = nu;
-  p.beta = 5.0;
-  p.cfl = 5.0;
-  p.rtol = 1e-12;
-  p.atol = 1e-13;
-  using B = BoundaryType;
-  p.boundary[0].type = B::Inflow;
-  p.boundary[0].profile = [](const Vec3& x) -> Vec3 {
-    return {u_split(x), 0, 0};
-  };
-  p.boundary[1].type = B::Outflow;
-  p.boundary[2].type = p.boundary[3].type = B::Symmetry;
-  p.boundary[4].type = p.boundary[5].type = B::Wall;
-  if (blank_lower_half)
-  {
-    BlankedBlock b;
-    b.lo = {0, 0, 0};
-    b.hi = {nx, 1, nz / 2};
-    b.name = "block";
-    p.blanked.push_back(b);
-  }
-  else
-  {
-    InternalWall w;
-    w.direction = 2;
-    w.index = nz / 2;
-    w.range = {{{0, nx}, {0, 1}}};
-    w.name = "splitter";
-    p.internal_walls.push_back(w);
-  }
-  c.solver = std::make_unique<FluidSolver>(c.grid, p);
-  return c;
+  return channel(nx, nz, 0.0, u_split,
+                 [&](FluidParameters& p)
+                 {
+                   if (blank_lower_half)
+                   {
+                     BlankedBlock b;
+                     b.lo = {0, 0, 0};
+                     b.hi = {nx, 1, nz / 2};
+                     b.name = "block";
+                     p.blanked.push_back(b);
+                   }
+                   else
+                   {
+                     InternalWall w;
+                     w.direction = 2;
+                     w.index = nz / 2;
+                     w.range = {{{0, nx}, {0, 1}}};
+                     w.name = "splitter";
+                     p.internal_walls.push_back(w);
+                   }
+                 });
 }
 
 /// Max |u - u_split|, |p - p_split| over the fluid cells
