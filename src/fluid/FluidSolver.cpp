@@ -37,12 +37,12 @@ struct FaceBlocks
 {
   Block ap, am; ///< split Jacobians
   double nv;    ///< viscous diagonal nu |S|^2 / V_f
+  double kt;    ///< grid term of the face [m^3/s]
 };
 
 } // namespace
 
-FluidSolver::FluidSolver(std::shared_ptr<const Grid> grid,
-                         const FluidParameters& p)
+FluidSolver::FluidSolver(std::shared_ptr<Grid> grid, const FluidParameters& p)
     : _grid(std::move(grid)), _p(p), _nu(p.viscosity / p.density)
 {
   LCEFSI_CHECK(p.beta > 0.0, "fluid: beta = {} m^2/s^2 must be > 0", p.beta);
@@ -154,9 +154,10 @@ void FluidSolver::build_bodies()
   _blank.assign(g.size(), 0);
   std::vector<int> block_of(g.size(), -1);
   for (std::size_t m = 0; m < _p.blanked.size(); ++m)
-    _wall_info.push_back({_p.blanked[m].name, v3(_p.blanked[m].velocity)});
+    _wall_info.push_back(
+        {_p.blanked[m].name, v3(_p.blanked[m].velocity), _p.blanked[m].moving});
   for (const auto& w : _p.internal_walls)
-    _wall_info.push_back({w.name, v3(w.velocity)});
+    _wall_info.push_back({w.name, v3(w.velocity), w.moving});
   for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
     for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
       for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
@@ -217,7 +218,7 @@ std::pair<ac::Vec3d, ac::Vec3d> FluidSolver::neighbour(const Idx3& c, int l,
   const Vec3d uc = local_state(c[0], c[1], c[2]).tail<3>();
   const Vec3d xc = v3(gr.centre(c[0], c[1], c[2]));
   const Vec3d xf = v3(gr.face_centre(l, face[0], face[1], face[2]));
-  return {2.0 * _wall_info[w].velocity - uc, 2.0 * xf - xc};
+  return {2.0 * body_velocity(w, l, face) - uc, 2.0 * xf - xc};
 }
 
 Eigen::Matrix3d FluidSolver::wall_gradient(int d, const Idx3& cf, const Idx3& c,
@@ -351,12 +352,6 @@ void FluidSolver::update_ghosts()
           const auto i2 = have2 ? 4 * g(m2[0], m2[1], m2[2]) : im;
           double pg = pm;
           Vec3d ug = um;
-          auto boundary_velocity = [&]()
-          {
-            return b.profile
-                       ? v3(b.profile(_grid->face_centre(d, f[0], f[1], f[2])))
-                       : v3(b.velocity);
-          };
           switch (b.type)
           {
           case BoundaryType::Wall:
@@ -365,7 +360,7 @@ void FluidSolver::update_ghosts()
             // velocity given on the face. Layer 1: quadratic extrapolation
             // through the face value and the first two cells, so the face
             // shear is second order (notes Eq. 37); layer 2: mirror
-            const Vec3d uw = boundary_velocity();
+            const Vec3d uw = boundary_velocity(b, d, f);
             if (layer == 1 && have2)
               ug = (8.0 * uw - 6.0 * um
                     + Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]))
@@ -417,8 +412,9 @@ void FluidSolver::update_ghosts()
             // ghost = linear mirror of the characteristic face state
             const Vec3d sf = v3(_grid->face(d, f[0], f[1], f[2]));
             const State q1(pm, um[0], um[1], um[2]);
-            const State qb
-                = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf, nullptr);
+            const double kt = grid_flux(d, f[0], f[1], f[2]);
+            const State qb = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf,
+                                            side == 0 ? -kt : kt, nullptr);
             pg = 2.0 * qb[0] - pm;
             ug = 2.0 * qb.tail<3>() - um;
             break;
@@ -436,14 +432,14 @@ void FluidSolver::update_ghosts()
 
 ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
                                       const State& q1, const Vec3d& s_out,
-                                      Block* p_out) const
+                                      double kt_out, Block* p_out) const
 {
   // Q_b = Q_ref + P_out (Q_1 - Q_ref) with P_out the projectors of the
   // waves leaving the domain through the face (eigenvalues > 0 along the
   // outward normal), evaluated at the interior state (notes Eq. 29)
   const State qref(b.pressure / _p.density, b.velocity[0], b.velocity[1],
                    b.velocity[2]);
-  const ac::Spectrum sp = ac::spectrum(q1, s_out, 0.0, _p.beta);
+  const ac::Spectrum sp = ac::spectrum(q1, s_out, kt_out, _p.beta);
   Block p = sp.p_plus;
   if (sp.u_hat > 0.0)
     p += sp.p_tangent;
@@ -543,13 +539,11 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
   switch (b.type)
   {
   case BoundaryType::Wall:
-    qb.tail<3>() = v3(b.velocity);
+    qb.tail<3>() = boundary_velocity(b, d, cf);
     break;
   case BoundaryType::Inflow:
     qb[0] = 1.5 * q1[0] - 0.5 * q2[0];
-    qb.tail<3>()
-        = b.profile ? v3(b.profile(_grid->face_centre(d, cf[0], cf[1], cf[2])))
-                    : v3(b.velocity);
+    qb.tail<3>() = boundary_velocity(b, d, cf);
     break;
   case BoundaryType::Outflow:
     qb[0]
@@ -570,7 +564,9 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
   case BoundaryType::Farfield:
   {
     const Vec3d sf = v3(_grid->face(d, cf[0], cf[1], cf[2]));
-    qb = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf, nullptr);
+    const double kt = grid_flux(d, cf[0], cf[1], cf[2]);
+    qb = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf,
+                        side == 0 ? -kt : kt, nullptr);
     break;
   }
   case BoundaryType::Extrapolation:
@@ -594,8 +590,9 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
     if (side == 1)
       ci[d] -= 1;
     const Vec3d sf = v3(_grid->face(d, cf[0], cf[1], cf[2]));
+    const double kt = grid_flux(d, cf[0], cf[1], cf[2]);
     farfield_state(b, local_state(ci[0], ci[1], ci[2]),
-                   side == 0 ? Vec3d(-sf) : sf, &m);
+                   side == 0 ? Vec3d(-sf) : sf, side == 0 ? -kt : kt, &m);
     break;
   }
   case BoundaryType::Wall:
@@ -619,6 +616,57 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
     break;
   }
   return m;
+}
+
+ac::Vec3d FluidSolver::face_velocity(int d, const Idx3& f) const
+{
+  return _uf[d].empty() ? Vec3d::Zero()
+                        : _uf[d][_grid->ghosted()(f[0], f[1], f[2])];
+}
+
+ac::Vec3d FluidSolver::boundary_velocity(const BoundaryCondition& b, int d,
+                                         const Idx3& f) const
+{
+  if (b.moving)
+    return face_velocity(d, f);
+  if (b.profile)
+    return v3(b.profile(_grid->face_centre(d, f[0], f[1], f[2])));
+  return v3(b.velocity);
+}
+
+void FluidSolver::compute_grid_fluxes()
+{
+  // G_f = a0 dV^(n+1/2) - a2 dV^(n-1/2) (notes Eq. 33 with the step's BDF
+  // weights): the cell sum of outward G_f is then the BDF volume rate
+  // a0 V^(n+1) + a1 V^n + a2 V^(n-1), to round-off (Eq. 34)
+  // and the face velocities by the same weights on the face centres
+  if (!_grid->moving())
+    return;
+  const Grid& gr = *_grid;
+  const Box& g = gr.ghosted();
+  for (int d = 0; d < 3; ++d)
+  {
+    _kt[d].assign(g.size(), 0.0);
+    _uf[d].assign(g.size(), Vec3d::Zero());
+    for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
+      for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
+        for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
+        {
+          const auto id = g(i, j, k);
+          _kt[d][id] = -(_bdf[0] * gr.sweep(d, i, j, k)
+                         - _bdf[2] * gr.sweep_previous(d, i, j, k));
+          _uf[d][id] = _bdf[0] * v3(gr.face_centre_level(0, d, i, j, k))
+                       + _bdf[1] * v3(gr.face_centre_level(1, d, i, j, k))
+                       + _bdf[2] * v3(gr.face_centre_level(2, d, i, j, k));
+        }
+  }
+}
+
+void FluidSolver::move_grid(const NodeFunction& next)
+{
+  LCEFSI_CHECK(!_qn.empty(), "fluid: move_grid() before start_unsteady()");
+  _grid->move(next,
+              fmt::format(" at time step {} (t = {:.6g} s)", _step + 1, _time));
 }
 
 void FluidSolver::compute_residual()
@@ -658,7 +706,7 @@ void FluidSolver::compute_residual()
             const Idx ci = lower ? cn : cp; // interior cell
             const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
             const State qb = boundary_state(d, lower ? 0 : 1, ci, ci2, cn);
-            flux = ac::flux(qb, s, 0.0, beta);
+            flux = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
           }
           else
           {
@@ -669,7 +717,7 @@ void FluidSolver::compute_residual()
               // face, with its own pressure and viscous stress
               if (w < 0)
                 continue; // both cells blanked
-              const Vec3d uw = _wall_info[w].velocity;
+              const Vec3d uw = body_velocity(w, d, cn);
               for (int side = 0; side < 2; ++side)
               {
                 const Idx c = side == 0 ? cp : cn;
@@ -677,7 +725,7 @@ void FluidSolver::compute_residual()
                   continue;
                 State qb = local_state(c[0], c[1], c[2]);
                 qb.tail<3>() = uw;
-                State fw = ac::flux(qb, s, 0.0, beta);
+                State fw = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
                 fw.tail<3>()
                     -= _nu * (wall_gradient(d, cn, c, uw).transpose() * s);
                 const auto id = 4 * o(c[0], c[1], c[2]);
@@ -697,7 +745,8 @@ void FluidSolver::compute_residual()
               if (wb < 0)
                 return local_state(nb[0], nb[1], nb[2]);
               State m = qc;
-              m.tail<3>() = 2.0 * _wall_info[wb].velocity - qc.tail<3>();
+              m.tail<3>()
+                  = 2.0 * body_velocity(wb, d, dir > 0 ? nb : c) - qc.tail<3>();
               return m;
             };
             const State qpp
@@ -717,7 +766,7 @@ void FluidSolver::compute_residual()
               qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
                                      qn[c] - qp[c], _p.kappa, eps);
             }
-            flux = ac::roe_flux(ql, qr, s, 0.0, beta);
+            flux = ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta);
           }
           flux -= face_viscous_flux(d, i, j, k);
           if (o.contains(cp[0], cp[1], cp[2]))
@@ -782,7 +831,11 @@ void FluidSolver::compute_pseudo_time_steps()
                           * (v3(gr.face(d, i, j, k))
                              + v3(gr.face(d, up[0], up[1], up[2])));
           const double area = s.norm();
-          const double mh = s.dot(q.tail<3>()) / area;
+          // m = U - kt/2 = theta + kt/2 (notes Eq. 5)
+          const double kt
+              = 0.25
+                * (grid_flux(d, i, j, k) + grid_flux(d, up[0], up[1], up[2]));
+          const double mh = (s.dot(q.tail<3>()) + kt) / area;
           const double ch = std::sqrt(mh * mh + _p.beta);
           sum += area * (std::abs(mh) + ch) + 2.0 * _nu * area * area / v;
         }
@@ -822,7 +875,8 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         const State qm = 0.5
                          * (local_state(cp[0], cp[1], cp[2])
                             + local_state(cn[0], cn[1], cn[2]));
-        ac::split_jacobians(ac::spectrum(qm, s, 0.0, _p.beta), fb[f].ap,
+        fb[f].kt = grid_flux(d, cn[0], cn[1], cn[2]);
+        ac::split_jacobians(ac::spectrum(qm, s, fb[f].kt, _p.beta), fb[f].ap,
                             fb[f].am);
         const double vf = 0.5
                           * (gr.volume(cp[0], cp[1], cp[2])
@@ -876,15 +930,15 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
           if (!blanked(cp))
           {
             State qb = local_state(cp[0], cp[1], cp[2]);
-            qb.tail<3>() = _wall_info[w].velocity;
-            b[t - 1] += -f.ap + ac::jacobian(qb, s, 0.0, _p.beta) * bw + vis
+            qb.tail<3>() = body_velocity(w, d, cn);
+            b[t - 1] += -f.ap + ac::jacobian(qb, s, f.kt, _p.beta) * bw + vis
                         - f.nv * ip;
           }
           if (!blanked(cn))
           {
             State qb = local_state(cn[0], cn[1], cn[2]);
-            qb.tail<3>() = _wall_info[w].velocity;
-            b[t] += f.am - ac::jacobian(qb, s, 0.0, _p.beta) * bw + vis
+            qb.tail<3>() = body_velocity(w, d, cn);
+            b[t] += f.am - ac::jacobian(qb, s, f.kt, _p.beta) * bw + vis
                     - f.nv * ip;
           }
           c[t - 1].setZero();
@@ -923,7 +977,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
           const Idx ci2 = shifted(ci, d, side == 0 ? 1 : -1);
           const Vec3d s = v3(gr.face(d, cf[0], cf[1], cf[2]));
           const State qb = boundary_state(d, side, ci, ci2, cf);
-          const Block jb = ac::jacobian(qb, s, 0.0, _p.beta)
+          const Block jb = ac::jacobian(qb, s, fbb.kt, _p.beta)
                            * boundary_state_derivative(d, side, cf);
           Block mu = Block::Identity();
           if (bcnd.type == BoundaryType::Wall
@@ -1169,7 +1223,7 @@ WallForce FluidSolver::wall_force(const std::string& name)
             if (w < 0 || _wall_info[w].name != name)
               continue;
             const Idx cp = shifted(cn, d, -1);
-            const Vec3d uw = _wall_info[w].velocity;
+            const Vec3d uw = body_velocity(w, d, cn);
             for (int side = 0; side < 2; ++side)
             {
               const Idx c = side == 0 ? cp : cn;
@@ -1490,6 +1544,7 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
     _bdf = {(1.0 + 2.0 * w) / ((1.0 + w) * dt), -(1.0 + w) / dt,
             w * w / ((1.0 + w) * dt)};
   }
+  compute_grid_fluxes();
   // first sub-iterate: Q^n, or extrapolated linearly from Q^n and Q^(n-1)
   // when the last step converged (extrapolating an unconverged step
   // amplifies its error: the impulsive start of a cylinder diverged)
@@ -1529,6 +1584,7 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
   std::swap(_qnm1, _qn);
   store_time_level(q, _qn);
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
+  _grid->commit();
   _time += dt;
   _dt_last = dt;
   ++_step;

@@ -38,6 +38,10 @@ struct BoundaryCondition
   BoundaryType type = BoundaryType::Wall;
   /// Wall or inflow velocity [m/s]
   Vec3 velocity = {0.0, 0.0, 0.0};
+  /// A wall that moves with the grid: its velocity is that of its faces
+  /// (the time derivative of the face centres, by the step's BDF weights),
+  /// not `velocity`
+  bool moving = false;
   /// Optional inflow velocity profile u(x) [m/s] at boundary face centres
   std::function<Vec3(const Vec3&)> profile;
   /// Outflow pressure [Pa]
@@ -86,6 +90,8 @@ struct BlankedBlock
   Vec3 velocity = {0.0, 0.0, 0.0};
   /// Name for force reports ("" = not reported)
   std::string name;
+  /// Moves with the grid (see BoundaryCondition::moving)
+  bool moving = false;
 };
 
 /// A zero-thickness no-slip wall on the grid surface of direction d between
@@ -100,6 +106,8 @@ struct InternalWall
   std::array<std::array<std::int32_t, 2>, 2> range{};
   Vec3 velocity = {0.0, 0.0, 0.0};
   std::string name;
+  /// Moves with the grid (see BoundaryCondition::moving)
+  bool moving = false;
 };
 
 /// Fluid solver parameters, SI units.
@@ -206,7 +214,7 @@ struct StepResult
 class FluidSolver
 {
 public:
-  FluidSolver(std::shared_ptr<const Grid> grid, const FluidParameters& p);
+  FluidSolver(std::shared_ptr<Grid> grid, const FluidParameters& p);
   ~FluidSolver();
   FluidSolver(const FluidSolver&) = delete;
   FluidSolver& operator=(const FluidSolver&) = delete;
@@ -243,6 +251,16 @@ public:
   /// @throws lcefsi::Divergence naming step, sub-iteration, cell and
   /// residual on a non-finite residual
   StepResult advance(double dt, const DualTimeParameters& p);
+
+  /// @brief Move the grid to its position at the end of the next step
+  /// (before advance()): the step then uses the face sweeps from the last
+  /// committed level (the BDF geometric conservation law, notes Eq. 33),
+  /// and walls marked `moving` take the velocity of their faces. May be
+  /// called again before advance() with a new trial position.
+  /// @throws lcefsi::Error naming the step and cell on a non-positive
+  /// volume
+  /// @note Collective
+  void move_grid(const NodeFunction& next);
 
   /// @brief Force of the fluid on the wall faces named `name` (notes
   /// Eq. 35): rho (-p S + nu (grad u + grad u^T) S) with S pointing from the
@@ -339,7 +357,25 @@ private:
   {
     std::string name;
     ac::Vec3d velocity;
+    bool moving = false;
   };
+  /// Velocity [m/s] of face (f - 1/2) of direction d in the current (or
+  /// last) step: the BDF derivative of its centre (zero on a fixed grid)
+  ac::Vec3d face_velocity(int d, const Idx3& f) const;
+  /// Velocity of the wall w of a body on face f of direction d
+  ac::Vec3d body_velocity(int w, int d, const Idx3& f) const
+  {
+    return _wall_info[w].moving ? face_velocity(d, f) : _wall_info[w].velocity;
+  }
+  /// Velocity of a boundary wall or inflow on face f of direction d
+  ac::Vec3d boundary_velocity(const BoundaryCondition& b, int d,
+                              const Idx3& f) const;
+  /// Grid term kt = (xi_t / J)_f = -G_f [m^3/s] of a face (notes Eq. 33)
+  double grid_flux(int d, std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return _kt[d].empty() ? 0.0 : _kt[d][_grid->ghosted()(i, j, k)];
+  }
+  void compute_grid_fluxes();
   void build_bodies();
   /// Wall on face (c - 1/2) of direction d, c a ghosted cell: its index in
   /// _wall_info, or -1
@@ -364,12 +400,16 @@ private:
                                 const ac::Vec3d& uw) const;
   /// Far-field face state and its derivative P_out = dQ_b / dQ_1
   ac::State farfield_state(const BoundaryCondition& b, const ac::State& q1,
-                           const ac::Vec3d& s_out, ac::Block* p_out) const;
+                           const ac::Vec3d& s_out, double kt_out,
+                           ac::Block* p_out) const;
   ac::State boundary_state(int d, int side, const Idx3& interior,
                            const Idx3& second, const Idx3& face) const;
   ac::Block boundary_state_derivative(int d, int side, const Idx3& face) const;
 
-  std::shared_ptr<const Grid> _grid;
+  std::shared_ptr<Grid> _grid;
+  // moving grids, per face of the last step: grid term kt and velocity
+  std::array<std::vector<double>, 3> _kt;
+  std::array<std::vector<ac::Vec3d>, 3> _uf;
   FluidParameters _p;
   double _nu;
   std::array<bool, 3> _skip{};

@@ -31,6 +31,49 @@ Vec3 half_cross(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1)
   const Vec3 c = cross(sub(a1, a0), sub(b1, b0));
   return {0.5 * c[0], 0.5 * c[1], 0.5 * c[2]};
 }
+/// Volume of the trilinear hexahedron with nodes x[a + 2 b + 4 c] at the
+/// corner offsets (a, b, c) along (xi, eta, zeta): Eqs. (30)-(31), the same
+/// face vectors as the grid's cells, origin at the first node.
+double hex_volume(const std::array<Vec3, 8>& x)
+{
+  auto X = [&](int a, int b, int c) { return sub(x[a + 2 * b + 4 * c], x[0]); };
+  double v = 0.0;
+  for (int e = 0; e < 2; ++e)
+  {
+    const double sign = e == 1 ? 1.0 : -1.0;
+    // xi face at a = e
+    {
+      const Vec3 c00 = X(e, 0, 0), c11 = X(e, 1, 1), c01 = X(e, 0, 1),
+                 c10 = X(e, 1, 0);
+      const Vec3 s = half_cross(c00, c11, c10, c01);
+      Vec3 m;
+      for (int q = 0; q < 3; ++q)
+        m[q] = 0.25 * (c00[q] + c11[q] + c01[q] + c10[q]);
+      v += sign * dot(s, m);
+    }
+    // eta face at b = e
+    {
+      const Vec3 c00 = X(0, e, 0), c11 = X(1, e, 1), c01 = X(0, e, 1),
+                 c10 = X(1, e, 0);
+      const Vec3 s = half_cross(c00, c11, c01, c10);
+      Vec3 m;
+      for (int q = 0; q < 3; ++q)
+        m[q] = 0.25 * (c00[q] + c11[q] + c01[q] + c10[q]);
+      v += sign * dot(s, m);
+    }
+    // zeta face at c = e
+    {
+      const Vec3 c00 = X(0, 0, e), c11 = X(1, 1, e), c01 = X(0, 1, e),
+                 c10 = X(1, 0, e);
+      const Vec3 s = half_cross(c00, c11, c10, c01);
+      Vec3 m;
+      for (int q = 0; q < 3; ++q)
+        m[q] = 0.25 * (c00[q] + c11[q] + c01[q] + c10[q]);
+      v += sign * dot(s, m);
+    }
+  }
+  return v / 3.0;
+}
 } // namespace
 
 Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
@@ -100,7 +143,10 @@ Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
                static_cast<std::int32_t>(gzs)},
               {static_cast<std::int32_t>(gxm), static_cast<std::int32_t>(gym),
                static_cast<std::int32_t>(gzm)}};
-  compute_metrics(node);
+  load_nodes(node);
+  compute_metrics();
+  check_volumes("");
+  _aspect0 = cell_aspect_ratios();
 }
 
 Grid::~Grid()
@@ -109,7 +155,7 @@ Grid::~Grid()
     DMDestroy(&_cell_dm);
 }
 
-void Grid::compute_metrics(const NodeFunction& node)
+void Grid::load_nodes(const NodeFunction& node)
 {
   // Node positions for every node of the ghosted cell box, evaluated
   // locally (no communication). In a periodic direction an index outside
@@ -129,7 +175,9 @@ void Grid::compute_metrics(const NodeFunction& node)
       nodes_box.n[d] = hi - lo;
     }
   }
-  std::vector<Vec3> xn(nodes_box.size());
+  _nodes_box = nodes_box;
+  std::vector<Vec3>& xn = _x;
+  xn.assign(nodes_box.size(), Vec3{0, 0, 0});
   for (std::int32_t k = nodes_box.lo[2]; k < nodes_box.lo[2] + nodes_box.n[2];
        ++k)
     for (std::int32_t j = nodes_box.lo[1]; j < nodes_box.lo[1] + nodes_box.n[1];
@@ -159,8 +207,13 @@ void Grid::compute_metrics(const NodeFunction& node)
           }
         xn[nodes_box(i, j, k)] = x;
       }
+}
+
+void Grid::compute_metrics()
+{
+  const Box& nodes_box = _nodes_box;
   auto X = [&](std::int32_t i, std::int32_t j, std::int32_t k) -> Vec3
-  { return xn[nodes_box(i, j, k)]; };
+  { return _x[nodes_box(i, j, k)]; };
   auto have_nodes = [&](std::int32_t i, std::int32_t j, std::int32_t k,
                         std::array<int, 3> extent)
   {
@@ -289,33 +342,6 @@ void Grid::compute_metrics(const NodeFunction& node)
         known[id] = 1;
       });
 
-  // An inverted or degenerate cell is bad input: name it (collectively).
-  const Box& o = _owned;
-  double vmin = std::numeric_limits<double>::infinity();
-  std::array<std::int64_t, 3> worst = {0, 0, 0};
-  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-        if (volume(i, j, k) < vmin)
-        {
-          vmin = volume(i, j, k);
-          worst = {i, j, k};
-        }
-  struct
-  {
-    double v;
-    int rank;
-  } mine{vmin, 0}, all{};
-  MPI_Comm_rank(_comm, &mine.rank);
-  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MINLOC, _comm);
-  std::array<std::int64_t, 3> where = worst;
-  MPI_Bcast(where.data(), 3, MPI_INT64_T, all.rank, _comm);
-  if (!(all.v > 0.0))
-    throw Error(fmt::format(
-        "fluid grid: cell ({}, {}, {}) has volume {:.3e} m^3; every cell "
-        "must have a positive volume (an inverted or degenerate grid)",
-        where[0], where[1], where[2], all.v));
-
   // 4. Ghosts outside the domain: mirror images of the interior cells across
   //    the boundary face of their column (volume copied); ghosts outside in
   //    two or three directions by the parallelogram rule from their mirrors.
@@ -385,6 +411,37 @@ void Grid::compute_metrics(const NodeFunction& node)
         });
 }
 
+void Grid::check_volumes(const std::string& context) const
+{
+  // An inverted or degenerate cell is an error naming the cell
+  // (collectively, so that every rank throws the same message).
+  const Box& o = _owned;
+  double vmin = std::numeric_limits<double>::infinity();
+  std::array<std::int64_t, 3> worst = {0, 0, 0};
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        if (volume(i, j, k) < vmin)
+        {
+          vmin = volume(i, j, k);
+          worst = {i, j, k};
+        }
+  struct
+  {
+    double v;
+    int rank;
+  } mine{vmin, 0}, all{};
+  MPI_Comm_rank(_comm, &mine.rank);
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MINLOC, _comm);
+  std::array<std::int64_t, 3> where = worst;
+  MPI_Bcast(where.data(), 3, MPI_INT64_T, all.rank, _comm);
+  if (!(all.v > 0.0))
+    throw Error(fmt::format(
+        "fluid grid{}: cell ({}, {}, {}) has volume {:.3e} m^3; every cell "
+        "must have a positive volume (an inverted or degenerate grid)",
+        context, where[0], where[1], where[2], all.v));
+}
+
 double Grid::min_volume() const
 {
   double v = std::numeric_limits<double>::infinity();
@@ -398,4 +455,139 @@ double Grid::min_volume() const
   return g;
 }
 
+} // namespace lcefsi::fluid
+
+namespace lcefsi::fluid
+{
+void Grid::move(const NodeFunction& node, const std::string& context)
+{
+  if (!_moving)
+  {
+    // the grid as built is the committed level n (and n - 1)
+    _x_n = _x;
+    _fc_n = _face_centre;
+    _fc_nm1 = _face_centre;
+    for (int d = 0; d < 3; ++d)
+      _sweep_prev[d].assign(_ghosted.size(), 0.0);
+    _moving = true;
+  }
+  _node = node;
+  load_nodes(node);
+  compute_metrics();
+  check_volumes(context);
+  // Swept volume of every face from x^n to x^(n+1): the hexahedron spanned
+  // by the face at both levels, time taking the place of the face's own
+  // direction (positive when the face moves along +xi^d, i.e. along S).
+  const Box& nb = _nodes_box;
+  const Box& gb = _ghosted;
+  for (int d = 0; d < 3; ++d)
+  {
+    _sweep[d].assign(gb.size(), 0.0);
+    for (std::int32_t k = gb.lo[2]; k < gb.lo[2] + gb.n[2]; ++k)
+      for (std::int32_t j = gb.lo[1]; j < gb.lo[1] + gb.n[1]; ++j)
+        for (std::int32_t i = gb.lo[0]; i < gb.lo[0] + gb.n[0]; ++i)
+        {
+          std::array<std::int32_t, 3> ext = {1, 1, 1};
+          ext[d] = 0;
+          if (!nb.contains(i, j, k)
+              || !nb.contains(i + ext[0], j + ext[1], k + ext[2]))
+            continue;
+          std::array<Vec3, 8> h;
+          for (int c = 0; c < 2; ++c)
+            for (int b = 0; b < 2; ++b)
+              for (int a = 0; a < 2; ++a)
+              {
+                std::array<int, 3> off = {a, b, c};
+                const int level = off[d];
+                off[d] = 0;
+                const auto id = nb(i + off[0], j + off[1], k + off[2]);
+                h[a + 2 * b + 4 * c] = level == 0 ? _x_n[id] : _x[id];
+              }
+          _sweep[d][gb(i, j, k)] = hex_volume(h);
+        }
+  }
+}
+
+void Grid::commit()
+{
+  if (!_moving)
+    return;
+  _x_n = _x;
+  _fc_nm1 = _fc_n;
+  _fc_n = _face_centre;
+  for (int d = 0; d < 3; ++d)
+  {
+    _sweep_prev[d] = _sweep[d];
+    std::fill(_sweep[d].begin(), _sweep[d].end(), 0.0);
+  }
+}
+
+std::vector<double> Grid::cell_aspect_ratios() const
+{
+  // longest over shortest distance between opposite face centres, over the
+  // directions with more than one cell
+  const Box& o = _owned;
+  std::vector<double> a(o.size(), 1.0);
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+        for (int d = 0; d < 3; ++d)
+        {
+          if (_n[d] == 1)
+            continue;
+          std::array<std::int32_t, 3> up = {i, j, k};
+          up[d] += 1;
+          const Vec3 e = sub(face_centre(d, up[0], up[1], up[2]),
+                             face_centre(d, i, j, k));
+          const double l = std::sqrt(dot(e, e));
+          lo = std::min(lo, l);
+          hi = std::max(hi, l);
+        }
+        if (hi > 0.0)
+          a[o(i, j, k)] = hi / lo;
+      }
+  return a;
+}
+
+GridQuality Grid::quality() const
+{
+  const Box& o = _owned;
+  GridQuality q;
+  q.min_volume = std::numeric_limits<double>::infinity();
+  const std::vector<double> aspect = cell_aspect_ratios();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        q.min_volume = std::min(q.min_volume, volume(i, j, k));
+        // skewness: largest |cos| between the cell's three face-centre
+        // connectors (0 for an orthogonal cell, 1 for a collapsed one)
+        std::array<Vec3, 3> e;
+        for (int d = 0; d < 3; ++d)
+        {
+          std::array<std::int32_t, 3> up = {i, j, k};
+          up[d] += 1;
+          e[d] = sub(face_centre(d, up[0], up[1], up[2]),
+                     face_centre(d, i, j, k));
+        }
+        for (int a = 0; a < 3; ++a)
+          for (int b = a + 1; b < 3; ++b)
+            q.max_skewness
+                = std::max(q.max_skewness,
+                           std::abs(dot(e[a], e[b]))
+                               / std::sqrt(dot(e[a], e[a]) * dot(e[b], e[b])));
+        const double r = aspect[o(i, j, k)] / _aspect0[o(i, j, k)];
+        q.max_aspect_change
+            = std::max(q.max_aspect_change, std::max(r, 1.0 / r));
+      }
+  double mine[3] = {q.min_volume, -q.max_skewness, -q.max_aspect_change};
+  double all[3];
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_MIN, _comm);
+  q.min_volume = all[0];
+  q.max_skewness = -all[1];
+  q.max_aspect_change = -all[2];
+  return q;
+}
 } // namespace lcefsi::fluid

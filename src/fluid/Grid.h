@@ -7,6 +7,7 @@
 #include <functional>
 #include <mpi.h>
 #include <petscdm.h>
+#include <string>
 #include <vector>
 
 namespace lcefsi::fluid
@@ -40,6 +41,17 @@ struct Box
   }
 };
 
+/// Quality figures of a grid (collective minima and maxima over all cells).
+struct GridQuality
+{
+  double min_volume = 0.0;   ///< smallest cell volume [m^3]
+  double max_skewness = 0.0; ///< largest |cos| between a cell's face-centre
+                             ///< connectors [-] (0 orthogonal)
+  double max_aspect_change = 1.0; ///< largest change factor (>= 1) of a
+                                  ///< cell's aspect ratio from the initial
+                                  ///< grid [-]
+};
+
 /// @brief A 3-D structured curvilinear grid of hexahedral cells on PETSc
 /// DMDAs (finite-volume metrics of notes Sec. 7).
 ///
@@ -47,8 +59,10 @@ struct Box
 /// with two ghost layers (box stencil): periodic directions wrap, the others
 /// have ghost cells outside the domain for boundary conditions. Node
 /// positions come from a NodeFunction of the global node index, evaluated by
-/// each rank for the nodes its cells and ghosts need (no node vector is
-/// stored or exchanged; a moving grid will hold its local nodes instead).
+/// each rank for the nodes its cells and ghosts need, which it keeps (no
+/// node vector is exchanged). move() takes the nodes of the next time
+/// level the same way and keeps the face sweeps for the geometric
+/// conservation law (notes Sec. 7, Eq. 33).
 ///
 /// Metrics, per rank: the area vector S of every face bounding an owned cell
 /// (face i-1/2 of direction 0 is stored at cell index i, oriented along +xi),
@@ -123,12 +137,54 @@ public:
     return _node(i, j, k);
   }
 
+  /// @brief Move the nodes to level n+1 (from level n, the last committed
+  /// one): recompute every metric and the swept volume of every face.
+  /// May be called again before commit() (a new trial position of the
+  /// same step).
+  /// @param[in] node Node positions at the new level
+  /// @param[in] context Text for the error message (e.g. the time step)
+  /// @throws lcefsi::Error on a cell with non-positive volume, naming it
+  /// @note Collective
+  void move(const NodeFunction& node, const std::string& context = "");
+  /// @brief Make the current nodes level n (after a time step): the swept
+  /// volumes become those of the previous step, the current ones zero.
+  void commit();
+  /// @return True once move() has been called
+  bool moving() const { return _moving; }
+  /// @return Volume [m^3] swept by face (i-1/2, j, k) of direction d from
+  /// level n to n+1, positive along its area vector (0 on a fixed grid)
+  double sweep(int d, std::int32_t i, std::int32_t j, std::int32_t k) const
+  {
+    return _moving ? _sweep[d][_ghosted(i, j, k)] : 0.0;
+  }
+  /// @return The swept volume of the previous step (n-1 to n)
+  double sweep_previous(int d, std::int32_t i, std::int32_t j,
+                        std::int32_t k) const
+  {
+    return _moving ? _sweep_prev[d][_ghosted(i, j, k)] : 0.0;
+  }
+  /// @return Face centre [m] at level n (lvl = 1) or n-1 (lvl = 2); level
+  /// 0 is the current one
+  const Vec3& face_centre_level(int lvl, int d, std::int32_t i, std::int32_t j,
+                                std::int32_t k) const
+  {
+    if (!_moving || lvl == 0)
+      return face_centre(d, i, j, k);
+    return (lvl == 1 ? _fc_n : _fc_nm1)[d][_ghosted(i, j, k)];
+  }
+  /// @return Quality figures of the current grid
+  /// @note Collective
+  GridQuality quality() const;
+
   /// @return Smallest owned cell volume over all ranks [m^3]
   /// @note Collective
   double min_volume() const;
 
 private:
-  void compute_metrics(const NodeFunction& node);
+  void load_nodes(const NodeFunction& node);
+  void compute_metrics();
+  void check_volumes(const std::string& context) const;
+  std::vector<double> cell_aspect_ratios() const;
 
   MPI_Comm _comm;
   NodeFunction _node;
@@ -139,6 +195,14 @@ private:
   std::array<std::vector<Vec3>, 3> _face, _face_centre;
   std::vector<double> _volume;
   std::vector<Vec3> _centre;
+  // local nodes (the ghosted cell box plus one) at level n+1 and n
+  Box _nodes_box;
+  std::vector<Vec3> _x, _x_n;
+  // moving grids: face sweeps and face centres of the committed levels
+  bool _moving = false;
+  std::array<std::vector<double>, 3> _sweep, _sweep_prev;
+  std::array<std::vector<Vec3>, 3> _fc_n, _fc_nm1;
+  std::vector<double> _aspect0;
 };
 
 } // namespace lcefsi::fluid

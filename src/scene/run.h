@@ -128,7 +128,7 @@ struct FluidRunResult
   std::map<std::string, double> wall_time_s;
   std::vector<LineSamples> lines;
   /// The grid and the gathered cell field (p, u1, u2, u3) on rank 0
-  std::shared_ptr<const fluid::Grid> grid;
+  std::shared_ptr<fluid::Grid> grid;
   std::vector<double> field;
 };
 

@@ -7,7 +7,8 @@ add_executable(verification_tests
   test_film.cpp
   test_fluid_steady.cpp
   test_fluid_cavity.cpp
-  test_fluid_unsteady.cpp)
+  test_fluid_unsteady.cpp
+  test_fluid_moving.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(verification_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
@@ -32,6 +33,8 @@ lcefsi_add_test(NAME verification_fluid_taylor_green_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidTaylorGreen.Decomposed* NP 2)
 lcefsi_add_test(NAME verification_fluid_bodies LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidBodies.* NP 2)
+lcefsi_add_test(NAME verification_fluid_gcl LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidGcl.* NP 2)
 add_test(NAME verification_fluid_cylinder_re100
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cylinder_shedding.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/cylinder_re100.toml
