@@ -370,6 +370,10 @@ void FluidSolver::update_ghosts()
             // inflow: pressure extrapolated linearly from the interior
             if (b.type == BoundaryType::Inflow && layer == 1 && have2)
               pg = 2.0 * pm - q[i2];
+            // a moving wall: the mirror of the pressure its acceleration
+            // imposes on the face
+            if (b.type == BoundaryType::Wall && b.moving)
+              pg = 2.0 * wall_pressure(d, f, m, pm, true) - pm;
             break;
           }
           case BoundaryType::Outflow:
@@ -539,6 +543,7 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
   switch (b.type)
   {
   case BoundaryType::Wall:
+    qb[0] = wall_pressure(d, cf, ci, q1[0], b.moving);
     qb.tail<3>() = boundary_velocity(b, d, cf);
     break;
   case BoundaryType::Inflow:
@@ -634,6 +639,19 @@ ac::Vec3d FluidSolver::boundary_velocity(const BoundaryCondition& b, int d,
   return v3(b.velocity);
 }
 
+double FluidSolver::wall_pressure(int d, const Idx3& f, const Idx3& c,
+                                  double p_c, bool moving) const
+{
+  if (!moving || _af[d].empty())
+    return p_c;
+  // p_w = p_c + (x_f - x_c) . grad p with grad p . n = -a . n
+  const Vec3d n = v3(_grid->face(d, f[0], f[1], f[2])).normalized();
+  const double dn = (v3(_grid->face_centre(d, f[0], f[1], f[2]))
+                     - v3(_grid->centre(c[0], c[1], c[2])))
+                        .dot(n);
+  return p_c - dn * face_acceleration(d, f).dot(n);
+}
+
 void FluidSolver::compute_grid_fluxes()
 {
   // G_f = a0 dV^(n+1/2) - a2 dV^(n-1/2) (notes Eq. 33 with the step's BDF
@@ -647,7 +665,13 @@ void FluidSolver::compute_grid_fluxes()
   for (int d = 0; d < 3; ++d)
   {
     _kt[d].assign(g.size(), 0.0);
+    // the velocities of the last two steps (zero before the grid moved)
+    _uf_nm1[d] = _uf_n[d].empty() ? std::vector<Vec3d>(g.size(), Vec3d::Zero())
+                                  : _uf_n[d];
+    _uf_n[d]
+        = _uf[d].empty() ? std::vector<Vec3d>(g.size(), Vec3d::Zero()) : _uf[d];
     _uf[d].assign(g.size(), Vec3d::Zero());
+    _af[d].assign(g.size(), Vec3d::Zero());
     for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
       for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
         for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
@@ -658,6 +682,8 @@ void FluidSolver::compute_grid_fluxes()
           _uf[d][id] = _bdf[0] * v3(gr.face_centre_level(0, d, i, j, k))
                        + _bdf[1] * v3(gr.face_centre_level(1, d, i, j, k))
                        + _bdf[2] * v3(gr.face_centre_level(2, d, i, j, k));
+          _af[d][id] = _bdf[0] * _uf[d][id] + _bdf[1] * _uf_n[d][id]
+                       + _bdf[2] * _uf_nm1[d][id];
         }
   }
 }
@@ -724,6 +750,7 @@ void FluidSolver::compute_residual()
                 if (blanked(c) || !o.contains(c[0], c[1], c[2]))
                   continue;
                 State qb = local_state(c[0], c[1], c[2]);
+                qb[0] = wall_pressure(d, cn, c, qb[0], _wall_info[w].moving);
                 qb.tail<3>() = uw;
                 State fw = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
                 fw.tail<3>()

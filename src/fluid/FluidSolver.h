@@ -362,6 +362,19 @@ private:
   /// Velocity [m/s] of face (f - 1/2) of direction d in the current (or
   /// last) step: the BDF derivative of its centre (zero on a fixed grid)
   ac::Vec3d face_velocity(int d, const Idx3& f) const;
+  /// Acceleration [m/s^2] of face f of direction d in the current step (BDF
+  /// of its velocities; zero on a fixed grid)
+  ac::Vec3d face_acceleration(int d, const Idx3& f) const
+  {
+    return _af[d].empty() ? ac::Vec3d::Zero()
+                          : _af[d][_grid->ghosted()(f[0], f[1], f[2])];
+  }
+  /// @brief Pressure over density on a wall face from the cell c next to
+  /// it: p_c plus the normal gradient the wall's acceleration a imposes,
+  /// dp/dn = -a.n (the normal momentum balance at a no-slip wall, viscous
+  /// part neglected); p_c itself on a fixed wall.
+  double wall_pressure(int d, const Idx3& f, const Idx3& c, double p_c,
+                       bool moving) const;
   /// Velocity of the wall w of a body on face f of direction d
   ac::Vec3d body_velocity(int w, int d, const Idx3& f) const
   {
@@ -410,6 +423,8 @@ private:
   // moving grids, per face of the last step: grid term kt and velocity
   std::array<std::vector<double>, 3> _kt;
   std::array<std::vector<ac::Vec3d>, 3> _uf;
+  // face velocities of the two steps before, and the face accelerations
+  std::array<std::vector<ac::Vec3d>, 3> _uf_n, _uf_nm1, _af;
   FluidParameters _p;
   double _nu;
   std::array<bool, 3> _skip{};

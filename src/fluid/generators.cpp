@@ -1,6 +1,7 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
 #include "fluid/generators.h"
+#include "common/error.h"
 
 #include <cmath>
 #include <cstdint>
@@ -79,12 +80,43 @@ NodeFunction perturbed_box_nodes(const BoxGridParameters& p, double amplitude,
 
 NodeFunction o_grid_nodes(const OGridParameters& p)
 {
-  return [p](std::int64_t i, std::int64_t j, std::int64_t k) -> Vec3
+  const double nk = p.cells[2];
+  const double span = p.outer_radius - p.radius;
+  LCEFSI_CHECK(p.radius > 0.0 && span > 0.0,
+               "o_grid: radius {} m and outer radius {} m: need 0 < radius < "
+               "outer radius",
+               p.radius, p.outer_radius);
+  LCEFSI_CHECK(p.first_spacing >= 0.0 && p.first_spacing * nk < span,
+               "o_grid: first spacing {} m must be >= 0 and below (outer "
+               "radius - radius) / cells = {} m",
+               p.first_spacing, span / nk);
+  // growth ratio g of the radial cells: r_k = R + h0 (g^k - 1) / (g - 1)
+  // with r_n = outer radius (bisection; g > 1 since h0 n < span)
+  double g = std::pow(p.outer_radius / p.radius, 1.0 / nk);
+  if (p.first_spacing > 0.0)
   {
-    const double nk = p.cells[2];
-    // geometric radial growth from radius to outer_radius
-    const double g = std::pow(p.outer_radius / p.radius, 1.0 / nk);
-    const double r = p.radius * std::pow(g, static_cast<double>(k));
+    double lo = 1.0 + 1e-12, hi = 2.0;
+    auto sum = [&](double q)
+    { return p.first_spacing * (std::pow(q, nk) - 1.0) / (q - 1.0); };
+    while (sum(hi) < span)
+      hi *= 2.0;
+    for (int it = 0; it < 200; ++it)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (sum(mid) < span ? lo : hi) = mid;
+    }
+    g = 0.5 * (lo + hi);
+  }
+  return [p, g](std::int64_t i, std::int64_t j, std::int64_t k) -> Vec3
+  {
+    const double kk = static_cast<double>(k);
+    const double r
+        = p.first_spacing > 0.0 ? (
+              k == p.cells[2]
+                  ? p.outer_radius
+                  : p.radius
+                        + p.first_spacing * (std::pow(g, kk) - 1.0) / (g - 1.0))
+                                : p.radius * std::pow(g, kk);
     // clockwise in x-z seen from +y makes (theta, y, r) right-handed
     const double t = -2.0 * std::numbers::pi
                      * static_cast<double>(i % p.cells[0]) / p.cells[0];

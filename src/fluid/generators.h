@@ -43,6 +43,9 @@ struct OGridParameters
   double outer_radius = 10.0;
   /// Span [m]
   double span = 1.0;
+  /// Radial size of the first cell at the circle [m]; 0 = a geometric
+  /// growth of constant ratio (outer_radius / radius)^(1 / cells[2])
+  double first_spacing = 0.0;
 };
 
 /// @return Node function of the O-grid: i around (node n = node 0), j span,

@@ -35,6 +35,10 @@ lcefsi_add_test(NAME verification_fluid_bodies LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidBodies.* NP 2)
 lcefsi_add_test(NAME verification_fluid_gcl LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidGcl.* NP 2)
+lcefsi_add_test(NAME verification_fluid_oscillating_cylinder LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Force*:FluidOscillatingCylinder.Stokes*)
+lcefsi_add_test(NAME verification_fluid_oscillating_cylinder_mpi LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Decomposed* NP 2)
 add_test(NAME verification_fluid_cylinder_re100
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cylinder_shedding.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/cylinder_re100.toml

@@ -5,8 +5,11 @@
 // volumes add up to the volume change) and free-stream preservation of a
 // uniform flow on a 3-D grid that deforms non-uniformly, with BDF2 at
 // variable steps.
+#include "../common/stokes_cylinder.h"
+#include "common/signal.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
+#include "mesh_motion/AlgebraicMover.h"
 
 #include <cmath>
 #include <cstdio>
@@ -137,4 +140,164 @@ TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
   EXPECT_GT(quality.max_skewness, 0.1); // the grid did deform
   EXPECT_LT(worst_residual / scale, 1e-12);
   EXPECT_LT(worst_velocity, 1e-12);
+}
+
+// ---------------------------------------------------------------------------
+// A cylinder oscillating in a still viscous fluid against the unsteady Stokes
+// solution (Sader 1998, Eq. 18): the grid follows the cylinder through the
+// algebraic mover, the wall moves with its faces.
+
+namespace
+{
+struct Oscillation
+{
+  test::StokesForce computed, reference;
+  double subiterations = 0.0;
+  std::vector<double> force; ///< in-line force per unit span, every step
+};
+
+/// @brief Diameter 1 m, rho 1 kg/m^3, omega 1 rad/s, amplitude X = 0.01 m, nu
+/// from the oscillatory Reynolds number Re = omega b^2 / (4 nu); an O-grid of
+/// outer radius 20 b with the first radial cell a quarter of the Stokes
+/// layer thickness sqrt(2 nu / omega).
+Oscillation oscillate(double re, std::int32_t around, std::int32_t radial,
+                      int steps_per_period, int periods,
+                      MPI_Comm comm = MPI_COMM_WORLD, double rtol = 1e-4)
+{
+  const double b = 1.0, rho = 1.0, omega = 1.0, amplitude = 0.01;
+  const double nu = omega * b * b / (4.0 * re);
+  const double delta = std::sqrt(2.0 * nu / omega);
+  OGridParameters og;
+  og.cells = {around, 1, radial};
+  og.radius = 0.5 * b;
+  og.outer_radius = 20.0 * b;
+  og.first_spacing
+      = std::min(0.25 * delta, 0.5 * std::numbers::pi * b / around);
+  const mesh_motion::AlgebraicMover mover(o_grid_nodes(og), og.cells,
+                                          {true, false, false},
+                                          {2, 0, {{{0, around}, {0, 1}}}});
+  auto at = [&](double t)
+  {
+    const double x = amplitude * std::cos(omega * t);
+    return mover.nodes(
+        [x](const Vec3&, std::int64_t, std::int64_t, std::int64_t) {
+          return Vec3{x, 0.0, 0.0};
+        });
+  };
+  auto grid = std::make_shared<Grid>(
+      comm, og.cells, std::array<bool, 3>{true, false, false}, at(0.0));
+  FluidParameters p;
+  p.density = rho;
+  p.viscosity = rho * nu;
+  // beta 10 and CFL 30: 17-36 sub-iterations a step (beta 1, CFL 10:
+  // 100-270, the same forces to 0.1 %)
+  p.beta = 10.0;
+  p.cfl = 30.0;
+  p.reconstruction = ac::Reconstruction::Unlimited;
+  p.velocity_scale = amplitude * omega;
+  using B = BoundaryType;
+  p.boundary[0].type = p.boundary[1].type = B::Periodic;
+  p.boundary[2].type = p.boundary[3].type = B::Symmetry;
+  p.boundary[4].type = B::Wall;
+  p.boundary[4].moving = true;
+  p.boundary[4].name = "cylinder";
+  p.boundary[5].type = B::Farfield;
+  FluidSolver solver(grid, p);
+  DualTimeParameters dt;
+  dt.rtol = rtol;
+  dt.atol = 1e-14;
+  dt.max_subiterations = 300;
+  const double period = 2.0 * std::numbers::pi / omega;
+  const double h = period / steps_per_period;
+  solver.start_unsteady(0.0);
+  Oscillation out;
+  std::vector<double> times;
+  const int steps = steps_per_period * periods;
+  for (int m = 1; m <= steps; ++m)
+  {
+    solver.move_grid(at(m * h));
+    const StepResult r = solver.advance(h, dt);
+    EXPECT_TRUE(r.converged) << "step " << m << " residual " << r.residual_max;
+    out.subiterations += r.subiterations / static_cast<double>(steps);
+    times.push_back(r.time);
+    out.force.push_back(solver.wall_force("cylinder").total()[0] / og.span);
+  }
+  // F = A cos(omega t - phi) = A sin(omega t + pi/2 - phi) over the last
+  // two periods
+  const signal::Harmonic hm
+      = signal::harmonic(times, out.force, omega, 0.5 * std::numbers::pi,
+                         (periods - 2) * period, periods * period);
+  out.computed = {hm.amplitude, -hm.phase};
+  out.reference
+      = test::stokes_cylinder_force(rho, rho * nu, b, omega, amplitude);
+  return out;
+}
+} // namespace
+
+// In-line force amplitude and phase within 3 % (phase within 0.03 rad) of
+// the Stokes solution at oscillatory Reynolds numbers 1, 10 and 100, on a
+// 64 x 48 O-grid with 60 steps a period. Measured: +2.9, +2.3, +1.5 % at 40
+// steps a period (about 1.6 % of it the BDF2 time error of the added-mass
+// force, which scales as (omega dt)^2: +0.56 % at Re 100 with 80 steps);
+// without the wall-acceleration pressure gradient on the moving wall the
+// error was +4 %, first order in the wall spacing.
+TEST(FluidOscillatingCylinder, ForceAgainstStokes)
+{
+  for (double re : {1.0, 10.0, 100.0})
+  {
+    const Oscillation o = oscillate(re, 64, 48, 60, 4);
+    const double da = o.computed.amplitude / o.reference.amplitude - 1.0;
+    const double dphi = o.computed.phase - o.reference.phase;
+    std::printf("oscillating cylinder Re %5.1f: A %.5e N/m (Stokes %.5e, "
+                "%+.2f %%), phi %.4f rad (Stokes %.4f, %+.4f), %.1f "
+                "sub-iterations a step\n",
+                re, o.computed.amplitude, o.reference.amplitude, 100.0 * da,
+                o.computed.phase, o.reference.phase, dphi, o.subiterations);
+    EXPECT_LT(std::abs(da), 0.03) << "Re " << re;
+    EXPECT_LT(std::abs(dphi), 0.03) << "Re " << re;
+  }
+}
+
+// The reference itself: Sader's Gamma tends to the potential-flow added
+// mass (1) as Re grows, and the Bessel functions satisfy their Wronskian.
+TEST(FluidOscillatingCylinder, StokesReference)
+{
+  for (double re : {0.5, 2.0, 20.0, 60.0})
+  {
+    const test::cplx z = test::cplx(0.0, -1.0) * std::sqrt(test::cplx(0.0, re));
+    test::cplx k0, k1, i0, i1;
+    test::bessel_k01(z, k0, k1, &i0, &i1);
+    EXPECT_LT(std::abs((i0 * k1 + i1 * k0) * z - 1.0), 1e-10) << re;
+  }
+  const test::cplx g = test::hydrodynamic_function(1e6);
+  EXPECT_NEAR(g.real(), 1.0, 5e-3);
+  EXPECT_NEAR(g.imag(), 0.0, 5e-3);
+  // scipy.special.kv at Re = 10: Gamma = 1.902042708660 + 1.084050075248 i
+  const test::cplx g10 = test::hydrodynamic_function(10.0);
+  EXPECT_NEAR(g10.real(), 1.902042708660, 1e-9);
+  EXPECT_NEAR(g10.imag(), 1.084050075248, 1e-9);
+}
+
+// Two ranks reproduce the one-rank force history (one period, Re 10)
+// within the sub-iteration tolerance.
+TEST(FluidOscillatingCylinder, DecomposedHistory)
+{
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const double rtol = 1e-6;
+  const Oscillation whole = oscillate(10.0, 64, 48, 40, 1, MPI_COMM_SELF, rtol);
+  const Oscillation split
+      = oscillate(10.0, 64, 48, 40, 1, MPI_COMM_WORLD, rtol);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t m = 0; m < whole.force.size(); ++m)
+  {
+    worst = std::max(worst, std::abs(whole.force[m] - split.force[m]));
+    if (std::getenv("LCEFSI_TEST_VERBOSE"))
+      std::printf("%zu %.6e %.6e\n", m, whole.force[m], split.force[m]);
+    scale = std::max(scale, std::abs(whole.force[m]));
+  }
+  std::printf("oscillating cylinder on %d ranks: force history within %.2e "
+              "of one rank (relative)\n",
+              size, worst / scale);
+  EXPECT_LT(worst / scale, 1e-4); // 3e-3 at a drop of 1e-4
 }
