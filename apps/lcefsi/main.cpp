@@ -82,6 +82,15 @@ int cmd_run(const Options& o)
             "wall {:<16} cd mean {:.4f}, cl amplitude {:.4f}, St {}\n", w.name,
             w.drag_coefficient_mean, w.lift_coefficient_amplitude,
             w.strouhal ? fmt::format("{:.4f}", *w.strouhal) : "-");
+      if (f.moving)
+        walls += fmt::format(
+            "moving wall {:<9} in-line force {:.6g} N/m cos(omega t - "
+            "{:.4f} rad); grid: min volume {:.3e} m^3, max skewness {:.3f}, "
+            "aspect change x{:.3f}\n",
+            scene.fluid.motion.wall, f.motion_force_amplitude,
+            f.motion_force_phase, f.grid_quality_worst.min_volume,
+            f.grid_quality_worst.max_skewness,
+            f.grid_quality_worst.max_aspect_change);
       print(fmt::format(
           "flow                  {} cells, Re {:.6g}, beta {:.6g} m^2/s^2\n"
           "time steps            {} to t = {:.6g} s, {} sub-iterations "

@@ -100,6 +100,20 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["reynolds"] = r.reynolds;
   j["reference_length_m"] = r.reference_length;
   j["wall_time_s"] = r.wall_time_s;
+  if (r.moving)
+  {
+    const auto& mo = s.fluid.motion;
+    j["moving_wall"] = mo.wall;
+    j["force_amplitude_n_per_m"] = r.motion_force_amplitude;
+    j["force_phase_rad"] = r.motion_force_phase;
+    j["diameter_m"] = r.body_size;
+    j["frequency_hz"] = mo.frequency;
+    j["amplitude_m"] = mo.amplitude;
+    const auto& q = r.grid_quality_worst;
+    j["grid_quality"] = {{"min_volume_m3", q.min_volume},
+                         {"max_skewness", q.max_skewness},
+                         {"max_aspect_ratio_change", q.max_aspect_change}};
+  }
   if (r.unsteady)
   {
     j["mode"] = "unsteady";

@@ -155,6 +155,8 @@ struct FluidGridParameters
   /// length[1])
   double radius = 0.5;
   double outer_radius = 10.0;
+  /// o_grid: radial size of the first cell [m]; 0 = constant growth ratio
+  double first_spacing = 0.0;
 };
 
 enum class FluidBoundaryType
@@ -228,6 +230,22 @@ struct FluidBody
   std::array<double, 3> min{}, max{};
 };
 
+/// A prescribed wall motion ([fluid.motion]): the named wall (a wall face
+/// of the grid or a plate body) is displaced rigidly by amplitude *
+/// direction * cos(2 pi frequency t), and the mesh mover of
+/// effects.mesh_motion carries the grid with it.
+struct FluidMotion
+{
+  /// Name of the moving wall ("" = no prescribed motion)
+  std::string wall;
+  /// Displacement amplitude X [m]
+  double amplitude = 0.0;
+  /// Frequency [Hz]
+  double frequency = 0.0;
+  /// Direction of the displacement (normalised when used)
+  std::array<double, 3> direction = {1.0, 0.0, 0.0};
+};
+
 /// The fluid solver of a scene ([fluid]); density and viscosity from [gas]
 /// unless given.
 struct FluidSceneParameters
@@ -269,6 +287,7 @@ struct FluidSceneParameters
   std::array<FluidBoundary, 6> boundary{};
   std::vector<FluidPatch> patches;
   std::vector<FluidBody> bodies;
+  FluidMotion motion;
 };
 
 /// A straight sampling line: `points` points from `from` to `to` [m].

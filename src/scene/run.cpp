@@ -10,6 +10,7 @@
 #include "common/solver.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
+#include "mesh_motion/AlgebraicMover.h"
 #include "photo/photostrain.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
@@ -239,7 +240,8 @@ void place_bodies(const Scene& s, const fluid::NodeFunction& nodes,
 
 /// Dual time stepping over [time] with the force history of every named
 /// wall and, over the second half of the run, its statistics.
-void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r)
+void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
+                  const std::function<fluid::NodeFunction(double)>& nodes_at)
 {
   r.unsteady = true;
   const double dt = s.time.dt;
@@ -253,8 +255,20 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r)
   solver.start_unsteady(0.0);
   auto last_report = std::chrono::steady_clock::now();
   long unconverged = 0;
+  if (nodes_at)
+    r.grid_quality_worst = solver.grid().quality();
   for (long n = 1; n <= n_steps; ++n)
   {
+    if (nodes_at)
+    {
+      // the grid at the end of the step, and its quality
+      solver.move_grid(nodes_at(n * dt));
+      const fluid::GridQuality q = solver.grid().quality();
+      auto& w = r.grid_quality_worst;
+      w.min_volume = std::min(w.min_volume, q.min_volume);
+      w.max_skewness = std::max(w.max_skewness, q.max_skewness);
+      w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
+    }
     const fluid::StepResult st = solver.advance(dt, dp);
     r.time.push_back(st.time);
     r.subiterations.push_back(st.subiterations);
@@ -297,6 +311,36 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r)
   // statistics over the second half of the run
   const double t1 = r.time.back(), t0 = 0.5 * t1;
   r.analysis_window_s = {t0, t1};
+  if (nodes_at)
+  {
+    // the moving wall's in-line force over the whole periods of the second
+    // half: F = A cos(omega t - phi) = A sin(omega t + pi/2 - phi)
+    const FluidMotion& mo = s.fluid.motion;
+    const double norm
+        = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
+    for (const auto& w : r.walls)
+      if (w.name == mo.wall)
+        for (const auto& f : w.force)
+          r.motion_force.push_back((f[0] * mo.direction[0]
+                                    + f[1] * mo.direction[1]
+                                    + f[2] * mo.direction[2])
+                                   / norm);
+    const double period = 1.0 / mo.frequency;
+    const double k = std::floor(0.5 * t1 / period + 1e-9);
+    if (k >= 1 && r.motion_force.size() == r.time.size())
+    {
+      const double omega = 2.0 * std::numbers::pi * mo.frequency;
+      const auto h
+          = signal::harmonic(r.time, r.motion_force, omega,
+                             0.5 * std::numbers::pi, t1 - k * period, t1);
+      r.motion_force_amplitude = h.amplitude;
+      r.motion_force_phase = -h.phase;
+    }
+    else
+      log::warn("fluid: the run ({:.4g} s) is shorter than two periods of "
+                "the wall motion ({:.4g} s): no force amplitude or phase",
+                t1, 2.0 * period);
+  }
   for (auto& w : r.walls)
   {
     double sd = 0.0, sl = 0.0;
@@ -364,15 +408,13 @@ FluidRunResult run_fluid(const Scene& s)
     op.cells = bp.cells;
     op.radius = sg.radius;
     op.outer_radius = sg.outer_radius;
+    op.first_spacing = sg.first_spacing;
     op.span = sg.length[1];
     nodes = fluid::o_grid_nodes(op);
     break;
   }
   }
-  auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, bp.cells, periodic,
-                                            nodes);
   t_grid.stop();
-  r.cells = grid->size();
 
   fluid::FluidParameters p;
   p.density = r.density = fluid_density(s);
@@ -420,6 +462,61 @@ FluidRunResult run_fluid(const Scene& s)
     bp.condition.pressure = fp.condition.pressure;
     p.patches.push_back(bp);
   }
+  // A prescribed wall motion: the moving surface, its walls marked moving,
+  // and the grid built at its displaced position of t = 0
+  std::function<fluid::NodeFunction(double)> nodes_at;
+  if (const FluidMotion& mo = s.fluid.motion; !mo.wall.empty())
+  {
+    mesh_motion::MovingSurface surface;
+    bool found = false;
+    for (int f = 0; f < 6 && !found; ++f)
+      if (p.boundary[f].name == mo.wall)
+      {
+        const int d = f / 2;
+        p.boundary[f].moving = found = true;
+        surface.direction = d;
+        surface.index = f % 2 == 0 ? 0 : bp.cells[d];
+        for (int t = 0; t < 2; ++t)
+          surface.range[t] = {0, bp.cells[(d + 1 + t) % 3]};
+      }
+    for (auto& w : p.internal_walls)
+      if (!found && w.name == mo.wall)
+      {
+        w.moving = found = true;
+        surface.direction = w.direction;
+        surface.index = w.index;
+        for (int t = 0; t < 2; ++t)
+          surface.range[t] = {w.range[t][0], w.range[t][1]};
+      }
+    LCEFSI_CHECK(found,
+                 "{}: fluid.motion.wall = \"{}\" names no wall face "
+                 "or plate of the grid",
+                 s.file.string(), mo.wall);
+    auto mover = std::make_shared<mesh_motion::AlgebraicMover>(
+        nodes, bp.cells, periodic, surface);
+    const double norm
+        = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
+    const fluid::Vec3 e = {mo.direction[0] / norm, mo.direction[1] / norm,
+                           mo.direction[2] / norm};
+    const double omega = 2.0 * std::numbers::pi * mo.frequency;
+    const double x = mo.amplitude;
+    nodes_at = [mover, e, omega, x](double t)
+    {
+      const double a = x * std::cos(omega * t);
+      return mover->nodes(
+          [a, e](const fluid::Vec3&, std::int64_t, std::int64_t, std::int64_t) {
+            return fluid::Vec3{a * e[0], a * e[1], a * e[2]};
+          });
+    };
+    r.moving = true;
+  }
+  t_grid.start();
+  auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, bp.cells, periodic,
+                                            nodes_at ? nodes_at(0.0) : nodes);
+  t_grid.stop();
+  r.cells = grid->size();
+  r.body_size = sg.type == FluidGridType::OGrid ? 2.0 * sg.radius
+                                                : fluid_reference_length(s);
   const double l_ref = r.reference_length = fluid_reference_length(s);
   r.reynolds = r.velocity_scale * l_ref * r.density / r.viscosity;
   log::info("fluid: {} x {} x {} cells, rho {:.6g} kg/m^3, mu {:.6g} Pa s, "
@@ -430,7 +527,7 @@ FluidRunResult run_fluid(const Scene& s)
 
   t_solve.start();
   if (s.fluid.mode == FluidMode::Unsteady)
-    run_unsteady(s, solver, r);
+    run_unsteady(s, solver, r, nodes_at);
   else
   {
     const auto sr = solver.solve_steady();

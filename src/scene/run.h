@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "fluid/Grid.h"
 #include "scene/Scene.h"
 
 #include <map>
@@ -113,6 +114,15 @@ struct FluidRunResult
   std::vector<double> step_residual;
   std::vector<bool> step_converged;
   std::vector<WallSeries> walls;
+  /// A prescribed wall motion (fluid.motion): the wall's in-line force per
+  /// unit span (2-D) or force (3-D) F(t) = A cos(omega t - phi) over the
+  /// whole periods of the second half of the run, for the displacement
+  /// X cos(omega t); the worst grid quality over all steps
+  bool moving = false;
+  double motion_force_amplitude = 0.0, motion_force_phase = 0.0;
+  double body_size = 0.0; ///< o_grid: the diameter; box: reference length
+  std::vector<double> motion_force; ///< in-line force at every step
+  fluid::GridQuality grid_quality_worst;
   std::array<double, 2> analysis_window_s = {0.0, 0.0};
   double reference_length = 0.0;
   std::int64_t cells = 0;

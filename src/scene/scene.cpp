@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -620,9 +621,24 @@ std::vector<KeySpec> make_specs()
                        "perturbed_box: amplitude / edge length"));
   k.push_back(real_key("fluid.grid.radius", LCEFSI_REF(fluid.grid.radius), "m",
                        positive, "o_grid: circle radius (centre at origin)"));
+  k.push_back(real_key("fluid.grid.first_spacing",
+                       LCEFSI_REF(fluid.grid.first_spacing), "m", non_negative,
+                       "o_grid: radial size of the first cell, 0 = constant "
+                       "growth ratio"));
   k.push_back(real_key("fluid.grid.outer_radius",
                        LCEFSI_REF(fluid.grid.outer_radius), "m", positive,
                        "o_grid: outer radius"));
+  k.push_back(name_key("fluid.motion.wall", LCEFSI_REF(fluid.motion.wall),
+                       "the wall that moves (a named wall face or plate)"));
+  k.push_back(real_key("fluid.motion.amplitude",
+                       LCEFSI_REF(fluid.motion.amplitude), "m", non_negative,
+                       "displacement amplitude X of X cos(2 pi f t)"));
+  k.push_back(real_key("fluid.motion.frequency",
+                       LCEFSI_REF(fluid.motion.frequency), "Hz", positive,
+                       "frequency f of the wall's oscillation"));
+  k.push_back(real3_key("fluid.motion.direction",
+                        LCEFSI_REF(fluid.motion.direction), "", any_real,
+                        "direction of the displacement (normalised)"));
   for (int f = 0; f < 6; ++f)
   {
     const std::string base = std::string("fluid.boundary.") + face_names[f];
@@ -1156,13 +1172,25 @@ void resolve_effects(Draft& d, const std::string& where,
                     where));
 
   const bool fsi = e.fluid && e.structure;
-  e.mesh_motion
-      = g.mesh_motion.value_or(fsi ? MeshMotion::Asmrm : MeshMotion::None);
-  if (e.mesh_motion != MeshMotion::None && !fsi)
+  const bool prescribed = e.fluid && !s.fluid.motion.wall.empty();
+  e.mesh_motion = g.mesh_motion.value_or(
+      fsi ? MeshMotion::Asmrm
+          : (prescribed ? MeshMotion::Algebraic : MeshMotion::None));
+  if (e.mesh_motion != MeshMotion::None && !fsi && !prescribed)
     errors.push_back(fmt::format(
-        "{}: key 'effects.mesh_motion' = \"{}\" needs a fluid and a flexible "
-        "structure; allowed here: \"none\"",
+        "{}: key 'effects.mesh_motion' = \"{}\" needs a moving wall (a "
+        "flexible structure, or fluid.motion); allowed here: \"none\"",
         where, to_string(e.mesh_motion)));
+  if (prescribed && e.mesh_motion == MeshMotion::None)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.mesh_motion' = \"none\" but fluid.motion moves "
+        "wall '{}': the grid must follow it; allowed: \"algebraic\"",
+        where, s.fluid.motion.wall));
+  if (prescribed && e.mesh_motion == MeshMotion::Asmrm)
+    errors.push_back(fmt::format(
+        "{}: key 'effects.mesh_motion' = \"asmrm\" is not available for a "
+        "prescribed wall motion in this version; allowed: \"algebraic\"",
+        where));
   e.coupling = g.coupling.value_or(fsi ? Coupling::Strong : Coupling::None);
   if (e.coupling != Coupling::None && !fsi)
     errors.push_back(fmt::format(
@@ -1296,6 +1324,52 @@ void cross_checks(Draft& d, const std::string& where,
           "{}: key 'fluid.boundary.{}.name' = \"{}\" names a {} face; only "
           "walls have forces (allowed: type = \"wall\", or no name)",
           where, face_names[f], fb[f].name, to_string(fb[f].type)));
+  if (const FluidMotion& mo = s.fluid.motion; !mo.wall.empty())
+  {
+    bool found = false;
+    for (int f = 0; f < 6; ++f)
+      found |= fb[f].name == mo.wall && fb[f].type == FluidBoundaryType::Wall;
+    for (const FluidBody& b : s.fluid.bodies)
+    {
+      if (b.name != mo.wall)
+        continue;
+      if (b.type == FluidBodyType::Block)
+        errors.push_back(fmt::format(
+            "{}: key 'fluid.motion.wall' = \"{}\" names a block body; a "
+            "prescribed motion moves a wall face or a plate body",
+            where, mo.wall));
+      found = true;
+    }
+    if (!found)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.motion.wall' = \"{}\" names no wall; allowed: the "
+          "name of a wall face (fluid.boundary.<face>.name) or of a plate "
+          "body",
+          where, mo.wall));
+    if (s.fluid.mode != FluidMode::Unsteady)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.motion.wall' = \"{}\": a moving wall needs "
+          "fluid.mode = \"unsteady\"",
+          where, mo.wall));
+    if (!(mo.frequency > 0.0))
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.motion.frequency' = {}: a moving wall needs a "
+          "frequency > 0 [Hz]",
+          where, mo.frequency));
+    const auto& dir = mo.direction;
+    if (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2] == 0.0)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.motion.direction' = [0, 0, 0]; allowed: a nonzero "
+          "vector",
+          where));
+  }
+  else if (given.count("fluid.motion.amplitude")
+           || given.count("fluid.motion.frequency")
+           || given.count("fluid.motion.direction"))
+    errors.push_back(fmt::format(
+        "{}: keys 'fluid.motion.*' are given without 'fluid.motion.wall'; "
+        "name the wall that moves",
+        where));
   for (std::size_t m = 0; m < s.fluid.patches.size(); ++m)
   {
     const auto& fp = s.fluid.patches[m];
@@ -1319,7 +1393,6 @@ void cross_checks(Draft& d, const std::string& where,
         "{}: key 'plate.model' = \"fe\" is not available in this version of "
         "lcefsi; allowed: \"spline\"",
         where));
-  (void)given;
 }
 
 Scene load_table(toml::table root, const std::string& name,
@@ -1542,6 +1615,10 @@ double fluid_velocity_scale(const Scene& s)
     if (b.type == FluidBoundaryType::Wall || b.type == FluidBoundaryType::Inflow
         || b.type == FluidBoundaryType::Farfield)
       u = std::max(u, std::hypot(b.velocity[0], b.velocity[1], b.velocity[2]));
+  // a prescribed oscillation: its largest wall speed 2 pi f X
+  if (!s.fluid.motion.wall.empty())
+    u = std::max(u, 2.0 * std::numbers::pi * s.fluid.motion.frequency
+                        * s.fluid.motion.amplitude);
   return u;
 }
 
@@ -1708,6 +1785,18 @@ std::string describe(const Scene& scene)
         fluid_viscosity(scene),
         u * l * fluid_density(scene) / fluid_viscosity(scene),
         fluid_beta(scene), scene.fluid.cfl);
+    if (const FluidMotion& mo = scene.fluid.motion; !mo.wall.empty())
+    {
+      const double rho = fluid_density(scene), mu = fluid_viscosity(scene);
+      const double omega = 2.0 * std::numbers::pi * mo.frequency;
+      out += fmt::format(
+          "  wall motion            '{}' displaced by {:.6g} m cos(2 pi "
+          "{:.6g} Hz t) along ({:.3g}, {:.3g}, {:.3g}); grid moved by the {} "
+          "mover; oscillatory Re rho omega L^2 / (4 mu) = {:.6g}\n",
+          mo.wall, mo.amplitude, mo.frequency, mo.direction[0], mo.direction[1],
+          mo.direction[2], to_string(scene.effects.mesh_motion),
+          rho * omega * l * l / (4.0 * mu));
+    }
     // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
     const double us = g.cells[1] == 1 ? 1.8 : 2.3;
     const double cells

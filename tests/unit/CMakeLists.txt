@@ -35,7 +35,8 @@ foreach(case typo_key:thicknes negative_thickness:film.thickness
              negative_light:light.amplitude fluid_beta:fluid.beta
              fluid_periodic:periodic fluid_patch:outside.the.grid
              fluid_body:body.'block'.*outside.the.grid fluid_plate:plate.has.zero.extent
-             fluid_name:fluid.boundary.xmin.name.*only.walls)
+             fluid_name:fluid.boundary.xmin.name.*only.walls
+             fluid_motion:fluid.motion.wall.*names.no.wall)
   string(REPLACE ":" ";" _pair ${case})
   list(GET _pair 0 _name)
   list(GET _pair 1 _key)

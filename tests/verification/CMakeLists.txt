@@ -11,7 +11,8 @@ add_executable(verification_tests
   test_fluid_moving.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(verification_tests PRIVATE
-  LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  LCEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 lcefsi_add_test(NAME verification_plate LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateSpline.*)
@@ -36,7 +37,7 @@ lcefsi_add_test(NAME verification_fluid_bodies LABELS verification
 lcefsi_add_test(NAME verification_fluid_gcl LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidGcl.* NP 2)
 lcefsi_add_test(NAME verification_fluid_oscillating_cylinder LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Force*:FluidOscillatingCylinder.Stokes*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Force*:FluidOscillatingCylinder.Stokes*:FluidOscillatingCylinder.Scene*)
 lcefsi_add_test(NAME verification_fluid_oscillating_cylinder_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Decomposed* NP 2)
 add_test(NAME verification_fluid_cylinder_re100

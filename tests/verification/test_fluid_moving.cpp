@@ -10,6 +10,8 @@
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "mesh_motion/AlgebraicMover.h"
+#include "scene/Scene.h"
+#include "scene/run.h"
 
 #include <cmath>
 #include <cstdio>
@@ -300,4 +302,29 @@ TEST(FluidOscillatingCylinder, DecomposedHistory)
               "of one rank (relative)\n",
               size, worst / scale);
   EXPECT_LT(worst / scale, 1e-4); // 3e-3 at a drop of 1e-4
+}
+
+// The scene a user runs (scenes/oscillating_cylinder.toml: a 0.5 mm wire in
+// air at 1 kHz, Re 26) gives the Stokes force within 3 % (measured +1.3 %,
+// phase +0.007 rad) and reports what it was run with.
+TEST(FluidOscillatingCylinder, SceneAgainstStokes)
+{
+  const scene::Scene s = scene::load(std::filesystem::path(LCEFSI_SOURCE_DIR)
+                                     / "scenes" / "oscillating_cylinder.toml");
+  const scene::FluidRunResult r = scene::run_fluid(s);
+  ASSERT_TRUE(r.moving);
+  EXPECT_TRUE(r.converged);
+  const auto& mo = s.fluid.motion;
+  const test::StokesForce ref = test::stokes_cylinder_force(
+      r.density, r.viscosity, r.body_size,
+      2.0 * std::numbers::pi * mo.frequency, mo.amplitude);
+  std::printf("oscillating_cylinder scene: A %.5e N/m (Stokes %.5e, %+.2f "
+              "%%), phi %.4f rad (Stokes %.4f); worst grid skewness %.2e\n",
+              r.motion_force_amplitude, ref.amplitude,
+              100.0 * (r.motion_force_amplitude / ref.amplitude - 1.0),
+              r.motion_force_phase, ref.phase,
+              r.grid_quality_worst.max_skewness);
+  EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.03);
+  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
+  EXPECT_GT(r.grid_quality_worst.min_volume, 0.0);
 }
