@@ -634,7 +634,7 @@ std::vector<KeySpec> make_specs()
                        LCEFSI_REF(fluid.motion.amplitude), "m", non_negative,
                        "displacement amplitude X of X cos(2 pi f t)"));
   k.push_back(real_key("fluid.motion.frequency",
-                       LCEFSI_REF(fluid.motion.frequency), "Hz", positive,
+                       LCEFSI_REF(fluid.motion.frequency), "Hz", non_negative,
                        "frequency f of the wall's oscillation"));
   k.push_back(real3_key("fluid.motion.direction",
                         LCEFSI_REF(fluid.motion.direction), "", any_real,
@@ -1363,13 +1363,11 @@ void cross_checks(Draft& d, const std::string& where,
           "vector",
           where));
   }
-  else if (given.count("fluid.motion.amplitude")
-           || given.count("fluid.motion.frequency")
-           || given.count("fluid.motion.direction"))
+  else if (s.fluid.motion.amplitude != 0.0)
     errors.push_back(fmt::format(
-        "{}: keys 'fluid.motion.*' are given without 'fluid.motion.wall'; "
+        "{}: key 'fluid.motion.amplitude' = {} without 'fluid.motion.wall'; "
         "name the wall that moves",
-        where));
+        where, s.fluid.motion.amplitude));
   for (std::size_t m = 0; m < s.fluid.patches.size(); ++m)
   {
     const auto& fp = s.fluid.patches[m];

@@ -40,6 +40,8 @@ lcefsi_add_test(NAME verification_fluid_oscillating_cylinder LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Force*:FluidOscillatingCylinder.Stokes*:FluidOscillatingCylinder.Scene*)
 lcefsi_add_test(NAME verification_fluid_oscillating_cylinder_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Decomposed* NP 2)
+lcefsi_add_test(NAME verification_fluid_mesh_motion LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMeshMotion.*)
 add_test(NAME verification_fluid_cylinder_re100
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cylinder_shedding.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/cylinder_re100.toml

@@ -10,6 +10,7 @@
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "mesh_motion/AlgebraicMover.h"
+#include "mesh_motion/Asmrm.h"
 #include "scene/Scene.h"
 #include "scene/run.h"
 
@@ -327,4 +328,156 @@ TEST(FluidOscillatingCylinder, SceneAgainstStokes)
   EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.03);
   EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
   EXPECT_GT(r.grid_quality_worst.min_volume, 0.0);
+}
+
+// ---------------------------------------------------------------------------
+// A film clamped at x = 0 in a box of still gas, bent into the first
+// cantilever mode up to a tip deflection of 20 % of its length: both movers
+// keep every cell valid. The algebraic mover carries the cells next to the
+// film with it (their spacing changes by 2-4 %); ASMRM, relaxed to its
+// steady state from the algebraic grid, does not: its weighted-harmonic
+// steady state pulls the lines next to the film apart near the tip (+74 %
+// at a tip deflection of 10 %, +31 % at 5 %, the same on a wavy film
+// without a tip: +103 % for an amplitude of 10 % of the wavelength), as
+// elliptic generators do on curved boundaries without wall control terms.
+
+namespace
+{
+struct Bent
+{
+  GridQuality quality;
+  double spacing_change = 0.0; ///< max |d / d0 - 1| next to the film
+  mesh_motion::AsmrmResult asmrm;
+};
+
+Bent bend(bool use_asmrm, double tip)
+{
+  const std::int32_t ni = 48, nk = 48, kf = nk / 2, i_tip = 16;
+  const double length = 1.0, height = 1.5;
+  // x: uniform to the tip (16 cells on the film), then growing to 3 L;
+  // z: clustered at the film (sinh map)
+  auto x_of = [=](std::int64_t i)
+  {
+    if (i <= i_tip)
+      return length * static_cast<double>(i) / i_tip;
+    const double s = static_cast<double>(i - i_tip) / (ni - i_tip);
+    return length + 2.0 * length * (0.35 * s + 0.65 * s * s);
+  };
+  auto z_of = [=](std::int64_t k)
+  {
+    const double s = 2.0 * static_cast<double>(k) / nk - 1.0;
+    return height * std::sinh(2.5 * s) / std::sinh(2.5);
+  };
+  const NodeFunction x0 = [=](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return Vec3{x_of(i), 0.1 * static_cast<double>(j), z_of(k)};
+  };
+  const std::array<std::int32_t, 3> cells = {ni, 1, nk};
+  const std::array<bool, 3> periodic = {false, false, false};
+  const mesh_motion::MovingSurface film{2, kf, {{{0, i_tip}, {0, 1}}}};
+  // first cantilever mode, tip value `tip`
+  auto mode = [](double s)
+  {
+    const double b = 1.875104068711961, sg = 0.734095513758971;
+    return std::cosh(b * s) - std::cos(b * s)
+           - sg * (std::sinh(b * s) - std::sin(b * s));
+  };
+  const double tip_mode = mode(1.0);
+  const mesh_motion::SurfaceMotion motion
+      = [&](const Vec3& p, std::int64_t, std::int64_t, std::int64_t) {
+          return Vec3{0.0, 0.0, tip * mode(p[0] / length) / tip_mode};
+        };
+  Bent out;
+  NodeFunction moved;
+  if (use_asmrm)
+  {
+    mesh_motion::AsmrmParameters ap;
+    ap.tolerance = 3e-4;
+    ap.max_iterations = 3000;
+    const mesh_motion::Asmrm mover(x0, cells, periodic, film, ap);
+    moved = mover.nodes(motion, &out.asmrm);
+  }
+  else
+    moved
+        = mesh_motion::AlgebraicMover(x0, cells, periodic, film).nodes(motion);
+  Grid grid(MPI_COMM_SELF, cells, periodic, x0);
+  grid.move(moved);
+  out.quality = grid.quality();
+  for (std::int64_t i = 1; i <= i_tip; ++i)
+    for (int side : {-1, 1})
+    {
+      auto dist = [&](const NodeFunction& f)
+      {
+        const Vec3 a = f(i, 0, kf), b = f(i, 0, kf + side);
+        return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+      };
+      out.spacing_change = std::max(out.spacing_change,
+                                    std::abs(dist(moved) / dist(x0) - 1.0));
+    }
+  return out;
+}
+} // namespace
+
+TEST(FluidMeshMotion, BentFilmStaysValid)
+{
+  // no motion: ASMRM leaves the (clustered, non-uniform) grid as it is
+  const Bent still = bend(true, 0.0);
+  EXPECT_LT(still.spacing_change, 1e-12);
+  EXPECT_EQ(still.asmrm.iterations, 1);
+  for (double tip : {0.1, 0.2})
+  {
+    const Bent alg = bend(false, tip), asm_ = bend(true, tip);
+    std::printf("film tip %.2f L: algebraic min volume %.3e, skewness %.3f, "
+                "aspect x%.3f, near-film spacing %+.2f %%; ASMRM %.3e, %.3f, "
+                "x%.3f, %+.2f %% (%d iterations, change %.1e)\n",
+                tip, alg.quality.min_volume, alg.quality.max_skewness,
+                alg.quality.max_aspect_change, 100 * alg.spacing_change,
+                asm_.quality.min_volume, asm_.quality.max_skewness,
+                asm_.quality.max_aspect_change, 100 * asm_.spacing_change,
+                asm_.asmrm.iterations, asm_.asmrm.change);
+    // both grids valid, the algebraic one close to the initial spacing
+    // (measured 2.0 / 3.9 %, skewness 0.14 / 0.27 at 10 / 20 %)
+    EXPECT_GT(alg.quality.min_volume, 0.0);
+    EXPECT_GT(asm_.quality.min_volume, 0.0);
+    EXPECT_LT(alg.spacing_change, 0.25 * tip);
+    EXPECT_LT(alg.quality.max_skewness, 1.5 * tip);
+    EXPECT_LT(asm_.quality.max_skewness, 0.95);
+    // the near-wall spacing: ASMRM does NOT keep it closer (see above)
+    EXPECT_GT(asm_.spacing_change, alg.spacing_change);
+  }
+}
+
+// ASMRM on a uniform grid (periodic in x) whose top face rises by 20 %: the
+// monitor functions of a uniform grid are uniform, so the steady state
+// spaces the nodes uniformly again (z_k = 1.2 k / n), whatever the
+// algebraic start.
+TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
+{
+  const std::int32_t n = 12;
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  const NodeFunction x0 = box_nodes(g);
+  mesh_motion::AsmrmParameters ap;
+  ap.tolerance = 1e-10;
+  ap.max_iterations = 20000;
+  const mesh_motion::Asmrm mover(x0, g.cells, {true, false, false},
+                                 {2, n, {{{0, n}, {0, 1}}}}, ap);
+  mesh_motion::AsmrmResult res;
+  const NodeFunction x = mover.nodes(
+      [](const Vec3&, std::int64_t, std::int64_t, std::int64_t) {
+        return Vec3{0.0, 0.0, 0.2};
+      },
+      &res);
+  double worst = 0.0;
+  for (std::int64_t k = 0; k <= n; ++k)
+    for (std::int64_t i = 0; i <= n; ++i)
+    {
+      const Vec3 p = x(i, 0, k);
+      worst = std::max({worst, std::abs(p[2] - 1.2 * k / n),
+                        std::abs(p[0] - static_cast<double>(i) / n)});
+    }
+  std::printf("ASMRM uniform stretch: %d iterations, largest node error "
+              "%.2e m\n",
+              res.iterations, worst);
+  EXPECT_TRUE(res.converged);
+  EXPECT_LT(worst, 1e-8);
 }

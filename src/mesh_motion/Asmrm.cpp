@@ -1,0 +1,414 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "mesh_motion/Asmrm.h"
+#include "common/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lcefsi::mesh_motion
+{
+namespace
+{
+using C3 = std::array<std::int64_t, 3>;
+Vec3 sub(const Vec3& a, const Vec3& b)
+{
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+Vec3 add(const Vec3& a, const Vec3& b)
+{
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+Vec3 scale(double s, const Vec3& a)
+{
+  return {s * a[0], s * a[1], s * a[2]};
+}
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+          a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double norm(const Vec3& a)
+{
+  return std::sqrt(dot(a, a));
+}
+} // namespace
+
+Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
+             std::array<bool, 3> periodic, MovingSurface surface,
+             AsmrmParameters parameters)
+    : _algebraic(initial, n_cells, periodic, surface), _n(n_cells),
+      _periodic(periodic), _p(parameters)
+{
+  LCEFSI_CHECK(_p.tolerance > 0.0,
+               "mesh motion: ASMRM tolerance {} must be "
+               "> 0",
+               _p.tolerance);
+  LCEFSI_CHECK(_p.max_iterations >= 1,
+               "mesh motion: ASMRM iteration limit "
+               "{} must be >= 1",
+               _p.max_iterations);
+  LCEFSI_CHECK(_p.relaxation > 0.0 && _p.relaxation <= 1.0,
+               "mesh motion: ASMRM relaxation {}; allowed (0, 1]",
+               _p.relaxation);
+  const std::int64_t total
+      = static_cast<std::int64_t>(_n[0] + 1) * (_n[1] + 1) * (_n[2] + 1);
+  _x0.resize(total);
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+        _x0[id(i, j, k)] = initial(i, j, k);
+  for (int d = 0; d < 3; ++d)
+    if (_periodic[d])
+    {
+      C3 top = {0, 0, 0};
+      top[d] = _n[d];
+      _period[d] = sub(_x0[id(top[0], top[1], top[2])], _x0[id(0, 0, 0)]);
+    }
+  // nodes the iteration moves: not on a fixed face, not on the moving
+  // surface, not a periodic copy, not an extruded plane
+  _free.assign(total, 1);
+  const int sd = surface.direction;
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+      {
+        const C3 c = {i, j, k};
+        bool f = true;
+        for (int d = 0; d < 3; ++d)
+        {
+          if (_n[d] == 1)
+            f &= c[d] == 0;
+          else if (_periodic[d])
+            f &= c[d] < _n[d];
+          else
+            f &= c[d] > 0 && c[d] < _n[d];
+        }
+        bool on_surface = c[sd] == surface.index;
+        for (int t = 0; t < 2; ++t)
+        {
+          const int e = (sd + 1 + t) % 3;
+          if (!_periodic[e])
+            on_surface
+                &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
+        }
+        _free[id(i, j, k)] = f && !on_surface;
+      }
+  // monitor functions (Eqs. 19-21) of the initial grid at its nodes
+  auto at = [&](const Nodes& x, C3 c)
+  {
+    Vec3 shift = {0, 0, 0};
+    for (int d = 0; d < 3; ++d)
+      if (_periodic[d])
+      {
+        if (c[d] < 0)
+        {
+          c[d] += _n[d];
+          shift = sub(shift, _period[d]);
+        }
+        else if (c[d] > _n[d])
+        {
+          c[d] -= _n[d];
+          shift = add(shift, _period[d]);
+        }
+      }
+    return add(x[id(c[0], c[1], c[2])], shift);
+  };
+  (void)at;
+  std::array<std::vector<double>, 3> h;
+  std::vector<double> vol(total);
+  for (int d = 0; d < 3; ++d)
+    h[d].assign(total, 0.0);
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+      {
+        std::array<Vec3, 3> a;
+        for (int d = 0; d < 3; ++d)
+        {
+          C3 lo = {i, j, k}, hi = lo;
+          double w = 0.5;
+          if (_n[d] == 1)
+          {
+            lo[d] = 0;
+            hi[d] = 1;
+            w = 1.0;
+          }
+          else if (_periodic[d])
+          {
+            lo[d] -= 1;
+            hi[d] += 1;
+          }
+          else
+          {
+            lo[d] = std::max<std::int64_t>(lo[d] - 1, 0);
+            hi[d] = std::min<std::int64_t>(hi[d] + 1, _n[d]);
+            w = 1.0 / static_cast<double>(hi[d] - lo[d]);
+          }
+          a[d] = scale(w, sub(at(_x0, hi), at(_x0, lo)));
+          h[d][id(i, j, k)] = norm(a[d]);
+        }
+        vol[id(i, j, k)] = dot(a[0], cross(a[1], a[2]));
+      }
+  for (int m = 0; m < 3; ++m)
+  {
+    _omega[m].assign(total, 1.0);
+    if (_n[m] == 1)
+      continue;
+    const int m1 = (m + 1) % 3, m2 = (m + 2) % 3;
+    for (std::int64_t b = 0; b <= _n[m2]; ++b)
+      for (std::int64_t a = 0; a <= _n[m1]; ++a)
+      {
+        // rho'_m: inverse mean of h_m along this m-line (Eq. 21)
+        double mean = 0.0;
+        for (std::int64_t s = 0; s <= _n[m]; ++s)
+        {
+          C3 c;
+          c[m] = s;
+          c[m1] = a;
+          c[m2] = b;
+          mean += h[m][id(c[0], c[1], c[2])];
+        }
+        mean /= static_cast<double>(_n[m] + 1);
+        for (std::int64_t s = 0; s <= _n[m]; ++s)
+        {
+          C3 c;
+          c[m] = s;
+          c[m1] = a;
+          c[m2] = b;
+          const auto q = id(c[0], c[1], c[2]);
+          _omega[m][q] = (1.0 / mean) * h[m1][q] * h[m1][q] * h[m2][q]
+                         * h[m2][q] / vol[q];
+        }
+      }
+  }
+  std::vector<double> diag;
+  Nodes r0;
+  std::vector<std::array<double, 3>> t0(total, {0.0, 0.0, 0.0});
+  residual(_x0, r0, diag, &t0);
+  _t0 = std::move(t0);
+}
+
+void Asmrm::residual(const Nodes& x, Nodes& r, std::vector<double>& diag,
+                     std::vector<std::array<double, 3>>* t_out) const
+{
+  auto wrap = [&](C3& c, Vec3& shift)
+  {
+    for (int d = 0; d < 3; ++d)
+      if (_periodic[d])
+      {
+        if (c[d] < 0)
+        {
+          c[d] += _n[d];
+          shift = sub(shift, _period[d]);
+        }
+        else if (c[d] > _n[d])
+        {
+          c[d] -= _n[d];
+          shift = add(shift, _period[d]);
+        }
+      }
+  };
+  auto at = [&](C3 c)
+  {
+    Vec3 shift = {0, 0, 0};
+    wrap(c, shift);
+    return add(x[id(c[0], c[1], c[2])], shift);
+  };
+  auto omega = [&](int m, C3 c)
+  {
+    Vec3 shift = {0, 0, 0};
+    wrap(c, shift);
+    return _omega[m][id(c[0], c[1], c[2])];
+  };
+  // covariant basis a_d = dx/dxi^d at a node: central differences, one-sided
+  // on a non-periodic face, the plane offset in an extruded direction
+  auto basis = [&](const C3& c, int d)
+  {
+    C3 lo = c, hi = c;
+    double w = 0.5;
+    if (_n[d] == 1)
+    {
+      lo[d] = 0;
+      hi[d] = 1;
+      w = 1.0;
+    }
+    else if (_periodic[d])
+    {
+      lo[d] -= 1;
+      hi[d] += 1;
+    }
+    else
+    {
+      lo[d] = std::max<std::int64_t>(lo[d] - 1, 0);
+      hi[d] = std::min<std::int64_t>(hi[d] + 1, _n[d]);
+      w = 1.0 / static_cast<double>(hi[d] - lo[d]);
+    }
+    return scale(w, sub(at(hi), at(lo)));
+  };
+  // F^mn = (b_m . b_n) / (V omega_m) at the half node between q and q + e_n,
+  // b_m = a_(m+1) x a_(m+2) (J g^mn / omega_m of Eq. 18)
+  auto flux = [&](const C3& q, int n, std::array<double, 3>& f)
+  {
+    C3 q1 = q;
+    q1[n] += 1;
+    std::array<Vec3, 3> a;
+    for (int l = 0; l < 3; ++l)
+      a[l] = l == n ? sub(at(q1), at(q))
+                    : scale(0.5, add(basis(q, l), basis(q1, l)));
+    const double v = dot(a[0], cross(a[1], a[2]));
+    std::array<Vec3, 3> b;
+    for (int l = 0; l < 3; ++l)
+      b[l] = cross(a[(l + 1) % 3], a[(l + 2) % 3]);
+    for (int m = 0; m < 3; ++m)
+      f[m] = dot(b[m], b[n]) / (v * 0.5 * (omega(m, q) + omega(m, q1)));
+  };
+  r.assign(x.size(), Vec3{0, 0, 0});
+  diag.assign(x.size(), 0.0);
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+      {
+        const auto p = id(i, j, k);
+        if (!_free[p])
+          continue;
+        const C3 c = {i, j, k};
+        std::array<Vec3, 3> a;
+        for (int l = 0; l < 3; ++l)
+          a[l] = basis(c, l);
+        const double v = dot(a[0], cross(a[1], a[2]));
+        std::array<double, 3> t = {0, 0, 0};
+        // pseudo-time step of the explicit update from the diffusion of
+        // each xi^m (coefficient 1 / omega_m, Eq. 18 being d xi^m / d tau =
+        // div(grad xi^m / omega_m)): 1 / max_m (2 / omega_m) sum_n g^nn
+        double gsum = 0.0;
+        for (int n = 0; n < 3; ++n)
+          if (_n[n] > 1)
+          {
+            const Vec3 bn = cross(a[(n + 1) % 3], a[(n + 2) % 3]);
+            gsum += dot(bn, bn) / (v * v);
+          }
+        double dg = 0.0;
+        for (int m = 0; m < 3; ++m)
+          if (_n[m] > 1)
+            dg = std::max(dg, 2.0 * gsum / _omega[m][p]);
+        for (int n = 0; n < 3; ++n)
+        {
+          if (_n[n] == 1)
+            continue;
+          C3 cm = c;
+          cm[n] -= 1;
+          std::array<double, 3> fp, fm;
+          flux(c, n, fp);
+          flux(cm, n, fm);
+          for (int m = 0; m < 3; ++m)
+            t[m] += (fp[m] - fm[m]) / v;
+        }
+        if (t_out)
+          (*t_out)[p] = t;
+        // x_(xi^m) (T^m - T0^m): the initial grid's own T0 subtracted in
+        // its covariant components, which turn with the grid
+        Vec3 res = {0, 0, 0};
+        for (int m = 0; m < 3; ++m)
+          if (_n[m] > 1)
+            res = add(res, scale(t[m] - (_t0.empty() ? 0.0 : _t0[p][m]), a[m]));
+        r[p] = res;
+        diag[p] = dg;
+      }
+}
+
+NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
+                          AsmrmResult* result) const
+{
+  // start from the algebraic mover's grid
+  const NodeFunction guess = _algebraic.nodes(motion);
+  auto x = std::make_shared<Nodes>(_x0.size());
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+        (*x)[id(i, j, k)] = guess(i, j, k);
+  Nodes r, dx(_x0.size());
+  std::vector<double> diag;
+  AsmrmResult res;
+  for (int it = 1; it <= _p.max_iterations; ++it)
+  {
+    residual(*x, r, diag);
+    double change = 0.0;
+    for (std::int64_t k = 0; k <= _n[2]; ++k)
+      for (std::int64_t j = 0; j <= _n[1]; ++j)
+        for (std::int64_t i = 0; i <= _n[0]; ++i)
+        {
+          const auto p = id(i, j, k);
+          if (!_free[p])
+            continue;
+          // point Jacobi in pseudo time: dx = -alpha (R - R0) / diag
+          dx[p] = scale(-_p.relaxation / diag[p], r[p]);
+          // local spacing: the shortest node distance to a neighbour
+          double h = std::numeric_limits<double>::infinity();
+          for (int d = 0; d < 3; ++d)
+          {
+            if (_n[d] == 1)
+              continue;
+            C3 c = {i, j, k};
+            c[d] += 1;
+            if (c[d] > _n[d])
+              c[d] = _periodic[d] ? 1 : _n[d] - 1;
+            h = std::min(h, norm(sub((*x)[id(c[0], c[1], c[2])], (*x)[p])));
+          }
+          change = std::max(change, norm(dx[p]) / h);
+        }
+    for (std::size_t p = 0; p < x->size(); ++p)
+      if (_free[p])
+        (*x)[p] = add((*x)[p], dx[p]);
+    // periodic copies and extruded planes follow
+    for (std::int64_t k = 0; k <= _n[2]; ++k)
+      for (std::int64_t j = 0; j <= _n[1]; ++j)
+        for (std::int64_t i = 0; i <= _n[0]; ++i)
+        {
+          C3 c = {i, j, k}, src = c;
+          Vec3 shift = {0, 0, 0};
+          bool copy = false;
+          for (int d = 0; d < 3; ++d)
+          {
+            if (_periodic[d] && c[d] == _n[d])
+            {
+              src[d] = 0;
+              shift = add(shift, _period[d]);
+              copy = true;
+            }
+            if (_n[d] == 1 && c[d] == 1)
+            {
+              src[d] = 0;
+              copy = true;
+            }
+          }
+          if (!copy)
+            continue;
+          const auto q = id(src[0], src[1], src[2]);
+          const auto p = id(i, j, k);
+          if (!_free[q])
+            continue; // a fixed node's copy keeps its own given position
+          // the initial offset of the copy from its source, plus the shift
+          (*x)[p] = add((*x)[q], sub(_x0[p], _x0[q]));
+          (void)shift;
+        }
+    res.iterations = it;
+    res.change = change;
+    if (change < _p.tolerance)
+    {
+      res.converged = true;
+      break;
+    }
+  }
+  if (result)
+    *result = res;
+  return [x, n = _n](std::int64_t i, std::int64_t j, std::int64_t k)
+  { return (*x)[(k * (n[1] + 1) + j) * (n[0] + 1) + i]; };
+}
+
+} // namespace lcefsi::mesh_motion
