@@ -43,7 +43,8 @@ int main(int argc, char** argv)
 {
   Runtime rt(argc, argv);
   std::string sizes = argc > 1 ? argv[1] : "64x48 128x96 256x192";
-  std::printf("| grid | cells | algebraic update [ms] | ASMRM update [ms] (iterations) | "
+  std::printf("| grid | cells | algebraic update [ms] | ASMRM update [ms] "
+              "(iterations) | "
               "one sub-iteration [ms] | algebraic / sub-iteration | ASMRM / "
               "sub-iteration |\n|---|---|---|---|---|---|---|\n");
   std::istringstream in(sizes);
@@ -62,8 +63,9 @@ int main(int argc, char** argv)
     const mesh_motion::MovingSurface wall{2, 0, {{{0, na}, {0, 1}}}};
     auto shift = [](double a)
     {
-      return [a](const Vec3&, std::int64_t, std::int64_t, std::int64_t)
-      { return Vec3{a, 0.0, 0.0}; };
+      return [a](const Vec3&, std::int64_t, std::int64_t, std::int64_t) {
+        return Vec3{a, 0.0, 0.0};
+      };
     };
     const mesh_motion::AlgebraicMover alg(o_grid_nodes(og), og.cells, periodic,
                                           wall);

@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: MIT
 #include "io/output.h"
 #include "common/error.h"
+#include "fluid/stokes_cylinder.h"
 #include "io/xdmf.h"
 
 #include <fmt/format.h>
 #include <fmt/os.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace lcefsi::io
 {
@@ -109,6 +111,19 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
     j["diameter_m"] = r.body_size;
     j["frequency_hz"] = mo.frequency;
     j["amplitude_m"] = mo.amplitude;
+    // a circle (o_grid) oscillating in fluid at rest: the unsteady Stokes
+    // force of Sader's hydrodynamic function, the small-amplitude limit
+    if (s.fluid.grid.type == scene::FluidGridType::OGrid
+        && s.fluid.boundary[4].name == mo.wall
+        && s.fluid.boundary[5].type == scene::FluidBoundaryType::Farfield
+        && s.fluid.boundary[5].velocity == std::array<double, 3>{0, 0, 0})
+    {
+      const auto st = fluid::stokes::stokes_cylinder_force(
+          r.density, r.viscosity, r.body_size,
+          2.0 * std::numbers::pi * mo.frequency, mo.amplitude);
+      j["stokes_force_amplitude_n_per_m"] = st.amplitude;
+      j["stokes_force_phase_rad"] = st.phase;
+    }
     const auto& q = r.grid_quality_worst;
     j["grid_quality"] = {{"min_volume_m3", q.min_volume},
                          {"max_skewness", q.max_skewness},

@@ -5,10 +5,10 @@
 // volumes add up to the volume change) and free-stream preservation of a
 // uniform flow on a 3-D grid that deforms non-uniformly, with BDF2 at
 // variable steps.
-#include "../common/stokes_cylinder.h"
 #include "common/signal.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
+#include "fluid/stokes_cylinder.h"
 #include "mesh_motion/AlgebraicMover.h"
 #include "mesh_motion/Asmrm.h"
 #include "scene/Scene.h"
@@ -154,7 +154,7 @@ namespace
 {
 struct Oscillation
 {
-  test::StokesForce computed, reference;
+  stokes::StokesForce computed, reference;
   double subiterations = 0.0;
   std::vector<double> force; ///< in-line force per unit span, every step
 };
@@ -232,7 +232,7 @@ Oscillation oscillate(double re, std::int32_t around, std::int32_t radial,
                          (periods - 2) * period, periods * period);
   out.computed = {hm.amplitude, -hm.phase};
   out.reference
-      = test::stokes_cylinder_force(rho, rho * nu, b, omega, amplitude);
+      = stokes::stokes_cylinder_force(rho, rho * nu, b, omega, amplitude);
   return out;
 }
 } // namespace
@@ -267,16 +267,17 @@ TEST(FluidOscillatingCylinder, StokesReference)
 {
   for (double re : {0.5, 2.0, 20.0, 60.0})
   {
-    const test::cplx z = test::cplx(0.0, -1.0) * std::sqrt(test::cplx(0.0, re));
-    test::cplx k0, k1, i0, i1;
-    test::bessel_k01(z, k0, k1, &i0, &i1);
+    const stokes::cplx z
+        = stokes::cplx(0.0, -1.0) * std::sqrt(stokes::cplx(0.0, re));
+    stokes::cplx k0, k1, i0, i1;
+    stokes::bessel_k01(z, k0, k1, &i0, &i1);
     EXPECT_LT(std::abs((i0 * k1 + i1 * k0) * z - 1.0), 1e-10) << re;
   }
-  const test::cplx g = test::hydrodynamic_function(1e6);
+  const stokes::cplx g = stokes::hydrodynamic_function(1e6);
   EXPECT_NEAR(g.real(), 1.0, 5e-3);
   EXPECT_NEAR(g.imag(), 0.0, 5e-3);
   // scipy.special.kv at Re = 10: Gamma = 1.902042708660 + 1.084050075248 i
-  const test::cplx g10 = test::hydrodynamic_function(10.0);
+  const stokes::cplx g10 = stokes::hydrodynamic_function(10.0);
   EXPECT_NEAR(g10.real(), 1.902042708660, 1e-9);
   EXPECT_NEAR(g10.imag(), 1.084050075248, 1e-9);
 }
@@ -316,7 +317,7 @@ TEST(FluidOscillatingCylinder, SceneAgainstStokes)
   ASSERT_TRUE(r.moving);
   EXPECT_TRUE(r.converged);
   const auto& mo = s.fluid.motion;
-  const test::StokesForce ref = test::stokes_cylinder_force(
+  const stokes::StokesForce ref = stokes::stokes_cylinder_force(
       r.density, r.viscosity, r.body_size,
       2.0 * std::numbers::pi * mo.frequency, mo.amplitude);
   std::printf("oscillating_cylinder scene: A %.5e N/m (Stokes %.5e, %+.2f "

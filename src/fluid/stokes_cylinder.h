@@ -8,7 +8,7 @@
 
 /// The force on a circular cylinder oscillating in a still viscous fluid
 /// (the unsteady Stokes solution), through Sader's hydrodynamic function.
-namespace lcefsi::test
+namespace lcefsi::fluid::stokes
 {
 
 using cplx = std::complex<double>;
@@ -106,4 +106,4 @@ inline StokesForce stokes_cylinder_force(double rho, double mu, double b,
   return {scale * std::abs(g), std::arg(g)};
 }
 
-} // namespace lcefsi::test
+} // namespace lcefsi::fluid::stokes
