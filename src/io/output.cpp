@@ -5,6 +5,7 @@
 #include "fluid/stokes_cylinder.h"
 #include "io/xdmf.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <fmt/os.h>
 #include <fstream>
@@ -123,6 +124,17 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
           2.0 * std::numbers::pi * mo.frequency, mo.amplitude);
       j["stokes_force_amplitude_n_per_m"] = st.amplitude;
       j["stokes_force_phase_rad"] = st.phase;
+    }
+    j["mesh_motion"] = scene::to_string(s.effects.mesh_motion);
+    if (!r.mesh_iterations.empty())
+    {
+      double sum = 0.0;
+      for (int it : r.mesh_iterations)
+        sum += it;
+      j["mesh_iterations_mean"] = sum / r.mesh_iterations.size();
+      j["mesh_iterations_max"] = *std::max_element(r.mesh_iterations.begin(),
+                                                   r.mesh_iterations.end());
+      j["mesh_unconverged_updates"] = r.mesh_unconverged;
     }
     const auto& q = r.grid_quality_worst;
     j["grid_quality"] = {{"min_volume_m3", q.min_volume},

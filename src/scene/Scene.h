@@ -118,6 +118,15 @@ struct Effects
   Coupling coupling = Coupling::None;
 };
 
+/// The ASMRM mover's pseudo-time iteration ([mesh_motion]).
+struct MeshMotionParameters
+{
+  /// Largest node update over the local spacing that ends an update [-]
+  double tolerance = 1e-4;
+  /// Iteration limit per grid update
+  int max_iterations = 500;
+};
+
 struct TimeParameters
 {
   /// Physical time step [s]
@@ -338,6 +347,7 @@ struct Scene
   FluidSceneParameters fluid;
   Effects effects;
   TimeParameters time;
+  MeshMotionParameters mesh_motion;
   OutputParameters output;
   /// Every key in table order, with its value and where it came from
   std::vector<ResolvedKey> resolved;

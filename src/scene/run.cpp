@@ -11,6 +11,7 @@
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "mesh_motion/AlgebraicMover.h"
+#include "mesh_motion/Asmrm.h"
 #include "photo/photostrain.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
@@ -494,19 +495,38 @@ FluidRunResult run_fluid(const Scene& s)
                  s.file.string(), mo.wall);
     auto mover = std::make_shared<mesh_motion::AlgebraicMover>(
         nodes, bp.cells, periodic, surface);
+    std::shared_ptr<mesh_motion::Asmrm> asmrm;
+    if (s.effects.mesh_motion == MeshMotion::Asmrm)
+    {
+      mesh_motion::AsmrmParameters ap;
+      ap.tolerance = s.mesh_motion.tolerance;
+      ap.max_iterations = s.mesh_motion.max_iterations;
+      asmrm = std::make_shared<mesh_motion::Asmrm>(nodes, bp.cells, periodic,
+                                                   surface, ap);
+    }
     const double norm
         = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
     const fluid::Vec3 e = {mo.direction[0] / norm, mo.direction[1] / norm,
                            mo.direction[2] / norm};
     const double omega = 2.0 * std::numbers::pi * mo.frequency;
     const double x = mo.amplitude;
-    nodes_at = [mover, e, omega, x](double t)
+    auto* rr = &r;
+    nodes_at = [mover, asmrm, e, omega, x, rr](double t)
     {
       const double a = x * std::cos(omega * t);
-      return mover->nodes(
-          [a, e](const fluid::Vec3&, std::int64_t, std::int64_t, std::int64_t) {
-            return fluid::Vec3{a * e[0], a * e[1], a * e[2]};
-          });
+      const mesh_motion::SurfaceMotion m
+          = [a, e](const fluid::Vec3&, std::int64_t, std::int64_t, std::int64_t)
+      {
+        return fluid::Vec3{a * e[0], a * e[1], a * e[2]};
+      };
+      if (!asmrm)
+        return mover->nodes(m);
+      mesh_motion::AsmrmResult res;
+      fluid::NodeFunction f = asmrm->nodes(m, &res);
+      rr->mesh_iterations.push_back(res.iterations);
+      if (!res.converged)
+        ++rr->mesh_unconverged;
+      return f;
     };
     r.moving = true;
   }

@@ -123,6 +123,10 @@ struct FluidRunResult
   double body_size = 0.0; ///< o_grid: the diameter; box: reference length
   std::vector<double> motion_force; ///< in-line force at every step
   fluid::GridQuality grid_quality_worst;
+  /// ASMRM: pseudo-time iterations of every grid update, and the updates
+  /// that reached mesh_motion.max_iterations before the tolerance
+  std::vector<int> mesh_iterations;
+  int mesh_unconverged = 0;
   std::array<double, 2> analysis_window_s = {0.0, 0.0};
   double reference_length = 0.0;
   std::int64_t cells = 0;

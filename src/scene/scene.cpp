@@ -879,6 +879,14 @@ std::vector<KeySpec> make_specs()
       [](const Draft& d) { return d.given.coupling.value_or(Coupling::None); },
       "fluid-structure coupling"));
   // [time]
+  k.push_back(real_key("mesh_motion.tolerance",
+                       LCEFSI_REF(mesh_motion.tolerance), "", positive,
+                       "asmrm: node update / local spacing that ends an "
+                       "update"));
+  k.push_back(int_key("mesh_motion.max_iterations",
+                      LCEFSI_REF(mesh_motion.max_iterations), 1, 1000000,
+                      "asmrm: pseudo-time iterations per grid update, at "
+                      "most"));
   k.push_back(real_key("time.dt", LCEFSI_REF(time.dt), "s", positive,
                        "physical time step"));
   k.push_back(
@@ -1184,13 +1192,10 @@ void resolve_effects(Draft& d, const std::string& where,
   if (prescribed && e.mesh_motion == MeshMotion::None)
     errors.push_back(fmt::format(
         "{}: key 'effects.mesh_motion' = \"none\" but fluid.motion moves "
-        "wall '{}': the grid must follow it; allowed: \"algebraic\"",
+        "wall '{}': the grid must follow it; allowed: \"algebraic\", "
+        "\"asmrm\"",
         where, s.fluid.motion.wall));
-  if (prescribed && e.mesh_motion == MeshMotion::Asmrm)
-    errors.push_back(fmt::format(
-        "{}: key 'effects.mesh_motion' = \"asmrm\" is not available for a "
-        "prescribed wall motion in this version; allowed: \"algebraic\"",
-        where));
+
   e.coupling = g.coupling.value_or(fsi ? Coupling::Strong : Coupling::None);
   if (e.coupling != Coupling::None && !fsi)
     errors.push_back(fmt::format(

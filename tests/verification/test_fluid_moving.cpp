@@ -482,3 +482,28 @@ TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
   EXPECT_TRUE(res.converged);
   EXPECT_LT(worst, 1e-8);
 }
+
+// The same scene with the grid moved by ASMRM (two periods): the force
+// within 3 % of Stokes, the updates converged, their iterations reported.
+TEST(FluidOscillatingCylinder, SceneWithAsmrm)
+{
+  const scene::Scene s
+      = scene::load(std::filesystem::path(LCEFSI_SOURCE_DIR) / "scenes"
+                        / "oscillating_cylinder.toml",
+                    {"effects.mesh_motion=\"asmrm\"", "time.end=2e-3"});
+  const scene::FluidRunResult r = scene::run_fluid(s);
+  const auto& mo = s.fluid.motion;
+  const stokes::StokesForce ref = stokes::stokes_cylinder_force(
+      r.density, r.viscosity, r.body_size,
+      2.0 * std::numbers::pi * mo.frequency, mo.amplitude);
+  ASSERT_EQ(r.mesh_iterations.size(), r.time.size() + 1); // and t = 0
+  double mean = 0.0;
+  for (int it : r.mesh_iterations)
+    mean += it / static_cast<double>(r.mesh_iterations.size());
+  std::printf("oscillating_cylinder scene with ASMRM: A %+.2f %% of Stokes, "
+              "%.1f mesh iterations a step\n",
+              100.0 * (r.motion_force_amplitude / ref.amplitude - 1.0), mean);
+  EXPECT_EQ(r.mesh_unconverged, 0);
+  EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.03);
+  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
+}
