@@ -421,11 +421,17 @@ void Grid::check_volumes(const std::string& context) const
   for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
     for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
       for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-        if (volume(i, j, k) < vmin)
+      {
+        // a non-finite volume (nodes at nan or inf) counts as the worst
+        const double v = std::isfinite(volume(i, j, k))
+                             ? volume(i, j, k)
+                             : -std::numeric_limits<double>::infinity();
+        if (v < vmin)
         {
-          vmin = volume(i, j, k);
+          vmin = v;
           worst = {i, j, k};
         }
+      }
   struct
   {
     double v;

@@ -5,6 +5,7 @@
 // volumes add up to the volume change) and free-stream preservation of a
 // uniform flow on a 3-D grid that deforms non-uniformly, with BDF2 at
 // variable steps.
+#include "common/error.h"
 #include "common/signal.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
@@ -506,4 +507,38 @@ TEST(FluidOscillatingCylinder, SceneWithAsmrm)
   EXPECT_EQ(r.mesh_unconverged, 0);
   EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.03);
   EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
+}
+
+// A grid update that inverts a cell stops with the step and the cell named.
+TEST(FluidGcl, InvertedCellStopsTheStep)
+{
+  const int n = 6;
+  auto grid = std::make_shared<Grid>(
+      MPI_COMM_WORLD, std::array<std::int32_t, 3>{n, n, n},
+      std::array<bool, 3>{true, true, true}, deformed_box(n, 0.0));
+  FluidSolver solver(grid, periodic_parameters({0.1, 0.0, 0.0}));
+  solver.start_unsteady(0.0);
+  BoxGridParameters g;
+  g.cells = {n, n, n};
+  const NodeFunction x0 = box_nodes(g);
+  // node (3, 3, 3) pushed through its neighbour along x
+  const NodeFunction folded
+      = [x0](std::int64_t i, std::int64_t j, std::int64_t k)
+  {
+    Vec3 x = x0(i, j, k);
+    if (i == 3 && j == 3 && k == 3)
+      x[0] += 6.0 / 6.0; // a corner displaced by 6 cells
+    return x;
+  };
+  try
+  {
+    solver.move_grid(folded);
+    FAIL() << "no error for an inverted cell";
+  }
+  catch (const Error& e)
+  {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("time step 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("cell (3,"), std::string::npos) << m;
+  }
 }
