@@ -127,7 +127,11 @@ void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
     if (!name.empty()
         && std::none_of(r.walls.begin(), r.walls.end(),
                         [&](const WallSeries& w) { return w.name == name; }))
-      r.walls.push_back({.name = name});
+    {
+      WallSeries w;
+      w.name = name;
+      r.walls.push_back(std::move(w));
+    }
   };
   if (r.walls.empty())
   {

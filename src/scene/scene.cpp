@@ -1396,6 +1396,7 @@ void cross_checks(Draft& d, const std::string& where,
         "{}: key 'plate.model' = \"fe\" is not available in this version of "
         "lcefsi; allowed: \"spline\"",
         where));
+  (void)given;
 }
 
 Scene load_table(toml::table root, const std::string& name,
