@@ -11,7 +11,6 @@ namespace lcefsi::mesh_motion
 {
 namespace
 {
-using C3 = std::array<std::int64_t, 3>;
 Vec3 sub(const Vec3& a, const Vec3& b)
 {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
@@ -100,26 +99,6 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
         _free[id(i, j, k)] = f && !on_surface;
       }
   // monitor functions (Eqs. 19-21) of the initial grid at its nodes
-  auto at = [&](const Nodes& x, C3 c)
-  {
-    Vec3 shift = {0, 0, 0};
-    for (int d = 0; d < 3; ++d)
-      if (_periodic[d])
-      {
-        if (c[d] < 0)
-        {
-          c[d] += _n[d];
-          shift = sub(shift, _period[d]);
-        }
-        else if (c[d] > _n[d])
-        {
-          c[d] -= _n[d];
-          shift = add(shift, _period[d]);
-        }
-      }
-    return add(x[id(c[0], c[1], c[2])], shift);
-  };
-  (void)at;
   std::array<std::vector<double>, 3> h;
   std::vector<double> vol(total);
   for (int d = 0; d < 3; ++d)
@@ -131,26 +110,7 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
         std::array<Vec3, 3> a;
         for (int d = 0; d < 3; ++d)
         {
-          C3 lo = {i, j, k}, hi = lo;
-          double w = 0.5;
-          if (_n[d] == 1)
-          {
-            lo[d] = 0;
-            hi[d] = 1;
-            w = 1.0;
-          }
-          else if (_periodic[d])
-          {
-            lo[d] -= 1;
-            hi[d] += 1;
-          }
-          else
-          {
-            lo[d] = std::max<std::int64_t>(lo[d] - 1, 0);
-            hi[d] = std::min<std::int64_t>(hi[d] + 1, _n[d]);
-            w = 1.0 / static_cast<double>(hi[d] - lo[d]);
-          }
-          a[d] = scale(w, sub(at(_x0, hi), at(_x0, lo)));
+          a[d] = basis(_x0, {i, j, k}, d);
           h[d][id(i, j, k)] = norm(a[d]);
         }
         vol[id(i, j, k)] = dot(a[0], cross(a[1], a[2]));
@@ -194,63 +154,68 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
   _t0 = std::move(t0);
 }
 
+Vec3 Asmrm::wrap(C3& c) const
+{
+  Vec3 shift = {0, 0, 0};
+  for (int d = 0; d < 3; ++d)
+    if (_periodic[d])
+    {
+      if (c[d] < 0)
+      {
+        c[d] += _n[d];
+        shift = sub(shift, _period[d]);
+      }
+      else if (c[d] > _n[d])
+      {
+        c[d] -= _n[d];
+        shift = add(shift, _period[d]);
+      }
+    }
+  return shift;
+}
+
+Vec3 Asmrm::node(const Nodes& x, C3 c) const
+{
+  const Vec3 shift = wrap(c);
+  return add(x[id(c[0], c[1], c[2])], shift);
+}
+
+Vec3 Asmrm::basis(const Nodes& x, const C3& c, int d) const
+{
+  // central differences, one-sided on a non-periodic face, the plane
+  // offset in an extruded direction
+  C3 lo = c, hi = c;
+  double w = 0.5;
+  if (_n[d] == 1)
+  {
+    lo[d] = 0;
+    hi[d] = 1;
+    w = 1.0;
+  }
+  else if (!_periodic[d])
+  {
+    lo[d] = std::max<std::int64_t>(lo[d] - 1, 0);
+    hi[d] = std::min<std::int64_t>(hi[d] + 1, _n[d]);
+    w = 1.0 / static_cast<double>(hi[d] - lo[d]);
+  }
+  else
+  {
+    lo[d] -= 1;
+    hi[d] += 1;
+  }
+  return scale(w, sub(node(x, hi), node(x, lo)));
+}
+
 void Asmrm::residual(const Nodes& x, Nodes& r, std::vector<double>& diag,
                      std::vector<std::array<double, 3>>* t_out) const
 {
-  auto wrap = [&](C3& c, Vec3& shift)
-  {
-    for (int d = 0; d < 3; ++d)
-      if (_periodic[d])
-      {
-        if (c[d] < 0)
-        {
-          c[d] += _n[d];
-          shift = sub(shift, _period[d]);
-        }
-        else if (c[d] > _n[d])
-        {
-          c[d] -= _n[d];
-          shift = add(shift, _period[d]);
-        }
-      }
-  };
-  auto at = [&](C3 c)
-  {
-    Vec3 shift = {0, 0, 0};
-    wrap(c, shift);
-    return add(x[id(c[0], c[1], c[2])], shift);
-  };
+  auto at = [&](const C3& c) { return node(x, c); };
   auto omega = [&](int m, C3 c)
   {
-    Vec3 shift = {0, 0, 0};
-    wrap(c, shift);
+    wrap(c);
     return _omega[m][id(c[0], c[1], c[2])];
   };
-  // covariant basis a_d = dx/dxi^d at a node: central differences, one-sided
-  // on a non-periodic face, the plane offset in an extruded direction
-  auto basis = [&](const C3& c, int d)
-  {
-    C3 lo = c, hi = c;
-    double w = 0.5;
-    if (_n[d] == 1)
-    {
-      lo[d] = 0;
-      hi[d] = 1;
-      w = 1.0;
-    }
-    else if (_periodic[d])
-    {
-      lo[d] -= 1;
-      hi[d] += 1;
-    }
-    else
-    {
-      lo[d] = std::max<std::int64_t>(lo[d] - 1, 0);
-      hi[d] = std::min<std::int64_t>(hi[d] + 1, _n[d]);
-      w = 1.0 / static_cast<double>(hi[d] - lo[d]);
-    }
-    return scale(w, sub(at(hi), at(lo)));
-  };
+  auto basis = [&](const C3& c, int d) { return this->basis(x, c, d); };
   // F^mn = (b_m . b_n) / (V omega_m) at the half node between q and q + e_n,
   // b_m = a_(m+1) x a_(m+2) (J g^mn / omega_m of Eq. 18)
   auto flux = [&](const C3& q, int n, std::array<double, 3>& f)
@@ -371,14 +336,12 @@ NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
         for (std::int64_t i = 0; i <= _n[0]; ++i)
         {
           C3 c = {i, j, k}, src = c;
-          Vec3 shift = {0, 0, 0};
           bool copy = false;
           for (int d = 0; d < 3; ++d)
           {
             if (_periodic[d] && c[d] == _n[d])
             {
               src[d] = 0;
-              shift = add(shift, _period[d]);
               copy = true;
             }
             if (_n[d] == 1 && c[d] == 1)
@@ -393,9 +356,8 @@ NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
           const auto p = id(i, j, k);
           if (!_free[q])
             continue; // a fixed node's copy keeps its own given position
-          // the initial offset of the copy from its source, plus the shift
+          // the copy keeps its initial offset from its source (the period)
           (*x)[p] = add((*x)[q], sub(_x0[p], _x0[q]));
-          (void)shift;
         }
     res.iterations = it;
     res.change = change;

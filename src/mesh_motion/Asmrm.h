@@ -64,6 +64,13 @@ public:
 
 private:
   using Nodes = std::vector<Vec3>;
+  using C3 = std::array<std::int64_t, 3>;
+  /// Wrap a periodic index into 0..n; returns the shift of the image
+  Vec3 wrap(C3& c) const;
+  /// Position of node c of x (periodic images shifted by the period)
+  Vec3 node(const Nodes& x, C3 c) const;
+  /// Covariant basis vector dx/dxi^d at node c of x
+  Vec3 basis(const Nodes& x, const C3& c, int d) const;
   std::int64_t id(std::int64_t i, std::int64_t j, std::int64_t k) const
   {
     return (k * (_n[1] + 1) + j) * (_n[0] + 1) + i;

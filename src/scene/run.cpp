@@ -321,15 +321,11 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
     // the moving wall's in-line force over the whole periods of the second
     // half: F = A cos(omega t - phi) = A sin(omega t + pi/2 - phi)
     const FluidMotion& mo = s.fluid.motion;
-    const double norm
-        = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
+    const auto& e = r.motion_direction;
     for (const auto& w : r.walls)
       if (w.name == mo.wall)
         for (const auto& f : w.force)
-          r.motion_force.push_back((f[0] * mo.direction[0]
-                                    + f[1] * mo.direction[1]
-                                    + f[2] * mo.direction[2])
-                                   / norm);
+          r.motion_force.push_back(f[0] * e[0] + f[1] * e[1] + f[2] * e[2]);
     const double period = 1.0 / mo.frequency;
     const double k = std::floor(0.5 * t1 / period + 1e-9);
     if (k >= 1 && r.motion_force.size() == r.time.size())
@@ -512,6 +508,7 @@ FluidRunResult run_fluid(const Scene& s)
         = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
     const fluid::Vec3 e = {mo.direction[0] / norm, mo.direction[1] / norm,
                            mo.direction[2] / norm};
+    r.motion_direction = e;
     const double omega = 2.0 * std::numbers::pi * mo.frequency;
     const double x = mo.amplitude;
     auto* rr = &r;

@@ -119,6 +119,7 @@ struct FluidRunResult
   /// whole periods of the second half of the run, for the displacement
   /// X cos(omega t); the worst grid quality over all steps
   bool moving = false;
+  fluid::Vec3 motion_direction{}; ///< unit direction of the motion
   double motion_force_amplitude = 0.0, motion_force_phase = 0.0;
   double body_size = 0.0; ///< o_grid: the diameter; box: reference length
   std::vector<double> motion_force; ///< in-line force at every step
