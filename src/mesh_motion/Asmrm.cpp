@@ -98,6 +98,139 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
         }
         _free[id(i, j, k)] = f && !on_surface;
       }
+  _surface = surface;
+  // a node is a copy if it is the image of another (periodic end, extruded
+  // plane); on a domain face of direction d if it is at 0 or n along a
+  // non-periodic direction with more than one cell
+  auto is_copy = [&](const C3& c)
+  {
+    for (int d = 0; d < 3; ++d)
+      if ((_periodic[d] && c[d] == _n[d]) || (_n[d] == 1 && c[d] == 1))
+        return true;
+    return false;
+  };
+  auto on_face = [&](const C3& c, int d)
+  { return !_periodic[d] && _n[d] > 1 && (c[d] == 0 || c[d] == _n[d]); };
+  // wall layers: the nodes within wall_layers index steps of the surface
+  // along its direction, not on a domain face and less than half-way to
+  // the face on that side; each follows the surface node it stands on.
+  // (A rigid block beyond a film's free edge as well was tried: turning
+  // with the edge it swings by its lever and folds the grid at a tip slope
+  // of 0.5; translating only, it shears the cells off the edge more than
+  // the iteration does.)
+  LCEFSI_CHECK(_p.wall_layers >= 0,
+               "mesh motion: ASMRM wall layers {} must be >= 0",
+               _p.wall_layers);
+  const std::int64_t nl = _p.wall_layers;
+  for (std::int64_t k = 0; k <= _n[2] && nl > 0; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+      {
+        const C3 c = {i, j, k};
+        const auto q = id(i, j, k);
+        if (!_free[q])
+          continue;
+        const std::int64_t dn = std::abs(c[sd] - surface.index);
+        const std::int64_t room
+            = c[sd] < surface.index ? surface.index : _n[sd] - surface.index;
+        bool near = dn <= nl && 2 * dn < room;
+        for (int t = 0; t < 2; ++t)
+        {
+          const int e = (sd + 1 + t) % 3;
+          if (!_periodic[e])
+            near &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
+        }
+        if (!near)
+          continue;
+        C3 p = c;
+        p[sd] = surface.index;
+        _free[q] = 0;
+        _layers.push_back({q, id(p[0], p[1], p[2])});
+      }
+  // sliding nodes: on planar fixed faces only
+  std::array<std::array<Vec3, 2>, 3> normal{};
+  std::array<std::array<bool, 2>, 3> planar{};
+  for (int d = 0; d < 3; ++d)
+    for (int side = 0; side < 2; ++side)
+    {
+      planar[d][side] = false;
+      if (_periodic[d] || _n[d] == 1 || !_p.slide)
+        continue;
+      const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+      auto corner = [&](std::int64_t a, std::int64_t b)
+      {
+        C3 c;
+        c[d] = side * _n[d];
+        c[e1] = a * _n[e1];
+        c[e2] = b * _n[e2];
+        return _x0[id(c[0], c[1], c[2])];
+      };
+      const Vec3 nrm = cross(sub(corner(1, 1), corner(0, 0)),
+                             sub(corner(0, 1), corner(1, 0)));
+      const double size = norm(sub(corner(1, 1), corner(0, 0)));
+      if (norm(nrm) <= 1e-12 * size * size)
+        continue; // degenerate (a periodic face closes on itself)
+      const Vec3 u = scale(1.0 / norm(nrm), nrm);
+      const Vec3 origin = corner(0, 0);
+      bool flat = true;
+      for (std::int64_t b = 0; b <= _n[e2] && flat; ++b)
+        for (std::int64_t a = 0; a <= _n[e1] && flat; ++a)
+        {
+          C3 c;
+          c[d] = side * _n[d];
+          c[e1] = a;
+          c[e2] = b;
+          flat = std::abs(dot(sub(_x0[id(c[0], c[1], c[2])], origin), u))
+                 <= 1e-10 * size;
+        }
+      planar[d][side] = flat;
+      normal[d][side] = u;
+    }
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+      {
+        const C3 c = {i, j, k};
+        const auto q = id(i, j, k);
+        if (_free[q] || is_copy(c))
+          continue;
+        bool on_surface = c[sd] == surface.index;
+        for (int t = 0; t < 2; ++t)
+        {
+          const int e = (sd + 1 + t) % 3;
+          if (!_periodic[e])
+            on_surface
+                &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
+        }
+        if (on_surface)
+          continue;
+        Slider s{q, 0, {}};
+        C3 in = c;
+        bool all_planar = true, any = false;
+        for (int d = 0; d < 3; ++d)
+          if (on_face(c, d))
+          {
+            const int side = c[d] == 0 ? 0 : 1;
+            any = true;
+            all_planar &= planar[d][side];
+            in[d] += side == 0 ? 1 : -1;
+            Vec3 u = normal[d][side];
+            for (const Vec3& v : s.normals)
+              u = sub(u, scale(dot(u, v), v));
+            if (norm(u) > 1e-12)
+              s.normals.push_back(scale(1.0 / norm(u), u));
+          }
+        if (!any || !all_planar)
+          continue;
+        s.inside = id(in[0], in[1], in[2]);
+        _sliders.push_back(std::move(s));
+      }
+  // nodes whose periodic or extruded copies follow them
+  _follows = _free;
+  for (const Layer& l : _layers)
+    _follows[l.node] = 1;
+  for (const Slider& sl : _sliders)
+    _follows[sl.node] = 1;
   // monitor functions (Eqs. 19-21) of the initial grid at its nodes
   std::array<std::vector<double>, 3> h;
   std::vector<double> vol(total);
@@ -287,6 +420,85 @@ void Asmrm::residual(const Nodes& x, Nodes& r, std::vector<double>& diag,
       }
 }
 
+std::array<Vec3, 3> Asmrm::frame(const Nodes& x, const C3& c) const
+{
+  // tangents along the surface's two index directions (central inside the
+  // surface's range, one-sided at its edges; the plane offset in an
+  // extruded direction), orthonormalised, and their normal
+  const int sd = _surface.direction;
+  std::array<Vec3, 2> a;
+  for (int t = 0; t < 2; ++t)
+  {
+    const int e = (sd + 1 + t) % 3;
+    C3 lo = c, hi = c;
+    if (_n[e] == 1)
+    {
+      lo[e] = 0;
+      hi[e] = 1;
+    }
+    else if (_periodic[e])
+    {
+      lo[e] -= 1;
+      hi[e] += 1;
+    }
+    else
+    {
+      const auto [r0, r1] = _surface.range[t];
+      const std::int64_t b0 = r1 > r0 ? r0 : 0, b1 = r1 > r0 ? r1 : _n[e];
+      lo[e] = std::max(lo[e] - 1, b0);
+      hi[e] = std::min(hi[e] + 1, b1);
+    }
+    a[t] = sub(node(x, hi), node(x, lo));
+  }
+  std::array<Vec3, 3> q;
+  q[0] = scale(1.0 / norm(a[0]), a[0]);
+  const Vec3 b = sub(a[1], scale(dot(a[1], q[0]), q[0]));
+  q[1] = scale(1.0 / norm(b), b);
+  q[2] = cross(q[0], q[1]);
+  return q;
+}
+
+void Asmrm::place_wall_layers(Nodes& x) const
+{
+  // x holds the displaced surface; a layer node keeps its initial offset
+  // from its surface node in the surface's local frame
+  auto coords = [&](std::int64_t p)
+  {
+    const std::int64_t i = p % (_n[0] + 1), j = (p / (_n[0] + 1)) % (_n[1] + 1),
+                       k = p / ((_n[0] + 1) * (_n[1] + 1));
+    return C3{i, j, k};
+  };
+  std::int64_t last = -1;
+  std::array<Vec3, 3> f0{}, f1{};
+  for (const Layer& l : _layers)
+  {
+    if (l.surface != last)
+    {
+      const C3 c = coords(l.surface);
+      f0 = frame(_x0, c);
+      f1 = frame(x, c);
+      last = l.surface;
+    }
+    const Vec3 offset = sub(_x0[l.node], _x0[l.surface]);
+    Vec3 p = x[l.surface];
+
+    for (int m = 0; m < 3; ++m)
+      p = add(p, scale(dot(f0[m], offset), f1[m]));
+    x[l.node] = p;
+  }
+}
+
+void Asmrm::slide(Nodes& x) const
+{
+  for (const Slider& s : _sliders)
+  {
+    Vec3 d = sub(x[s.inside], _x0[s.inside]);
+    for (const Vec3& u : s.normals)
+      d = sub(d, scale(dot(d, u), u));
+    x[s.node] = add(_x0[s.node], d);
+  }
+}
+
 NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
                           AsmrmResult* result) const
 {
@@ -297,6 +509,8 @@ NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
     for (std::int64_t j = 0; j <= _n[1]; ++j)
       for (std::int64_t i = 0; i <= _n[0]; ++i)
         (*x)[id(i, j, k)] = guess(i, j, k);
+  place_wall_layers(*x);
+  slide(*x);
   Nodes r, dx(_x0.size());
   std::vector<double> diag;
   AsmrmResult res;
@@ -304,6 +518,7 @@ NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
   {
     residual(*x, r, diag);
     double change = 0.0;
+    C3 worst = {0, 0, 0};
     for (std::int64_t k = 0; k <= _n[2]; ++k)
       for (std::int64_t j = 0; j <= _n[1]; ++j)
         for (std::int64_t i = 0; i <= _n[0]; ++i)
@@ -325,11 +540,21 @@ NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
               c[d] = _periodic[d] ? 1 : _n[d] - 1;
             h = std::min(h, norm(sub((*x)[id(c[0], c[1], c[2])], (*x)[p])));
           }
-          change = std::max(change, norm(dx[p]) / h);
+          const double cp = norm(dx[p]) / h;
+          if (!(cp <= change))
+          {
+            change = cp;
+            worst = {i, j, k};
+          }
         }
+    LCEFSI_CHECK(std::isfinite(change) && change < 1.0,
+                 "mesh motion: ASMRM diverged at pseudo-time iteration {}: "
+                 "node ({}, {}, {}) moved {} times its local spacing",
+                 it, worst[0], worst[1], worst[2], change);
     for (std::size_t p = 0; p < x->size(); ++p)
       if (_free[p])
         (*x)[p] = add((*x)[p], dx[p]);
+    slide(*x);
     // periodic copies and extruded planes follow
     for (std::int64_t k = 0; k <= _n[2]; ++k)
       for (std::int64_t j = 0; j <= _n[1]; ++j)
@@ -354,7 +579,7 @@ NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
             continue;
           const auto q = id(src[0], src[1], src[2]);
           const auto p = id(i, j, k);
-          if (!_free[q])
+          if (!_follows[q])
             continue; // a fixed node's copy keeps its own given position
           // the copy keeps its initial offset from its source (the period)
           (*x)[p] = add((*x)[q], sub(_x0[p], _x0[q]));

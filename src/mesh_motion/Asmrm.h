@@ -20,6 +20,12 @@ struct AsmrmParameters
   int max_iterations = 200;
   /// Relaxation of the Jacobi pseudo-time step (0, 1]
   double relaxation = 0.8;
+  /// Node layers on each side of the moving surface that move rigidly with
+  /// the surface's local frame (its displacement and rotation), so that the
+  /// cells at the wall keep their initial size and shape; 0 for none
+  int wall_layers = 3;
+  /// Let nodes on planar fixed faces slide along them
+  bool slide = true;
 };
 
 /// Outcome of one grid update.
@@ -44,10 +50,18 @@ struct AsmrmResult
 /// Thompson's P, Q functions), so that the undeformed grid is exactly a
 /// fixed point also where the discrete operator does not vanish on it; the
 /// iteration is point Jacobi in pseudo time from the algebraic mover's
-/// positions; nodes on the moving surface follow it, nodes on the other
-/// non-periodic faces stay fixed (sliding along them is not implemented); a
-/// direction with a single cell (the span of a 2-D grid) is an extrusion that
-/// moves as a whole. Every rank holds and relaxes the whole node array (the
+/// positions; nodes on the moving surface follow it. The equation alone
+/// keeps the initial grid's spacing only in the relative sense (a line
+/// stretched by 20 % has every cell stretched by about 20 %, and more near
+/// a curved wall, as any elliptic generator without wall control): the first
+/// `wall_layers` node layers off the surface therefore move rigidly with the
+/// surface's local frame, translation and rotation, and the iteration
+/// relaxes the rest. Nodes on a planar fixed face slide along it: their
+/// displacement is the tangential part of the displacement of the node one
+/// step inside (grid lines stay as orthogonal to the face as they were);
+/// nodes on curved fixed faces stay where they are. A direction with a
+/// single cell (the span of a 2-D grid) is an extrusion that moves as a
+/// whole. Every rank holds and relaxes the whole node array (the
 /// same answer on any number of ranks, at the memory cost of the global grid).
 class Asmrm
 {
@@ -79,14 +93,37 @@ private:
   /// pseudo-time step, and T^m itself if t is not null.
   void residual(const Nodes& x, Nodes& r, std::vector<double>& diag,
                 std::vector<std::array<double, 3>>* t = nullptr) const;
+  /// Place the wall layers with the local frame of the displaced surface
+  void place_wall_layers(Nodes& x) const;
+  /// Orthonormal frame (two tangents, normal) of the surface at node c of x
+  std::array<Vec3, 3> frame(const Nodes& x, const C3& c) const;
+  /// Move the sliding nodes with the node one step inside
+  void slide(Nodes& x) const;
+
+  /// A rigid wall-layer node and the surface node it follows
+  struct Layer
+  {
+    std::int64_t node, surface;
+  };
+  /// A sliding node: its inside neighbour and the normals of its faces
+  /// (orthonormalised)
+  struct Slider
+  {
+    std::int64_t node, inside;
+    std::vector<Vec3> normals;
+  };
 
   AlgebraicMover _algebraic;
+  MovingSurface _surface;
+  std::vector<Layer> _layers;
+  std::vector<Slider> _sliders;
   std::array<std::int32_t, 3> _n;
   std::array<bool, 3> _periodic;
   AsmrmParameters _p;
   std::array<Vec3, 3> _period{};             ///< shift of a periodic direction
   std::array<std::vector<double>, 3> _omega; ///< monitors at the nodes
   std::vector<std::uint8_t> _free;           ///< nodes the iteration moves
+  std::vector<std::uint8_t> _follows;        ///< nodes their copies follow
   std::vector<std::array<double, 3>> _t0;    ///< T^m of the initial grid
   Nodes _x0;
 };

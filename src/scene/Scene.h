@@ -125,6 +125,10 @@ struct MeshMotionParameters
   double tolerance = 1e-4;
   /// Iteration limit per grid update
   int max_iterations = 500;
+  /// Node layers next to the moving wall that move rigidly with it
+  int wall_layers = 3;
+  /// Nodes on planar fixed faces slide along them
+  bool slide = true;
 };
 
 struct TimeParameters

@@ -501,6 +501,8 @@ FluidRunResult run_fluid(const Scene& s)
       mesh_motion::AsmrmParameters ap;
       ap.tolerance = s.mesh_motion.tolerance;
       ap.max_iterations = s.mesh_motion.max_iterations;
+      ap.wall_layers = s.mesh_motion.wall_layers;
+      ap.slide = s.mesh_motion.slide;
       asmrm = std::make_shared<mesh_motion::Asmrm>(nodes, bp.cells, periodic,
                                                    surface, ap);
     }

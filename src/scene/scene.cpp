@@ -887,6 +887,15 @@ std::vector<KeySpec> make_specs()
                       LCEFSI_REF(mesh_motion.max_iterations), 1, 1000000,
                       "asmrm: pseudo-time iterations per grid update, at "
                       "most"));
+  k.push_back(int_key("mesh_motion.wall_layers",
+                      LCEFSI_REF(mesh_motion.wall_layers), 0, 1000,
+                      "asmrm: node layers next to the moving wall that move "
+                      "rigidly with it (its displacement and turn)"));
+  k.push_back(bool_key(
+      "mesh_motion.slide",
+      [](Draft& d, bool v) { d.scene.mesh_motion.slide = v; },
+      [](const Draft& d) { return d.scene.mesh_motion.slide; },
+      "asmrm: nodes on planar fixed faces slide along them"));
   k.push_back(real_key("time.dt", LCEFSI_REF(time.dt), "s", positive,
                        "physical time step"));
   k.push_back(

@@ -336,12 +336,12 @@ TEST(FluidOscillatingCylinder, SceneAgainstStokes)
 // A film clamped at x = 0 in a box of still gas, bent into the first
 // cantilever mode up to a tip deflection of 20 % of its length: both movers
 // keep every cell valid. The algebraic mover carries the cells next to the
-// film with it (their spacing changes by 2-4 %); ASMRM, relaxed to its
-// steady state from the algebraic grid, does not: its weighted-harmonic
-// steady state pulls the lines next to the film apart near the tip (+74 %
-// at a tip deflection of 10 %, +31 % at 5 %, the same on a wavy film
-// without a tip: +103 % for an amplitude of 10 % of the wavelength), as
-// elliptic generators do on curved boundaries without wall control terms.
+// film with it (their spacing changes by 2-4 %). Eq. (18) alone, relaxed to
+// its steady state, does not: its weighted-harmonic steady state pulls the
+// lines next to the film apart at the film's free edge (+68 / +176 % at tip
+// deflections of 10 / 20 %), as elliptic generators do on curved
+// boundaries without wall control; ASMRM's rigid wall layers keep the first
+// spacing exactly and move the stretch to the cells beyond them.
 
 namespace
 {
@@ -349,10 +349,15 @@ struct Bent
 {
   GridQuality quality;
   double spacing_change = 0.0; ///< max |d / d0 - 1| next to the film
+  /// max |d / d0 - 1| of the cells in the film's clustered zone (the first
+  /// 8 on each side, the first spacing growing to 2.4 times)
+  double zone_change = 0.0;
+  /// the same away from the film's free edge (4 cells or more)
+  double body_change = 0.0;
   mesh_motion::AsmrmResult asmrm;
 };
 
-Bent bend(bool use_asmrm, double tip)
+Bent bend(bool use_asmrm, double tip, int wall_layers = 3)
 {
   const std::int32_t ni = 48, nk = 48, kf = nk / 2, i_tip = 16;
   const double length = 1.0, height = 1.5;
@@ -395,6 +400,7 @@ Bent bend(bool use_asmrm, double tip)
     mesh_motion::AsmrmParameters ap;
     ap.tolerance = 3e-4;
     ap.max_iterations = 3000;
+    ap.wall_layers = wall_layers;
     const mesh_motion::Asmrm mover(x0, cells, periodic, film, ap);
     moved = mover.nodes(motion, &out.asmrm);
   }
@@ -414,6 +420,19 @@ Bent bend(bool use_asmrm, double tip)
       };
       out.spacing_change = std::max(out.spacing_change,
                                     std::abs(dist(moved) / dist(x0) - 1.0));
+      for (int m = 0; m < 8; ++m)
+      {
+        auto d = [&](const NodeFunction& f)
+        {
+          const Vec3 a = f(i, 0, kf + side * m),
+                     b = f(i, 0, kf + side * (m + 1));
+          return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        };
+        const double change = std::abs(d(moved) / d(x0) - 1.0);
+        out.zone_change = std::max(out.zone_change, change);
+        if (i <= i_tip - 4)
+          out.body_change = std::max(out.body_change, change);
+      }
     }
   return out;
 }
@@ -427,41 +446,66 @@ TEST(FluidMeshMotion, BentFilmStaysValid)
   EXPECT_EQ(still.asmrm.iterations, 1);
   for (double tip : {0.1, 0.2})
   {
-    const Bent alg = bend(false, tip), asm_ = bend(true, tip);
-    std::printf("film tip %.2f L: algebraic min volume %.3e, skewness %.3f, "
-                "aspect x%.3f, near-film spacing %+.2f %%; ASMRM %.3e, %.3f, "
-                "x%.3f, %+.2f %% (%d iterations, change %.1e)\n",
-                tip, alg.quality.min_volume, alg.quality.max_skewness,
-                alg.quality.max_aspect_change, 100 * alg.spacing_change,
-                asm_.quality.min_volume, asm_.quality.max_skewness,
-                asm_.quality.max_aspect_change, 100 * asm_.spacing_change,
-                asm_.asmrm.iterations, asm_.asmrm.change);
-    // both grids valid, the algebraic one close to the initial spacing
-    // (measured 2.0 / 3.9 %, skewness 0.14 / 0.27 at 10 / 20 %)
+    const Bent alg = bend(false, tip), asm_ = bend(true, tip),
+               bare = bend(true, tip, 0);
+    auto show = [](const char* name, const Bent& b)
+    {
+      std::printf("  %-22s min volume %.3e, skewness %.3f, aspect x%.3f, "
+                  "first spacing %.2f %%, zone %.2f %%, away from the edge "
+                  "%.2f %% (%d iterations)\n",
+                  name, b.quality.min_volume, b.quality.max_skewness,
+                  b.quality.max_aspect_change, 100 * b.spacing_change,
+                  100 * b.zone_change, 100 * b.body_change, b.asmrm.iterations);
+    };
+    std::printf("film tip %.2f L:\n", tip);
+    show("algebraic", alg);
+    show("ASMRM, 3 wall layers", asm_);
+    show("ASMRM, no wall layers", bare);
+    // every grid valid
     EXPECT_GT(alg.quality.min_volume, 0.0);
     EXPECT_GT(asm_.quality.min_volume, 0.0);
+    EXPECT_GT(bare.quality.min_volume, 0.0);
+    // the algebraic mover close to the initial spacing
+    // (measured 2.0 / 3.9 %, skewness 0.14 / 0.27 at 10 / 20 %)
     EXPECT_LT(alg.spacing_change, 0.25 * tip);
     EXPECT_LT(alg.quality.max_skewness, 1.5 * tip);
+    // ASMRM with its wall layers keeps the first spacing exactly (a rigid
+    // motion of the layers), closer than the algebraic mover; over the
+    // clustered zone away from the film's free edge the two are alike
+    // (measured 10.2 / 24.9 % against 10.3 / 20.7 %); at the free edge
+    // ASMRM stretches the cells beyond the layers more (49 / 127 % against
+    // 16 / 31 %), recorded, not asserted
+    EXPECT_LT(asm_.spacing_change, 1e-10);
+    EXPECT_LT(asm_.spacing_change, alg.spacing_change);
+    EXPECT_LT(asm_.body_change, 1.3 * alg.body_change);
     EXPECT_LT(asm_.quality.max_skewness, 0.95);
-    // the near-wall spacing: ASMRM does NOT keep it closer (see above)
-    EXPECT_GT(asm_.spacing_change, alg.spacing_change);
+    // without them, the equation's steady state pulls the lines next to
+    // the film apart (see above)
+    EXPECT_GT(bare.spacing_change, alg.spacing_change);
   }
 }
 
-// ASMRM on a uniform grid (periodic in x) whose top face rises by 20 %: the
-// monitor functions of a uniform grid are uniform, so the steady state
-// spaces the nodes uniformly again (z_k = 1.2 k / n), whatever the
-// algebraic start.
-TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
+// ASMRM on a uniform grid whose top face rises by 20 %: the monitor
+// functions of a uniform grid are uniform, so the steady state spaces the
+// nodes uniformly again (z_k = 1.2 k / n), whatever the algebraic start.
+// Periodic in x; and bounded in x by planar walls, along which the nodes
+// must slide to reach that state (held fixed they keep the algebraic
+// mover's spacing there).
+namespace
+{
+double uniform_stretch_error(bool periodic_x, bool slide)
 {
   const std::int32_t n = 12;
   BoxGridParameters g;
   g.cells = {n, 1, n};
+  const std::array<bool, 3> periodic = {periodic_x, false, false};
   const NodeFunction x0 = box_nodes(g);
   mesh_motion::AsmrmParameters ap;
   ap.tolerance = 1e-10;
   ap.max_iterations = 20000;
-  const mesh_motion::Asmrm mover(x0, g.cells, {true, false, false},
+  ap.wall_layers = 0; // the equation's own steady state
+  ap.slide = slide;
+  const mesh_motion::Asmrm mover(x0, g.cells, periodic,
                                  {2, n, {{{0, n}, {0, 1}}}}, ap);
   mesh_motion::AsmrmResult res;
   const NodeFunction x = mover.nodes(
@@ -477,11 +521,22 @@ TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
       worst = std::max({worst, std::abs(p[2] - 1.2 * k / n),
                         std::abs(p[0] - static_cast<double>(i) / n)});
     }
-  std::printf("ASMRM uniform stretch: %d iterations, largest node error "
-              "%.2e m\n",
+  std::printf("ASMRM uniform stretch (x %s%s): %d iterations, largest node "
+              "error %.2e m\n",
+              periodic_x ? "periodic" : "walls",
+              periodic_x ? "" : (slide ? ", sliding" : ", fixed"),
               res.iterations, worst);
   EXPECT_TRUE(res.converged);
-  EXPECT_LT(worst, 1e-8);
+  return worst;
+}
+} // namespace
+
+TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
+{
+  EXPECT_LT(uniform_stretch_error(true, true), 1e-8);
+  EXPECT_LT(uniform_stretch_error(false, true), 1e-8);
+  // held fixed, the wall nodes keep the algebraic spacing
+  EXPECT_GT(uniform_stretch_error(false, false), 1e-3);
 }
 
 // The same scene with the grid moved by ASMRM (two periods): the force
