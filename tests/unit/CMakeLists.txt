@@ -7,14 +7,15 @@ add_executable(unit_tests
   test_bspline.cpp
   test_signal.cpp
   test_fluid.cpp
-  test_xdmf.cpp)
+  test_xdmf.cpp
+  test_film_mesh.cpp)
 target_link_libraries(unit_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   LCEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 lcefsi_add_test(NAME unit_photo LABELS unit
-  COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Photo*:Schedule*:PlateBasis*:Signal*:Io*)
+  COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Photo*:Schedule*:PlateBasis*:PlateFilmMesh*:Signal*:Io*)
 lcefsi_add_test(NAME unit_fluid LABELS unit
   COMMAND $<TARGET_FILE:unit_tests> --gtest_filter=Fluid* NP 2)
 lcefsi_add_test(NAME unit_scene LABELS unit
