@@ -6,7 +6,8 @@ set_target_properties(lcefsi_lib PROPERTIES OUTPUT_NAME lcefsi)
 target_include_directories(lcefsi_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lcefsi_lib
   PUBLIC dolfinx Eigen3::Eigen fmt::fmt spdlog::spdlog MPI::MPI_CXX
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json lcefsi_gmsh)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json lcefsi_gmsh
+  lcefsi_forms)
 target_compile_definitions(lcefsi_lib PUBLIC
   $<${LCEFSI_ASSERTIONS_GENEX}:LCEFSI_ENABLE_ASSERTIONS>)
 

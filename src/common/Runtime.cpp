@@ -3,6 +3,7 @@
 #include "common/Runtime.h"
 #include "common/log.h"
 
+#include <dolfinx/common/log.h>
 #include <petscsys.h>
 #include <slepcsys.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -22,6 +23,9 @@ Runtime::Runtime(int& argc, char**& argv, int verbosity)
   // PETSc options come from code and the scene, never from our argv.
   SlepcInitializeNoArguments();
   log::init(verbosity);
+  // DOLFINx logs every mesh and topology step at INFO to stderr
+  loguru::g_stderr_verbosity
+      = verbosity >= 3 ? loguru::Verbosity_INFO : loguru::Verbosity_WARNING;
 }
 
 Runtime::~Runtime()

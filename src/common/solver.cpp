@@ -15,6 +15,15 @@ void make_direct(KSP ksp, const std::string& prefix)
   PC pc;
   LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
   LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
+  // PETSc's own LU is serial only: distributed operators are factored by
+  // MUMPS
+  MPI_Comm comm;
+  LCEFSI_PETSC_CHECK(
+      PetscObjectGetComm(reinterpret_cast<PetscObject>(ksp), &comm));
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  if (size > 1)
+    LCEFSI_PETSC_CHECK(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   LCEFSI_PETSC_CHECK(
       PCFactorSetZeroPivot(pc, std::numeric_limits<double>::min()));
   LCEFSI_PETSC_CHECK(KSPSetErrorIfNotConverged(ksp, PETSC_FALSE));

@@ -8,6 +8,7 @@
 #include <petscmat.h>
 #include <petscvec.h>
 #include <span>
+#include <vector>
 
 namespace lcefsi::plate
 {
@@ -69,6 +70,18 @@ public:
 
   /// @return Film length [m] (x, clamped at x = 0) and width [m] (y)
   virtual std::array<double, 2> extent() const = 0;
+
+  /// @return Points on the free edge farthest from the clamp (x = length),
+  /// which fix the sign of mode shapes and read the tip deflection; by
+  /// default nine points across the full width
+  virtual std::vector<Point> tip_points() const
+  {
+    const auto [length, width] = extent();
+    std::vector<Point> p;
+    for (int i = 0; i <= 8; ++i)
+      p.push_back({length, width * i / 8.0});
+    return p;
+  }
 };
 
 } // namespace lcefsi::plate

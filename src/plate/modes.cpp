@@ -49,10 +49,7 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
   }
 
   // Free-edge points used to fix the sign of each shape.
-  const auto [length, width] = plate.extent();
-  std::vector<Point> edge;
-  for (int i = 0; i <= 8; ++i)
-    edge.push_back({length, width * i / 8.0});
+  const std::vector<Point> edge = plate.tip_points();
 
   std::vector<Mode> modes;
   Mat mass = plate.mass();

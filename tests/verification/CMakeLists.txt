@@ -3,6 +3,7 @@
 add_executable(verification_tests
   ../unit/main.cpp
   test_plate.cpp
+  test_fe_plate.cpp
   test_newmark.cpp
   test_film.cpp
   test_fluid_steady.cpp
@@ -16,6 +17,10 @@ target_compile_definitions(verification_tests PRIVATE
 
 lcefsi_add_test(NAME verification_plate LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateSpline.*)
+lcefsi_add_test(NAME verification_plate_fe LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateFe.*)
+lcefsi_add_test(NAME verification_plate_fe_mpi LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateFe.Decomposed*:PlateFe.EvaluationMatrix*:PlateFe.UniformPhoto*:PlateFe.BadInput* NP 2)
 lcefsi_add_test(NAME verification_newmark LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Newmark.*)
 lcefsi_add_test(NAME verification_film_vacuum LABELS verification
