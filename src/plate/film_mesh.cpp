@@ -148,6 +148,25 @@ double FilmMesh::area() const
   return a;
 }
 
+std::size_t FilmMesh::clamp_edges() const
+{
+  const auto b = bounds();
+  const double tol = 1e-9 * std::max(b[1] - b[0], b[3] - b[2]);
+  const int nc = nodes_per_cell();
+  std::map<std::pair<std::int64_t, std::int64_t>, int> edges;
+  for (std::size_t c = 0; c < num_cells(); ++c)
+    for (int v = 0; v < nc; ++v)
+    {
+      const auto p = cells[c * nc + v], q = cells[c * nc + (v + 1) % nc];
+      ++edges[{std::min(p, q), std::max(p, q)}];
+    }
+  std::size_t n = 0;
+  for (const auto& [e, count] : edges)
+    n += count == 1 && std::abs(x[3 * e.first]) <= tol
+         && std::abs(x[3 * e.second]) <= tol;
+  return n;
+}
+
 FilmMesh generate_film_mesh(const FilmShape& s, const FilmMeshOptions& o,
                             const std::optional<std::filesystem::path>& out)
 {

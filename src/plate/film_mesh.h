@@ -68,6 +68,9 @@ struct FilmMesh
   std::array<double, 4> bounds() const;
   /// @return The film's area [m^2] (sum of the cell areas)
   double area() const;
+  /// @return Number of boundary edges (edges of one cell only) with both
+  /// ends on x = 0, within 1e-9 of the mesh size: the clamp
+  std::size_t clamp_edges() const;
 };
 
 /// @brief Mesh a film outline with gmsh.

@@ -46,7 +46,11 @@ struct PlateParameters
   /// spline: intervals (N_x, N_y); fe: divisions of the generated mesh
   std::array<int, 2> elements = {8, 8};
   /// fe only: polynomial degree of the Lagrange space
-  int degree = 2;
+  int degree = 3;
+  /// fe only: interior-penalty parameter alpha [-]
+  double penalty = 8.0;
+  /// fe only: cells of the generated rectangle
+  bool quadrilaterals = false;
   /// fe only: gmsh .msh file instead of a generated rectangle (absolute)
   std::filesystem::path mesh;
   /// Number of natural modes computed and reported

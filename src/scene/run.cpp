@@ -13,7 +13,9 @@
 #include "mesh_motion/AlgebraicMover.h"
 #include "mesh_motion/Asmrm.h"
 #include "photo/photostrain.h"
+#include "plate/FePlate.h"
 #include "plate/SplinePlate.h"
+#include "plate/film_mesh.h"
 #include "plate/modes.h"
 #include "time/Newmark.h"
 
@@ -100,10 +102,50 @@ std::unique_ptr<plate::Plate> make_plate(const Scene& s)
                                f.youngs_modulus,
                                f.poisson_ratio,
                                s.effects.structural_damping ? f.damping : 0.0};
-  LCEFSI_CHECK(s.plate.model == PlateModel::Spline,
-               "{}: plate.model = \"{}\" is not available in this version",
-               s.file.string(), to_string(s.plate.model));
-  return std::make_unique<plate::SplinePlate>(g, s.plate.elements);
+  if (s.plate.model == PlateModel::Spline)
+    return std::make_unique<plate::SplinePlate>(g, s.plate.elements);
+  // FE: the mesh is read or generated on rank 0, and a failure there stops
+  // every rank with rank 0's message
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  plate::FilmMesh mesh;
+  std::string failure;
+  const std::string source
+      = s.plate.mesh.empty()
+            ? fmt::format("{} (generated {} x {} rectangle)", s.file.string(),
+                          s.plate.elements[0], s.plate.elements[1])
+            : s.plate.mesh.string();
+  if (Runtime::rank() == 0)
+    try
+    {
+      if (!s.plate.mesh.empty())
+        mesh = plate::read_film_mesh(s.plate.mesh);
+      else
+      {
+        plate::FilmShape shape;
+        shape.length = f.length;
+        shape.width = f.width;
+        plate::FilmMeshOptions o;
+        o.divisions = s.plate.elements;
+        o.cell = s.plate.quadrilaterals ? plate::CellShape::Quadrilateral
+                                        : plate::CellShape::Triangle;
+        mesh = plate::generate_film_mesh(shape, o);
+      }
+    }
+    catch (const Error& e)
+    {
+      failure = e.what();
+    }
+  int length = static_cast<int>(failure.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  if (length > 0)
+  {
+    failure.resize(length);
+    MPI_Bcast(failure.data(), length, MPI_CHAR, 0, comm);
+    throw Error(failure);
+  }
+  return std::make_unique<plate::FePlate>(
+      comm, g, mesh, plate::FePlateOptions{s.plate.degree, s.plate.penalty},
+      source);
 }
 
 std::vector<double> film_modes_hz(const Scene& scene)
@@ -617,7 +659,9 @@ RunResult run(const Scene& s)
   t_assembly.start();
   auto plate = make_plate(s);
   r.plate_unknowns = plate->size();
-  const plate::Point tip = {s.film.length, 0.5 * s.film.width};
+  // the middle of the free edge farthest from the clamp
+  const auto tips = plate->tip_points();
+  const plate::Point tip = tips[tips.size() / 2];
   Vector f_photo = wrap(plate->create_vector());
   const auto moment = full_light_moment(s);
   if (s.effects.light)

@@ -3,6 +3,7 @@
 #include "scene/Scene.h"
 #include "common/error.h"
 #include "photo/photostrain.h"
+#include "plate/film_mesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -458,7 +459,17 @@ std::vector<KeySpec> make_specs()
                                "spline: intervals (N_x, N_y); fe: mesh "
                                "divisions along x and y"));
   k.push_back(int_key("plate.degree", LCEFSI_REF(plate.degree), 2, 3,
-                      "fe only: Lagrange degree (C0 interior penalty)"));
+                      "fe only: Lagrange degree (C0 interior penalty needs "
+                      ">= 2; 3 = the splines' cubic degree)"));
+  k.push_back(real_key("plate.penalty", LCEFSI_REF(plate.penalty), "", positive,
+                       "fe only: interior-penalty alpha (<= 2 gives spurious "
+                       "modes; 4-16 is safe)"));
+  k.push_back(bool_key(
+      "plate.quadrilaterals",
+      [](Draft& d, bool v) { d.scene.plate.quadrilaterals = v; },
+      [](const Draft& d) { return d.scene.plate.quadrilaterals; },
+      "fe only: quadrilaterals (Q2/Q3) instead of triangles in the generated "
+      "rectangle"));
   k.push_back({"plate.mesh", "", "a path to an existing gmsh .msh file",
                "fe only: film mesh file instead of a generated rectangle",
                [](const toml::node& n, Draft& d) -> std::string
@@ -1255,7 +1266,29 @@ void cross_checks(Draft& d, const std::string& where,
           "to an existing gmsh .msh file, relative to the scene file",
           where, s.plate.mesh.string(), p.string()));
     else
+    {
       s.plate.mesh = std::filesystem::absolute(p);
+      // read it now: an unreadable mesh or one without a clamp is refused
+      // before any work is done
+      try
+      {
+        const auto m = plate::read_film_mesh(s.plate.mesh);
+        if (m.clamp_edges() == 0)
+        {
+          const auto b = m.bounds();
+          errors.push_back(fmt::format(
+              "{}: key 'plate.mesh' = \"{}\": the mesh has no edge on x = 0 "
+              "to clamp (its x runs from {} to {} m); allowed: a film mesh "
+              "with a boundary edge on x = 0",
+              where, s.plate.mesh.string(), b[0], b[1]));
+        }
+      }
+      catch (const Error& e)
+      {
+        errors.push_back(
+            fmt::format("{}: key 'plate.mesh': {}", where, e.what()));
+      }
+    }
   }
   const auto& fb = s.fluid.boundary;
   for (int dd = 0; dd < 3; ++dd)
@@ -1400,11 +1433,6 @@ void cross_checks(Draft& d, const std::string& where,
             "xyz"[e], ncell, ncell));
     }
   }
-  if (s.plate.model == PlateModel::Fe)
-    errors.push_back(fmt::format(
-        "{}: key 'plate.model' = \"fe\" is not available in this version of "
-        "lcefsi; allowed: \"spline\"",
-        where));
   (void)given;
 }
 

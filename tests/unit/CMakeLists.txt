@@ -37,7 +37,10 @@ foreach(case typo_key:thicknes negative_thickness:film.thickness
              fluid_periodic:periodic fluid_patch:outside.the.grid
              fluid_body:body.'block'.*outside.the.grid fluid_plate:plate.has.zero.extent
              fluid_name:fluid.boundary.xmin.name.*only.walls
-             fluid_motion:fluid.motion.wall.*names.no.wall)
+             fluid_motion:fluid.motion.wall.*names.no.wall
+             fe_no_clamp:plate.mesh.*no.edge.on.x.=.0
+             fe_unreadable:plate.mesh.*film_unreadable.msh
+             fe_degree:plate.degree.*1)
   string(REPLACE ":" ";" _pair ${case})
   list(GET _pair 0 _name)
   list(GET _pair 1 _key)

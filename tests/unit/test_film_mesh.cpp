@@ -51,6 +51,7 @@ TEST(PlateFilmMesh, StructuredRectangleAndTaper)
   const FilmMesh tri = generate_film_mesh(s, o);
   EXPECT_EQ(tri.num_cells(), 2u * 10 * 4);
   EXPECT_EQ(tri.num_nodes(), 11u * 5);
+  EXPECT_EQ(tri.clamp_edges(), 4u);
   EXPECT_NEAR(tri.area() / (s.length * s.width), 1.0, 1e-12);
   o.cell = CellShape::Quadrilateral;
   const FilmMesh quad = generate_film_mesh(s, o);
@@ -136,6 +137,10 @@ TEST(PlateFilmMesh, BadShapesAndFilesAreNamed)
     std::ofstream f(junk);
     f << "$MeshFormat\nthis is not a mesh\n";
   }
+  const FilmMesh shifted = read_film_mesh(std::string(LCEFSI_TEST_DATA_DIR)
+                                          + "/meshes/film_no_clamp.msh");
+  EXPECT_EQ(shifted.num_cells(), 2u);
+  EXPECT_EQ(shifted.clamp_edges(), 0u);
   const std::string m = message([&] { read_film_mesh(junk); });
   EXPECT_NE(m.find(junk.string()), std::string::npos) << m;
   EXPECT_EQ(m.find("no error"), std::string::npos) << m;
