@@ -13,3 +13,20 @@ function(lcefsi_add_demo name)
 endfunction()
 
 lcefsi_add_demo(film_vacuum)
+
+# Spline against FE plate: one executable per film outline, one source.
+foreach(geometry film square tapered)
+  add_executable(demo_plate_compare_${geometry} plate_compare/main.cpp)
+  target_link_libraries(demo_plate_compare_${geometry} PRIVATE lcefsi::lcefsi
+    CLI11::CLI11)
+  target_compile_definitions(demo_plate_compare_${geometry} PRIVATE
+    LCEFSI_COMPARE_GEOMETRY="${geometry}"
+    LCEFSI_DEMO_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/plate_compare/film.toml")
+  if(BUILD_TESTING)
+    add_test(NAME demo_plate_compare_${geometry}_smoke
+      COMMAND demo_plate_compare_${geometry} --smoke
+              --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_plate_compare)
+    set_tests_properties(demo_plate_compare_${geometry}_smoke PROPERTIES
+      LABELS "regression;smoke" ENVIRONMENT "${LCEFSI_MPI_ENV}")
+  endif()
+endforeach()

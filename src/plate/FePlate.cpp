@@ -360,10 +360,12 @@ FePlate::FePlate(MPI_Comm comm, const PlateGeometry& g, const FilmMesh& fm,
                "penalty method needs a degree >= 2; P3 has the cubic "
                "splines' degree)",
                source, o.degree);
-  LCEFSI_CHECK(std::isfinite(o.penalty) && o.penalty > 0.0,
-               "{}: plate.penalty = {}; allowed: a number > 0 (4 to 16 is "
-               "safe, 8 is the default)",
+  LCEFSI_CHECK(std::isfinite(o.penalty) && o.penalty >= 0.0,
+               "{}: plate.penalty = {}; allowed: a number > 0, or 0 for the "
+               "default 8 (degree - 1)",
                source, o.penalty);
+  if (o.penalty == 0.0)
+    o.penalty = FePlateOptions::default_penalty(o.degree);
   LCEFSI_CHECK(g.thickness > 0.0 && g.density > 0.0 && g.youngs_modulus > 0.0
                    && g.poisson_ratio > -1.0 && g.poisson_ratio < 0.5,
                "{}: film thickness {} m, density {} kg/m^3, Young's modulus "

@@ -19,8 +19,15 @@ struct FePlateOptions
   /// Lagrange degree: 2 or 3 (the C0 interior penalty method needs >= 2)
   int degree = 3;
   /// Interior-penalty parameter alpha [-] of alpha D / h [[dw/dn]] [[dv/dn]];
-  /// <= 2 gives spurious modes, 4-16 is safe, large values stiffen P2
-  double penalty = 8.0;
+  /// 0 takes default_penalty(degree)
+  double penalty = 0.0;
+
+  /// @return 8 (degree - 1): 8 for P2, 16 for P3. Measured on the square
+  /// cantilever: alpha <= 2 gives spurious modes; P3 with alpha = 8 still
+  /// gives two spurious modes among the first five on 4 x 4 cells and
+  /// errors of either sign, with 16 every mode converges from above (1.4e-4
+  /// at 16 x 16); larger values stiffen P2.
+  static double default_penalty(int degree) { return 8.0 * (degree - 1); }
 };
 
 /// @brief The Kirchhoff photoplate of paper Eqs. (6)-(9) by finite

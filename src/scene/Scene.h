@@ -47,8 +47,8 @@ struct PlateParameters
   std::array<int, 2> elements = {8, 8};
   /// fe only: polynomial degree of the Lagrange space
   int degree = 3;
-  /// fe only: interior-penalty parameter alpha [-]
-  double penalty = 8.0;
+  /// fe only: interior-penalty parameter alpha [-]; 0 = 8 (degree - 1)
+  double penalty = 0.0;
   /// fe only: cells of the generated rectangle
   bool quadrilaterals = false;
   /// fe only: gmsh .msh file instead of a generated rectangle (absolute)

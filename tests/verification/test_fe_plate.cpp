@@ -66,7 +66,7 @@ std::vector<double> fe_om(MPI_Comm comm, const PlateGeometry& g, int n,
                           CellShape cell = CellShape::Triangle,
                           FilmShape::Kind kind = FilmShape::Kind::Rectangle)
 {
-  const FePlate p(comm, g, film_mesh(comm, g, n, cell, kind), {degree, 8.0},
+  const FePlate p(comm, g, film_mesh(comm, g, n, cell, kind), {degree, 0.0},
                   "test mesh");
   std::vector<double> omega;
   for (const auto& m : natural_modes(p, modes))
@@ -111,10 +111,10 @@ TEST(PlateFe, SquareCantileverAgainstLeissa)
   // HHJ agreeing) lie 0.2-0.7 % below them. P3 on 16 x 16 (2.9k unknowns)
   // and P2 on 32 x 32 (4.9k) must lie within 1 % of Leissa and below it,
   // and within the measured distance (with a factor 2) of the converged
-  // values: 6.8e-5 (P3) and 1.9e-3 (P2).
+  // values: 1.4e-4 (P3) and 2.5e-3 (P2), both from above.
   const auto leissa = column("leissa_ritz"), conv = column("converged");
   for (const auto& [degree, n, close] :
-       {std::tuple{3, 16, 1.5e-4}, std::tuple{2, 32, 4e-3}})
+       {std::tuple{3, 16, 3e-4}, std::tuple{2, 32, 5e-3}})
   {
     const auto om = fe_om(MPI_COMM_WORLD, square(0.3), n, degree);
     for (int i = 0; i < 5; ++i)
@@ -127,6 +127,29 @@ TEST(PlateFe, SquareCantileverAgainstLeissa)
       EXPECT_LT(om[i], leissa[i]) << "mode " << i + 1;
       EXPECT_GT(om[i], 0.99 * leissa[i]) << "mode " << i + 1;
       EXPECT_LT(std::abs(om[i] / conv[i] - 1.0), close) << "mode " << i + 1;
+    }
+  }
+}
+
+TEST(PlateFe, CoarseMeshHasNoSpuriousModes)
+{
+  // A penalty too small lets the jumps of the slope cost too little: P3 on
+  // 4 x 4 cells with alpha = 8 put two spurious modes (Om 18.9 and 21.3)
+  // below mode 3 (21.28). With the default 8 (degree - 1) every one of the
+  // first five lies above the converged values there, within 1 % for P3
+  // and 8 % for P2 (measured at most 0.57 % and 7.0 %).
+  const auto conv = column("converged");
+  for (int degree : {2, 3})
+  {
+    const auto om = fe_om(MPI_COMM_WORLD, square(0.3), 4, degree);
+    for (int i = 0; i < 5; ++i)
+    {
+      std::printf("P%d 4 x 4 mode %d: Om %.4f (%+.3f %%)\n", degree, i + 1,
+                  om[i], 100 * (om[i] / conv[i] - 1));
+      EXPECT_GT(om[i], conv[i] * (1 - 1e-4))
+          << "P" << degree << " mode " << i + 1;
+      EXPECT_LT(om[i], conv[i] * (degree == 3 ? 1.01 : 1.08))
+          << "P" << degree << " mode " << i + 1;
     }
   }
 }
@@ -200,7 +223,7 @@ TEST(PlateFe, UniformPhotoMomentBendsExactly)
         std::tuple{2, CellShape::Quadrilateral, FilmShape::Kind::Tapered}})
   {
     const FePlate p(MPI_COMM_WORLD, g,
-                    film_mesh(MPI_COMM_WORLD, g, 10, cell, kind), {degree, 8.0},
+                    film_mesh(MPI_COMM_WORLD, g, 10, cell, kind), {degree, 0.0},
                     "test mesh");
     dolfinx::la::petsc::Vector f(p.create_vector(), false);
     p.photo_moment_load({M, 0.0, 0.0}, f.vec());
@@ -252,7 +275,7 @@ TEST(PlateFe, UniformPressureIsTheBeam)
   // p L^4 / (8 D). P3 on 16 x 4 within 1e-6 (measured below).
   PlateGeometry g{5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.0, 0.0};
   const double pr = 3.0, D = rigidity(g);
-  const FePlate p(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 16), {3, 8.0},
+  const FePlate p(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 16), {3, 0.0},
                   "test mesh");
   dolfinx::la::petsc::Vector f(p.create_vector(), false);
   p.pressure_load([pr](Point) { return pr; }, f.vec());
@@ -271,7 +294,7 @@ TEST(PlateFe, EvaluationMatrixMatchesEvaluate)
   // (w = -M x^2 / (2 D) lies in P2)
   PlateGeometry g{5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.0, 0.0};
   const double M = 1e-3, D = rigidity(g);
-  const FePlate p(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 10), {2, 8.0},
+  const FePlate p(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 10), {2, 0.0},
                   "test mesh");
   dolfinx::la::petsc::Vector f(p.create_vector(), false);
   p.photo_moment_load({M, 0.0, 0.0}, f.vec());
@@ -357,14 +380,14 @@ TEST(PlateFe, BadInputIsNamedBeforeAssembly)
         MPI_Comm_rank(MPI_COMM_WORLD, &rank);
         if (rank == 0)
           m = read_film_mesh(data + "/meshes/film_no_clamp.msh");
-        FePlate(MPI_COMM_WORLD, g, m, {3, 8.0}, "film_no_clamp.msh");
+        FePlate(MPI_COMM_WORLD, g, m, {3, 0.0}, "film_no_clamp.msh");
       });
   EXPECT_NE(none.find("no edge on x = 0 to clamp"), std::string::npos) << none;
   EXPECT_NE(none.find("film_no_clamp.msh"), std::string::npos) << none;
   const std::string degree = message(
       [&]
       {
-        FePlate(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 4), {1, 8.0},
+        FePlate(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 4), {1, 0.0},
                 "film.msh");
       });
   EXPECT_NE(degree.find("plate.degree = 1"), std::string::npos) << degree;
