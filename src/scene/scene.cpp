@@ -461,9 +461,10 @@ std::vector<KeySpec> make_specs()
   k.push_back(int_key("plate.degree", LCEFSI_REF(plate.degree), 2, 3,
                       "fe only: Lagrange degree (C0 interior penalty needs "
                       ">= 2; 3 = the splines' cubic degree)"));
-  k.push_back(real_key("plate.penalty", LCEFSI_REF(plate.penalty), "", positive,
-                       "fe only: interior-penalty alpha (<= 2 gives spurious "
-                       "modes; 4-16 is safe)"));
+  k.push_back(real_key("plate.penalty", LCEFSI_REF(plate.penalty), "",
+                       non_negative,
+                       "fe only: interior-penalty alpha; 0 = 8 (degree - 1), "
+                       "<= 2 gives spurious modes"));
   k.push_back(bool_key(
       "plate.quadrilaterals",
       [](Draft& d, bool v) { d.scene.plate.quadrilaterals = v; },
