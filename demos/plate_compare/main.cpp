@@ -15,7 +15,9 @@
 // and reports, with the number of unknowns and the wall times of assembly,
 // modes and one Newmark step: the first five natural frequencies, the static
 // tip deflection under full light and the steady resonant tip amplitude
-// under the sine light. Errors are against the finest FE P3 case (the
+// under the sine light. The amplitude carries Newmark's time error, which
+// depends on the discretisation's stiff modes: about 4e-4 at the scene's
+// dt = 2e-5 s, 2e-4 at 5e-6 s (bench/plate_compare.sh uses 5e-6 s). Errors are against the finest FE P3 case (the
 // reference, last in the list); for the square also against the converged
 // values of tests/data/square_cantilever_plate.csv (Om_k, nu = 0.3).
 //
@@ -78,7 +80,10 @@ int main(int argc, char** argv)
                + " outline (lcefsi demo)"};
   std::string out = "out/plate_compare";
   bool smoke = false;
+  double dt = 0.0;
   app.add_option("--out", out, "Output folder");
+  app.add_option("--dt", dt,
+                 "Newmark time step [s] (default: the scene's 2e-5 s)");
   app.add_flag("--smoke", smoke, "Three coarse cases, 50 steps each");
   CLI11_PARSE(app, argc, argv);
 
@@ -117,6 +122,8 @@ int main(int argc, char** argv)
         set.push_back("film.poisson_ratio=0.3");
       if (smoke)
         set.push_back("time.end=1e-3");
+      if (dt > 0.0)
+        set.push_back(fmt::format("time.dt={}", dt));
       if (c.fe)
       {
         set.push_back(fmt::format("plate.degree={}", c.degree));
