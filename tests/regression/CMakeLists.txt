@@ -7,6 +7,17 @@ add_test(NAME regression_film_vacuum_mpi_same_answer
 set_tests_properties(regression_film_vacuum_mpi_same_answer PROPERTIES
   LABELS "regression;mpi" PROCESSORS 2 ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# The tapered film on the FE plate, distributed over 2 ranks: the same
+# frequencies and response to 1e-7 (measured 1e-8: the eigensolver's 1e-12
+# and the direct solves' round-off).
+add_test(NAME regression_film_fe_mpi_same_answer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_answer.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_tapered.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/film_fe_mpi)
+set_tests_properties(regression_film_fe_mpi_same_answer PROPERTIES
+  LABELS "regression;mpi" PROCESSORS 2
+  ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-7")
+
 # The converged cavity on 2 ranks equals the 1-rank result: residual drop
 # 1e-12 so that both are converged far below the 1e-8 asked here.
 add_test(NAME regression_cavity_mpi_same_answer

@@ -8,6 +8,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"; mkdir -p "$work"
 "$lcefsi" run "$scene" --out "$work/np1" "$@" >"$work/np1.log" 2>&1
 mpirun -np 2 "$lcefsi" run "$scene" --out "$work/np2" "$@" >"$work/np2.log" 2>&1
-# The spline plate is replicated per rank: identical arithmetic, so 1e-12.
+# The spline plate is replicated per rank: identical arithmetic, so 1e-12
+# by default; a distributed FE plate agrees to its solver tolerances
+# (LCEFSI_RTOL).
 /usr/bin/python3 "$here/compare_results.py" "$work/np1/results.json" "$work/np2/results.json" \
-  1e-12 modes_hz tip_amplitude_m period_s phase_lag_rad photo_work_per_cycle_j
+  "${LCEFSI_RTOL:-1e-12}" modes_hz tip_amplitude_m period_s phase_lag_rad photo_work_per_cycle_j
