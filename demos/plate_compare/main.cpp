@@ -17,9 +17,10 @@
 // tip deflection under full light and the steady resonant tip amplitude
 // under the sine light. The amplitude carries Newmark's time error, which
 // depends on the discretisation's stiff modes: about 4e-4 at the scene's
-// dt = 2e-5 s, 2e-4 at 5e-6 s (bench/plate_compare.sh uses 5e-6 s). Errors are against the finest FE P3 case (the
-// reference, last in the list); for the square also against the converged
-// values of tests/data/square_cantilever_plate.csv (Om_k, nu = 0.3).
+// dt = 2e-5 s, 2e-4 at 5e-6 s (bench/plate_compare.sh uses 5e-6 s). Errors are
+// against the finest FE P3 case (the reference, last in the list); for the
+// square also against the converged values of
+// tests/data/square_cantilever_plate.csv (Om_k, nu = 0.3).
 //
 // Geometries: film (the paper's 5 mm x 1 mm film), square (5 mm x 5 mm,
 // nu = 0.3), tapered (5 mm long, 1 mm at the clamp, 0.5 mm at the tip: FE

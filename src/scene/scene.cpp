@@ -1865,11 +1865,20 @@ std::string describe(const Scene& scene)
       out += fmt::format("  plate                  cubic B-spline, {} x {} "
                          "intervals, {} unknowns\n",
                          n[0], n[1], (n[0] + 1) * (n[1] + 3));
-    else
+    else if (!scene.plate.mesh.empty())
       out += fmt::format(
-          "  plate                  finite elements P{}, {} x {} "
-          "divisions\n",
-          scene.plate.degree, n[0], n[1]);
+          "  plate                  finite elements of degree {} "
+          "(C0 interior penalty) on {}\n",
+          scene.plate.degree, scene.plate.mesh.string());
+    else
+    {
+      // a structured rectangle: (k n_x + 1)(k n_y + 1) Lagrange nodes
+      const int k = scene.plate.degree;
+      out += fmt::format("  plate                  finite elements {}{} (C0 "
+                         "interior penalty), {} x {} rectangle, {} unknowns\n",
+                         scene.plate.quadrilaterals ? "Q" : "P", k, n[0], n[1],
+                         (k * n[0] + 1) * (k * n[1] + 1));
+    }
     out += "  time                   Newmark (average acceleration)\n";
     const long steps
         = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
