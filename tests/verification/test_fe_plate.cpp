@@ -54,6 +54,8 @@ FilmMesh film_mesh(MPI_Comm comm, const PlateGeometry& g, int n,
   s.length = g.length;
   s.width = g.width;
   s.tip_width = 0.5 * g.width;
+  s.hole_centre = {0.5 * g.length, 0.5 * g.width};
+  s.hole_radius = 0.25 * std::min(g.length, g.width);
   FilmMeshOptions o;
   o.divisions
       = {n, std::max(1, static_cast<int>(std::lround(n * g.width / g.length)))};
@@ -213,14 +215,16 @@ TEST(PlateFe, UniformPhotoMomentBendsExactly)
   // nu = 0, M_ph = (M, 0, 0): w = -M x^2 / (2 D) makes the total moment
   // vanish everywhere, so it solves the plate on any outline clamped at
   // x = 0; P2 and P3 hold x^2 and the consistent load (with its facet
-  // terms) reproduces it to round-off: rectangle, taper, quadrilaterals.
+  // terms) reproduces it to round-off: rectangle, taper, quadrilaterals,
+  // a film with a hole (whose edge is free as well).
   PlateGeometry g{5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.0, 0.0};
   const double M = 2.5e-3, D = rigidity(g);
   const double tip = M * g.length * g.length / (2 * D);
   for (const auto& [degree, cell, kind] :
        {std::tuple{2, CellShape::Triangle, FilmShape::Kind::Rectangle},
         std::tuple{3, CellShape::Triangle, FilmShape::Kind::Tapered},
-        std::tuple{2, CellShape::Quadrilateral, FilmShape::Kind::Tapered}})
+        std::tuple{2, CellShape::Quadrilateral, FilmShape::Kind::Tapered},
+        std::tuple{3, CellShape::Triangle, FilmShape::Kind::Hole}})
   {
     const FePlate p(MPI_COMM_WORLD, g,
                     film_mesh(MPI_COMM_WORLD, g, 10, cell, kind), {degree, 0.0},
@@ -238,6 +242,10 @@ TEST(PlateFe, UniformPhotoMomentBendsExactly)
       for (int j = -2; j <= 2; ++j)
       {
         const double y = 0.5 * g.width + half * j / 2.0;
+        if (kind == FilmShape::Kind::Hole
+            && std::hypot(x - 0.5 * g.length, y - 0.5 * g.width)
+                   <= 0.26 * g.width)
+          continue; // in the hole
         worst = std::max(
             worst, std::abs(p.evaluate(w.vec(), {x, y}) + M * x * x / (2 * D)));
       }
@@ -245,7 +253,9 @@ TEST(PlateFe, UniformPhotoMomentBendsExactly)
     std::printf("uniform photo-moment, P%d %s %s: worst |w - exact| / tip = "
                 "%.2e\n",
                 degree, cell == CellShape::Triangle ? "triangles" : "quads",
-                kind == FilmShape::Kind::Tapered ? "taper" : "rectangle",
+                kind == FilmShape::Kind::Tapered ? "taper"
+                : kind == FilmShape::Kind::Hole  ? "with a hole"
+                                                 : "rectangle",
                 worst / tip);
     EXPECT_LT(worst / tip, 1e-8);
   }
