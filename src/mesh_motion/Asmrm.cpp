@@ -73,6 +73,20 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
   // surface, not a periodic copy, not an extruded plane
   _free.assign(total, 1);
   const int sd = surface.direction;
+  // within the surface's transverse node ranges; on the surface itself
+  auto in_range = [&](const C3& c)
+  {
+    bool in = true;
+    for (int t = 0; t < 2; ++t)
+    {
+      const int e = (sd + 1 + t) % 3;
+      if (!_periodic[e])
+        in &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
+    }
+    return in;
+  };
+  auto on_surface
+      = [&](const C3& c) { return c[sd] == surface.index && in_range(c); };
   for (std::int64_t k = 0; k <= _n[2]; ++k)
     for (std::int64_t j = 0; j <= _n[1]; ++j)
       for (std::int64_t i = 0; i <= _n[0]; ++i)
@@ -88,15 +102,7 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
           else
             f &= c[d] > 0 && c[d] < _n[d];
         }
-        bool on_surface = c[sd] == surface.index;
-        for (int t = 0; t < 2; ++t)
-        {
-          const int e = (sd + 1 + t) % 3;
-          if (!_periodic[e])
-            on_surface
-                &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
-        }
-        _free[id(i, j, k)] = f && !on_surface;
+        _free[id(i, j, k)] = f && !on_surface(c);
       }
   _surface = surface;
   // a node is a copy if it is the image of another (periodic end, extruded
@@ -133,14 +139,7 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
         const std::int64_t dn = std::abs(c[sd] - surface.index);
         const std::int64_t room
             = c[sd] < surface.index ? surface.index : _n[sd] - surface.index;
-        bool near = dn <= nl && 2 * dn < room;
-        for (int t = 0; t < 2; ++t)
-        {
-          const int e = (sd + 1 + t) % 3;
-          if (!_periodic[e])
-            near &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
-        }
-        if (!near)
+        if (dn > nl || 2 * dn >= room || !in_range(c))
           continue;
         C3 p = c;
         p[sd] = surface.index;
@@ -194,15 +193,7 @@ Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
         const auto q = id(i, j, k);
         if (_free[q] || is_copy(c))
           continue;
-        bool on_surface = c[sd] == surface.index;
-        for (int t = 0; t < 2; ++t)
-        {
-          const int e = (sd + 1 + t) % 3;
-          if (!_periodic[e])
-            on_surface
-                &= c[e] >= surface.range[t][0] && c[e] <= surface.range[t][1];
-        }
-        if (on_surface)
+        if (on_surface(c))
           continue;
         Slider s{q, 0, {}};
         C3 in = c;
