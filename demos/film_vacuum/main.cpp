@@ -33,7 +33,7 @@
 // ## Expected output (default scene)
 //
 //   first mode 465.42 Hz; steady tip amplitude 1.128 mm at a phase lag of
-//   1.517 rad behind the light; static tip deflection under full light
+//   1.513 rad behind the light; static tip deflection under full light
 //   -1.777 mm; photo work 1.77 uJ per cycle, all dissipated by the film's
 //   damping in vacuum. Files in out/film_vacuum/.
 #include "common/Runtime.h"

@@ -16,25 +16,61 @@ Harmonic harmonic(std::span<const double> t, std::span<const double> y,
 {
   LCEFSI_CHECK(t.size() == y.size() && t.size() >= 2 && t1 > t0,
                "harmonic: need matching samples and t1 > t0");
-  // Trapezoid sums of y, y sin, y cos over samples inside [t0, t1].
-  double s0 = 0.0, ss = 0.0, sc = 0.0, span = 0.0;
+  // Least squares y ~ m + a sin + b cos over exactly [t0, t1]: the sample
+  // intervals clipped to the window (y linear between samples), products
+  // by the trapezoid rule. A projection over the samples inside the window
+  // alone would let the mean leak into a and b where the window's ends fall
+  // between samples.
+  double g[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, r[3] = {0, 0, 0};
+  double span = 0.0;
+  auto add = [&](double ta, double ya, double tb, double yb)
+  {
+    const double h = tb - ta;
+    const double pa[3] = {1.0, std::sin(omega * ta + phase_ref),
+                          std::cos(omega * ta + phase_ref)};
+    const double pb[3] = {1.0, std::sin(omega * tb + phase_ref),
+                          std::cos(omega * tb + phase_ref)};
+    for (int j = 0; j < 3; ++j)
+    {
+      r[j] += 0.5 * h * (ya * pa[j] + yb * pb[j]);
+      for (int k = 0; k < 3; ++k)
+        g[j][k] += 0.5 * h * (pa[j] * pa[k] + pb[j] * pb[k]);
+    }
+    span += h;
+  };
   for (std::size_t i = 1; i < t.size(); ++i)
   {
-    if (t[i - 1] < t0 - 1e-12 * std::abs(t1)
-        || t[i] > t1 + 1e-12 * std::abs(t1))
+    const double ta = std::max(t[i - 1], t0), tb = std::min(t[i], t1);
+    if (tb <= ta)
       continue;
-    const double dt = t[i] - t[i - 1];
-    const double a0 = omega * t[i - 1] + phase_ref,
-                 a1 = omega * t[i] + phase_ref;
-    s0 += 0.5 * dt * (y[i - 1] + y[i]);
-    ss += 0.5 * dt * (y[i - 1] * std::sin(a0) + y[i] * std::sin(a1));
-    sc += 0.5 * dt * (y[i - 1] * std::cos(a0) + y[i] * std::cos(a1));
-    span += dt;
+    const double d = t[i] - t[i - 1];
+    auto at = [&](double s)
+    { return y[i - 1] + (y[i] - y[i - 1]) * (s - t[i - 1]) / d; };
+    add(ta, at(ta), tb, at(tb));
   }
   LCEFSI_CHECK(span > 0.0, "harmonic: no samples in [{}, {}] s", t0, t1);
-  const double mean = s0 / span;
-  const double a = 2.0 * ss / span, b = 2.0 * sc / span;
-  return {mean, std::hypot(a, b), std::atan2(b, a)};
+  // 3 x 3 normal equations by Cramer's rule
+  auto det3 = [](const double m[3][3])
+  {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+           - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+           + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double det = det3(g);
+  LCEFSI_CHECK(std::abs(det) > 1e-14 * span * span * span,
+               "harmonic: the window [{}, {}] s is too short for omega = {} "
+               "rad/s",
+               t0, t1, omega);
+  double c[3];
+  for (int j = 0; j < 3; ++j)
+  {
+    double m[3][3];
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q)
+        m[p][q] = q == j ? r[p] : g[p][q];
+    c[j] = det3(m) / det;
+  }
+  return {c[0], std::hypot(c[1], c[2]), std::atan2(c[2], c[1])};
 }
 
 std::optional<double> crossing_period(std::span<const double> t,

@@ -21,8 +21,9 @@ struct Harmonic
   double phase;
 };
 
-/// @brief Fourier projection of y on sin/cos(omega t + phase_ref) over
-/// [t0, t1] by the trapezoid rule; [t0, t1] should span whole periods.
+/// @brief Least-squares fit of mean + sin/cos(omega t + phase_ref) to y over
+/// exactly [t0, t1] (samples linear between them, trapezoid rule); for a
+/// window of whole periods it is the Fourier projection.
 /// @param[in] t Sample times [s], increasing
 /// @param[in] y Samples
 /// @param[in] omega Angular frequency [rad/s]

@@ -135,6 +135,13 @@ struct MeshMotionParameters
   bool slide = true;
 };
 
+/// Time integration of the structure.
+enum class TimeScheme
+{
+  Newmark,         ///< Newmark with time.newmark_beta, time.newmark_gamma
+  GeneralizedAlpha ///< Chung-Hulbert generalised-alpha with time.rho_infinity
+};
+
 struct TimeParameters
 {
   /// Physical time step [s]
@@ -145,6 +152,10 @@ struct TimeParameters
   double newmark_beta = 0.25;
   /// Newmark gamma [-]
   double newmark_gamma = 0.5;
+  /// The structure's time scheme
+  TimeScheme scheme = TimeScheme::Newmark;
+  /// generalized_alpha: spectral radius at omega dt -> infinity [-]
+  double rho_infinity = 0.8;
 };
 
 enum class FluidGridType

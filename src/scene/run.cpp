@@ -687,6 +687,8 @@ RunResult run(const Scene& s)
   time::NewmarkParameters np;
   np.beta = s.time.newmark_beta;
   np.gamma = s.time.newmark_gamma;
+  if (s.time.scheme == TimeScheme::GeneralizedAlpha)
+    np = time::NewmarkParameters::generalized_alpha(s.time.rho_infinity);
   time::Newmark integrator(plate->mass(), plate->damping(), plate->stiffness(),
                            np);
   Vector u0 = wrap(plate->create_vector()), v0 = wrap(plate->create_vector());

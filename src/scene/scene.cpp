@@ -394,6 +394,9 @@ const Choices<photo::ScheduleKind> schedules
 const Choices<MeshMotion> mesh_motions = {{"asmrm", MeshMotion::Asmrm},
                                           {"algebraic", MeshMotion::Algebraic},
                                           {"none", MeshMotion::None}};
+const Choices<TimeScheme> time_schemes
+    = {{"newmark", TimeScheme::Newmark},
+       {"generalized_alpha", TimeScheme::GeneralizedAlpha}};
 const Choices<Coupling> couplings = {{"strong", Coupling::Strong},
                                      {"weak", Coupling::Weak},
                                      {"one_way", Coupling::OneWay},
@@ -918,6 +921,16 @@ std::vector<KeySpec> make_specs()
   k.push_back(real_key("time.newmark_gamma", LCEFSI_REF(time.newmark_gamma), "",
                        Bounds{Bounds::Kind::Closed, 0.5, 1.0},
                        "Newmark gamma (0.5: no numerical damping)"));
+  k.push_back(enum_key<TimeScheme>(
+      "time.scheme", time_schemes,
+      [](Draft& d, TimeScheme t) { d.scene.time.scheme = t; },
+      [](const Draft& d) { return d.scene.time.scheme; },
+      "structure: newmark, or generalized_alpha (second order, damps the "
+      "modes above 1/dt to rho_infinity a step)"));
+  k.push_back(real_key("time.rho_infinity", LCEFSI_REF(time.rho_infinity), "",
+                       Bounds{Bounds::Kind::Closed, 0.0, 1.0},
+                       "generalized_alpha: spectral radius at omega dt -> "
+                       "infinity (1: none, 0: most)"));
   // [output]
   k.push_back({"output.dir", "", "a non-empty path",
                "output folder (--out overrides it)",
@@ -1247,6 +1260,14 @@ void cross_checks(Draft& d, const std::string& where,
         "{}: keys 'light.mean' = {} and 'light.amplitude' = {} make the light "
         "intensity negative; allowed: amplitude <= mean",
         where, s.light.mean, s.light.amplitude));
+  if (s.time.scheme == TimeScheme::GeneralizedAlpha)
+    for (const char* key : {"time.newmark_beta", "time.newmark_gamma"})
+      if (given.count(key))
+        errors.push_back(fmt::format(
+            "{}: key '{}' is set with time.scheme = \"generalized_alpha\", "
+            "which derives beta and gamma from time.rho_infinity; allowed: "
+            "one of the two",
+            where, key));
   if (s.time.dt > s.time.end)
     errors.push_back(fmt::format(
         "{}: key 'time.dt' = {} exceeds 'time.end' = {}; allowed: dt <= end",

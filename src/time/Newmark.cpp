@@ -36,27 +36,53 @@ double norm(Mat a)
 Newmark::Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p)
     : _m(mass), _q(damping), _k(stiffness), _p(p), _u(duplicate(mass)),
       _v(duplicate(mass)), _a(duplicate(mass)), _u_pred(duplicate(mass)),
-      _v_pred(duplicate(mass)), _r(duplicate(mass)), _w(duplicate(mass))
+      _v_pred(duplicate(mass)), _r(duplicate(mass)), _w(duplicate(mass)),
+      _u_n(duplicate(mass)), _v_n(duplicate(mass)), _a_n(duplicate(mass)),
+      _f_n(duplicate(mass)), _u_i(duplicate(mass)), _v_i(duplicate(mass)),
+      _a_i(duplicate(mass)), _f_i(duplicate(mass))
 {
   LCEFSI_CHECK(p.beta > 0.0 && p.beta <= 0.5 && p.gamma >= 0.5
                    && p.gamma <= 1.0,
                "Newmark: beta = {} must be in (0, 0.5] and gamma = {} in "
                "[0.5, 1]",
                p.beta, p.gamma);
+  // unconditional stability of generalised-alpha: alpha_m <= alpha_f <= 1/2
+  LCEFSI_CHECK(p.alpha_f >= 0.0 && p.alpha_f <= 0.5 && p.alpha_m <= p.alpha_f
+                   && p.alpha_m > -1.0,
+               "Newmark: alpha_m = {} and alpha_f = {}; allowed: -1 < "
+               "alpha_m <= alpha_f <= 1/2",
+               p.alpha_m, p.alpha_f);
   _norm_m = norm(mass);
   _norm_q = norm(damping);
   _norm_k = norm(stiffness);
 }
 
+NewmarkParameters NewmarkParameters::generalized_alpha(double rho_inf)
+{
+  LCEFSI_CHECK(rho_inf >= 0.0 && rho_inf <= 1.0,
+               "generalised-alpha: rho_infinity = {}; allowed: 0 <= rho <= 1",
+               rho_inf);
+  NewmarkParameters p;
+  p.alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+  p.alpha_f = rho_inf / (rho_inf + 1.0);
+  p.gamma = 0.5 - p.alpha_m + p.alpha_f;
+  const double s = 1.0 - p.alpha_m + p.alpha_f;
+  p.beta = 0.25 * s * s;
+  return p;
+}
+
 void Newmark::factorize(double dt)
 {
-  // S = M + gamma dt Q + beta dt^2 K; the plate's matrices share a pattern.
+  // S = (1 - am) M + (1 - af) (gamma dt Q + beta dt^2 K); the plate's
+  // matrices share a pattern.
+  const double cf = 1.0 - _p.alpha_f;
   Mat s;
   LCEFSI_PETSC_CHECK(MatDuplicate(_k, MAT_COPY_VALUES, &s));
-  LCEFSI_PETSC_CHECK(MatScale(s, _p.beta * dt * dt));
-  LCEFSI_PETSC_CHECK(MatAXPY(s, 1.0, _m, SUBSET_NONZERO_PATTERN));
+  LCEFSI_PETSC_CHECK(MatScale(s, cf * _p.beta * dt * dt));
+  LCEFSI_PETSC_CHECK(MatAXPY(s, 1.0 - _p.alpha_m, _m, SUBSET_NONZERO_PATTERN));
   if (_q)
-    LCEFSI_PETSC_CHECK(MatAXPY(s, _p.gamma * dt, _q, SUBSET_NONZERO_PATTERN));
+    LCEFSI_PETSC_CHECK(
+        MatAXPY(s, cf * _p.gamma * dt, _q, SUBSET_NONZERO_PATTERN));
   _s.emplace(s, false);
   MPI_Comm comm;
   LCEFSI_PETSC_CHECK(
@@ -90,13 +116,14 @@ void Newmark::initialize(Vec u0, Vec v0, Vec f0)
   LCEFSI_PETSC_CHECK(KSPSetOperators(lu.ksp(), _m, _m));
   petsc::solve_checked(lu.ksp(), rhs, _a.vec(),
                        "Newmark: initial acceleration M a0 = f0 - Q v0 - K u0");
+  LCEFSI_PETSC_CHECK(VecCopy(f0, _f_n.vec()));
   _steps = 0;
 }
 
-double Newmark::residual(Vec a, Vec u, Vec v, Vec f, Vec r)
+double Newmark::residual(Vec a, Vec u, Vec v, Vec f, Vec r, double scale)
 {
   // r = M a + Q v + K u - f; returns the normwise backward error
-  // |r| / (|M| |a| + |Q| |v| + |K| |u| + |f|)
+  // |r| / (|M| |a| + |Q| |v| + |K| |u| + |f|), or |r| / scale if given
   Vec w = _w.vec();
   LCEFSI_PETSC_CHECK(MatMult(_m, a, r));
   LCEFSI_PETSC_CHECK(MatMult(_k, u, w));
@@ -107,8 +134,8 @@ double Newmark::residual(Vec a, Vec u, Vec v, Vec f, Vec r)
     LCEFSI_PETSC_CHECK(VecAXPY(r, 1.0, w));
   }
   LCEFSI_PETSC_CHECK(VecAXPY(r, -1.0, f));
-  const double scale
-      = _norm_m * norm(a) + _norm_q * norm(v) + _norm_k * norm(u) + norm(f);
+  if (scale <= 0.0)
+    scale = _norm_m * norm(a) + _norm_q * norm(v) + _norm_k * norm(u) + norm(f);
   const double rn = norm(r);
   return scale > 0.0 ? rn / scale : rn;
 }
@@ -128,11 +155,42 @@ int Newmark::step(double dt, Vec f_next)
   LCEFSI_PETSC_CHECK(VecAXPY(vp, dt * (1.0 - _p.gamma), a));
   // Newton on a_{n+1}, starting from a_n: a <- a - S^{-1} R(a). For the
   // linear plate the first iteration is exact up to round-off.
+  const bool alpha = _p.alpha_m != 0.0 || _p.alpha_f != 0.0;
+  double a_n_norm = 0.0, u_n_norm = 0.0, v_n_norm = 0.0, f_n_norm = 0.0;
+  if (alpha)
+  {
+    LCEFSI_PETSC_CHECK(VecCopy(u, _u_n.vec()));
+    LCEFSI_PETSC_CHECK(VecCopy(v, _v_n.vec()));
+    LCEFSI_PETSC_CHECK(VecCopy(a, _a_n.vec()));
+    // f at the balance level, fixed for the step
+    LCEFSI_PETSC_CHECK(VecAXPBYPCZ(_f_i.vec(), 1.0 - _p.alpha_f, _p.alpha_f,
+                                   0.0, f_next, _f_n.vec()));
+    a_n_norm = norm(a);
+    u_n_norm = norm(u);
+    v_n_norm = norm(v);
+    f_n_norm = norm(_f_n.vec());
+  }
+  // x_i = (1 - alpha) x_{n+1} + alpha x_n
+  auto level = [](Vec out, double al, Vec next, Vec old)
+  { LCEFSI_PETSC_CHECK(VecAXPBYPCZ(out, 1.0 - al, al, 0.0, next, old)); };
   auto update = [&]()
   {
     LCEFSI_PETSC_CHECK(VecWAXPY(u, b, a, up));
     LCEFSI_PETSC_CHECK(VecWAXPY(v, g, a, vp));
-    return residual(a, u, v, f_next, r);
+    if (!alpha)
+      return residual(a, u, v, f_next, r);
+    level(_a_i.vec(), _p.alpha_m, a, _a_n.vec());
+    level(_u_i.vec(), _p.alpha_f, u, _u_n.vec());
+    level(_v_i.vec(), _p.alpha_f, v, _v_n.vec());
+    // the backward error against the terms of both levels: the balance
+    // level of an alternating stiff mode can be near zero
+    const double am = _p.alpha_m, af = _p.alpha_f;
+    const double scale
+        = _norm_m * (std::abs(1 - am) * norm(a) + std::abs(am) * a_n_norm)
+          + _norm_q * ((1 - af) * norm(v) + af * v_n_norm)
+          + _norm_k * ((1 - af) * norm(u) + af * u_n_norm)
+          + (1 - af) * norm(f_next) + af * f_n_norm;
+    return residual(_a_i.vec(), _u_i.vec(), _v_i.vec(), _f_i.vec(), r, scale);
   };
   double rel = update();
   int it = 0;
@@ -157,6 +215,7 @@ int Newmark::step(double dt, Vec f_next)
   }
   ++_steps;
   _last_residual = rel;
+  LCEFSI_PETSC_CHECK(VecCopy(f_next, _f_n.vec()));
   return it;
 }
 

@@ -9,15 +9,30 @@
 namespace lcefsi::time
 {
 
-/// Newmark parameters; average acceleration (beta = 1/4, gamma = 1/2) is
-/// second-order, unconditionally stable and conserves the energy of a free
-/// undamped linear system.
+/// Newmark parameters; average acceleration (beta = 1/4, gamma = 1/2,
+/// alpha_m = alpha_f = 0) is second-order, unconditionally stable and
+/// conserves the energy of a free undamped linear system, but leaves the
+/// modes far above 1/dt undamped (its spectral radius is 1 there).
+/// generalized_alpha(rho_inf) damps them to rho_inf per step and stays
+/// second order (Chung and Hulbert 1993).
 struct NewmarkParameters
 {
   /// beta [-]
   double beta = 0.25;
   /// gamma [-]
   double gamma = 0.5;
+  /// Generalised-alpha weights [-]: the balance holds at the levels
+  /// a_{n+1-alpha_m}, (u, v, f)_{n+1-alpha_f}; 0 = Newmark
+  double alpha_m = 0.0;
+  double alpha_f = 0.0;
+
+  /// @brief The generalised-alpha method with spectral radius rho_inf at
+  /// omega dt -> infinity (Chung and Hulbert 1993, Eqs. 25 and 17):
+  /// alpha_m = (2 rho - 1) / (rho + 1), alpha_f = rho / (rho + 1),
+  /// gamma = 1/2 - alpha_m + alpha_f, beta = (1 - alpha_m + alpha_f)^2 / 4.
+  /// rho_inf = 1 is the trapezoidal rule at the mid-level (no dissipation).
+  /// @throws lcefsi::Error unless 0 <= rho_inf <= 1
+  static NewmarkParameters generalized_alpha(double rho_inf);
   /// Newton-Raphson: tolerance on the normwise backward error of the step,
   /// |R| / (|M| |a| + |Q| |v| + |K| |u| + |f|) (infinity norms); a direct
   /// solve reaches ~1e-16 whatever the conditioning
@@ -26,17 +41,19 @@ struct NewmarkParameters
   int max_iterations = 10;
 };
 
-/// @brief Newmark time integration of M a + Q v + K u = f(t), with a
-/// Newton-Raphson loop on the residual in each step.
+/// @brief Newmark (and generalised-alpha) time integration of
+/// M a + Q v + K u = f(t), with a Newton-Raphson loop on the residual in
+/// each step.
 ///
 /// Step n -> n+1 with unknown a_{n+1}:
 ///   u_{n+1} = u_n + dt v_n + dt^2 [(1/2 - beta) a_n + beta a_{n+1}],
 ///   v_{n+1} = v_n + dt [(1 - gamma) a_n + gamma a_{n+1}],
-///   R(a_{n+1}) = M a_{n+1} + Q v_{n+1} + K u_{n+1} - f_{n+1} = 0,
-/// solved by a <- a - S^{-1} R with S = M + gamma dt Q + beta dt^2 K (the
-/// exact Jacobian: one iteration for a linear plate; the loop stays for
-/// nonlinear extensions). S is factorised by LU (KSP prefix "newmark_") once
-/// per step size.
+///   R(a_{n+1}) = M a_{n+1-am} + Q v_{n+1-af} + K u_{n+1-af} - f_{n+1-af},
+/// x_{n+1-alpha} = (1 - alpha) x_{n+1} + alpha x_n (am = af = 0: Newmark),
+/// solved by a <- a - S^{-1} R with S = (1 - am) M + (1 - af) (gamma dt Q +
+/// beta dt^2 K) (the exact Jacobian: one iteration for a linear plate; the
+/// loop stays for nonlinear extensions). S is factorised by LU (KSP prefix
+/// "newmark_") once per step size.
 ///
 /// @note The matrices are not owned; they must outlive the integrator.
 class Newmark
@@ -72,12 +89,14 @@ public:
 
 private:
   void factorize(double dt);
-  double residual(Vec a, Vec u, Vec v, Vec f, Vec r);
+  double residual(Vec a, Vec u, Vec v, Vec f, Vec r, double scale = 0.0);
 
   Mat _m, _q, _k;
   double _norm_m = 0.0, _norm_q = 0.0, _norm_k = 0.0;
   NewmarkParameters _p;
   dolfinx::la::petsc::Vector _u, _v, _a, _u_pred, _v_pred, _r, _w;
+  /// level n and the balance level (generalised-alpha only)
+  dolfinx::la::petsc::Vector _u_n, _v_n, _a_n, _f_n, _u_i, _v_i, _a_i, _f_i;
   std::optional<dolfinx::la::petsc::Matrix> _s;
   std::optional<dolfinx::la::petsc::KrylovSolver> _solver;
   double _dt = 0.0;

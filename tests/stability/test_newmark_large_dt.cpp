@@ -8,6 +8,7 @@
 #include "plate/modes.h"
 #include "time/Newmark.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
@@ -54,4 +55,77 @@ TEST(StabilityNewmark, UndampedHugeStepConservesEnergy)
 TEST(StabilityNewmark, DampedHugeStepNeverGainsEnergy)
 {
   run(2.5e-4, 10.0, false);
+}
+
+// Generalised-alpha with steps far beyond every period (dt = 10 T_1, so
+// omega dt >= 63 for every mode): the energy falls a step by the square of
+// the spectral radius of the method's amplification matrix at omega_1 dt
+// (the slowest mode), which tends to rho_inf as omega dt grows; rho_inf = 1
+// conserves it like the trapezoidal rule.
+namespace
+{
+/// Spectral radius of generalised-alpha on u'' + omega^2 u = 0 at
+/// Omega = omega dt: the step (u, dt v, dt^2 a) -> next, solved for a_{n+1}
+/// from (1 - am) a1 + am a + omega^2 ((1 - af) u1 + af u) = 0.
+double spectral_radius(const time::NewmarkParameters& p, double omega_dt)
+{
+  const double o2 = omega_dt * omega_dt, b = p.beta, g = p.gamma;
+  const double am = p.alpha_m, af = p.alpha_f;
+  Eigen::Matrix3d A;
+  for (int c = 0; c < 3; ++c)
+  {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    x[c] = 1.0; // (u, dt v, dt^2 a)
+    const double a1
+        = -(am * x[2] + o2 * (x[0] + (1 - af) * (x[1] + (0.5 - b) * x[2])))
+          / (1 - am + o2 * (1 - af) * b);
+    A(0, c) = x[0] + x[1] + (0.5 - b) * x[2] + b * a1;
+    A(1, c) = x[1] + (1 - g) * x[2] + g * a1;
+    A(2, c) = a1;
+  }
+  return Eigen::EigenSolver<Eigen::Matrix3d>(A)
+      .eigenvalues()
+      .cwiseAbs()
+      .maxCoeff();
+}
+} // namespace
+
+TEST(StabilityNewmark, GeneralizedAlphaDampsStepsBeyondEveryPeriod)
+{
+  SplinePlate p({5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.33, 0.0}, {16, 8});
+  const auto modes = natural_modes(p, 2);
+  const double dt = 10.0 * 2 * std::numbers::pi / modes[0].omega;
+  for (double rho : {1.0, 0.8, 0.5})
+  {
+    const auto params = time::NewmarkParameters::generalized_alpha(rho);
+    Vector u0(p.create_vector(), false), v0(p.create_vector(), false),
+        zero(p.create_vector(), false);
+    VecWAXPY(u0.vec(), 1.0, modes[1].shape.vec(), modes[0].shape.vec());
+    time::Newmark nm(p.mass(), nullptr, p.stiffness(), params);
+    nm.initialize(u0.vec(), v0.vec(), zero.vec());
+    const double e0 = test::energy(p, u0.vec(), v0.vec());
+    std::vector<double> e;
+    for (int n = 0; n < 200; ++n)
+    {
+      ASSERT_NO_THROW(nm.step(dt, zero.vec()));
+      e.push_back(test::energy(p, nm.u(), nm.v()));
+      ASSERT_TRUE(std::isfinite(e.back()));
+    }
+    // the amplitude ratio a step over the last 20 steps
+    const double ratio = std::pow(e[199] / e[179], 1.0 / 40.0);
+    const double radius = spectral_radius(params, modes[0].omega * dt);
+    std::printf("generalised-alpha rho_inf %.1f, dt = 10 T_1: E_200 / E_0 = "
+                "%.2e, amplitude ratio a step %.5f, spectral radius at "
+                "omega_1 dt %.5f (at 1e6: %.5f)\n",
+                rho, e[199] / e0, ratio, radius, spectral_radius(params, 1e6));
+    EXPECT_NEAR(spectral_radius(params, 1e6), rho, 1e-3);
+    if (rho == 1.0)
+      // round-off of a step ~ eps cond(S) ~ 1e-7, over 200 steps
+      EXPECT_NEAR(e[199] / e0, 1.0, 2e-5);
+    else
+      // measured 0.2 % (0.8) and 0.34 % (0.5): near Omega = infinity the
+      // three eigenvalues nearly coincide, so the ratio approaches the
+      // radius slowly, like n^(2/n)
+      EXPECT_NEAR(ratio / radius, 1.0, 1e-2);
+  }
 }

@@ -31,3 +31,40 @@ TEST(Signal, HarmonicOfAKnownSine)
   EXPECT_NEAR(lo, -1.7, 1e-3);
   EXPECT_NEAR(hi, 2.3, 1e-3);
 }
+
+TEST(Signal, HarmonicOnAWindowThatSamplesDoNotAlign)
+{
+  // A run's steady window spans whole light periods, but its ends fall
+  // between samples: a large mean (a lit film's static offset) must not
+  // leak into the amplitude. y = -0.9 + 1.1 sin(w t + 0.4), dt = 2e-5 s,
+  // period 1/464 s, window of 4 periods ending at a sample. The projection
+  // over the samples inside the window alone was off by 1e-3 relative
+  // (mean * dt / window); a least-squares fit over the exact window is
+  // good to the trapezoid rule's O(dt^2).
+  const double f = 464.03, w = 2 * std::numbers::pi * f, dt = 2e-5;
+  double worst_mean = 0.0, worst_amplitude = 0.0, worst_phase = 0.0;
+  for (int k = 0; k < 16; ++k)
+  {
+    const double phi = 0.4 + 2 * std::numbers::pi * k / 16;
+    std::vector<double> t, y;
+    for (int i = 0; i <= 1000; ++i)
+    {
+      t.push_back(i * dt);
+      y.push_back(-0.9 + 1.1 * std::sin(w * t.back() + phi));
+    }
+    const double t1 = t.back(), t0 = t1 - 4.0 / f;
+    const auto h = signal::harmonic(t, y, w, 0.0, t0, t1);
+    worst_mean = std::max(worst_mean, std::abs(h.mean + 0.9));
+    worst_amplitude
+        = std::max(worst_amplitude, std::abs(h.amplitude / 1.1 - 1));
+    worst_phase = std::max(
+        worst_phase,
+        std::abs(std::remainder(h.phase - phi, 2 * std::numbers::pi)));
+  }
+  std::printf("unaligned window: worst mean error %.1e, amplitude %.1e, "
+              "phase %.1e rad\n",
+              worst_mean, worst_amplitude, worst_phase);
+  EXPECT_LT(worst_mean, 1e-5);
+  EXPECT_LT(worst_amplitude, 2e-5);
+  EXPECT_LT(worst_phase, 1e-5);
+}

@@ -5,6 +5,7 @@
 // conservation, second order in dt, modal damping decay.
 #include "../common/ConvergenceTable.h"
 #include "../common/plate_helpers.h"
+#include "common/error.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
 #include "time/Newmark.h"
@@ -97,6 +98,58 @@ TEST(Newmark, SecondOrderInTime)
   t.print();
   EXPECT_GT(t.fitted_order(), 1.8);
   EXPECT_LT(t.fitted_order(), 2.2);
+}
+
+TEST(Newmark, GeneralizedAlphaIsSecondOrder)
+{
+  // The same free vibration with generalised-alpha (rho_inf = 0.8): still
+  // second order (its dissipation of the resolved modes is O((omega dt)^3)
+  // per step)
+  SplinePlate p(film(0.0), {8, 4});
+  const Eigen::MatrixXd M = test::dense(p.mass()),
+                        K = test::dense(p.stiffness());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M);
+  const Eigen::VectorXd phi1 = es.eigenvectors().col(0);
+  const double om1 = std::sqrt(es.eigenvalues()[0]);
+  const Point tip = {5e-3, 0.5e-3};
+  Vector u0(p.create_vector(), false), v0(p.create_vector(), false),
+      zero(p.create_vector(), false);
+  test::assign(u0.vec(), phi1);
+  const double w1 = p.evaluate(u0.vec(), tip);
+  const double t_end = 1.37 * 2 * std::numbers::pi / om1;
+  const double exact = w1 * std::cos(om1 * t_end);
+  test::ConvergenceTable t("generalised-alpha (rho 0.8) tip error, relative");
+  for (int steps : {200, 400, 800, 1600})
+  {
+    time::Newmark nm(p.mass(), nullptr, p.stiffness(),
+                     time::NewmarkParameters::generalized_alpha(0.8));
+    nm.initialize(u0.vec(), v0.vec(), zero.vec());
+    for (int k = 0; k < steps; ++k)
+      nm.step(t_end / steps, zero.vec());
+    t.add(steps, std::abs(p.evaluate(nm.u(), tip) - exact) / std::abs(w1));
+  }
+  t.print();
+  EXPECT_GT(t.fitted_order(), 1.8);
+  EXPECT_LT(t.fitted_order(), 2.2);
+}
+
+TEST(Newmark, GeneralizedAlphaParameters)
+{
+  // Chung and Hulbert (1993): rho_inf = 1 is the trapezoidal rule
+  // (beta 1/4, gamma 1/2, alpha_m = alpha_f = 1/2); rho_inf = 0 is the
+  // asymptotically annihilating case (alpha_m = -1, alpha_f = 0, gamma 3/2,
+  // beta 1)
+  const auto one = time::NewmarkParameters::generalized_alpha(1.0);
+  EXPECT_DOUBLE_EQ(one.alpha_m, 0.5);
+  EXPECT_DOUBLE_EQ(one.alpha_f, 0.5);
+  EXPECT_DOUBLE_EQ(one.gamma, 0.5);
+  EXPECT_DOUBLE_EQ(one.beta, 0.25);
+  const auto zero = time::NewmarkParameters::generalized_alpha(0.0);
+  EXPECT_DOUBLE_EQ(zero.alpha_m, -1.0);
+  EXPECT_DOUBLE_EQ(zero.alpha_f, 0.0);
+  EXPECT_DOUBLE_EQ(zero.gamma, 1.5);
+  EXPECT_DOUBLE_EQ(zero.beta, 1.0);
+  EXPECT_THROW(time::NewmarkParameters::generalized_alpha(1.5), Error);
 }
 
 TEST(Newmark, DampedDecayMatchesModalDampingRatio)
