@@ -6,8 +6,8 @@
 # resonant-amplitude error against one Newmark step's time, into
 # docs/plate_compare.png. Tables: out/plate_compare/plate_compare_*.md/.csv.
 # Newmark at dt = 5e-6 s (4000 steps): the resonant amplitude's time error
-# is then about 2e-4 (4e-4 at the scenes' 2e-5 s), measured with splines
-# 64 x 16 against dt = 1.25e-6 s. About 15 minutes on one core.
+# is then about 2e-5 (3e-4 at the scenes' 2e-5 s). About 15 minutes on one
+# core.
 # Usage: bench/plate_compare.sh [BUILD_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

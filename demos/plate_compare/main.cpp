@@ -15,9 +15,9 @@
 // and reports, with the number of unknowns and the wall times of assembly,
 // modes and one Newmark step: the first five natural frequencies, the static
 // tip deflection under full light and the steady resonant tip amplitude
-// under the sine light. The amplitude carries Newmark's time error, which
-// depends on the discretisation's stiff modes: about 4e-4 at the scene's
-// dt = 2e-5 s, 2e-4 at 5e-6 s (bench/plate_compare.sh uses 5e-6 s). Errors are
+// under the sine light. The amplitude carries Newmark's time error: about
+// 3e-4 at the scene's dt = 2e-5 s, 2e-5 at 5e-6 s (bench/plate_compare.sh
+// uses 5e-6 s). Errors are
 // against the finest FE P3 case (the reference, last in the list); for the
 // square also against the converged values of
 // tests/data/square_cantilever_plate.csv (Om_k, nu = 0.3).
