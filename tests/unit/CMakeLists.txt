@@ -40,7 +40,8 @@ foreach(case typo_key:thicknes negative_thickness:film.thickness
              fluid_motion:fluid.motion.wall.*names.no.wall
              fe_no_clamp:plate.mesh.*no.edge.on.x.=.0
              fe_unreadable:plate.mesh.*film_unreadable.msh
-             fe_degree:plate.degree.*1)
+             fe_degree:plate.degree.*1
+             time_scheme:time.newmark_beta.*generalized_alpha)
   string(REPLACE ":" ";" _pair ${case})
   list(GET _pair 0 _name)
   list(GET _pair 1 _key)
