@@ -82,7 +82,9 @@ int main(int argc, char** argv)
   std::string out = "out/plate_compare";
   bool smoke = false;
   double dt = 0.0;
+  std::vector<std::string> extra;
   app.add_option("--out", out, "Output folder");
+  app.add_option("--set", extra, "Override a scene key in every case");
   app.add_option("--dt", dt,
                  "Newmark time step [s] (default: the scene's 2e-5 s)");
   app.add_flag("--smoke", smoke, "Three coarse cases, 50 steps each");
@@ -125,6 +127,7 @@ int main(int argc, char** argv)
         set.push_back("time.end=1e-3");
       if (dt > 0.0)
         set.push_back(fmt::format("time.dt={}", dt));
+      set.insert(set.end(), extra.begin(), extra.end());
       if (c.fe)
       {
         set.push_back(fmt::format("plate.degree={}", c.degree));
