@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/petsc.h"
 #include "common/solver.h"
+#include "plate/modes.h"
 
 #include "plate_P2.h"
 #include "plate_P3.h"
@@ -19,7 +20,6 @@
 #include <dolfinx/fem/petsc.h>
 #include <dolfinx/geometry/utils.h>
 #include <dolfinx/io/cells.h>
-#include <slepceps.h>
 #include <xtensor/xview.hpp>
 
 #include <algorithm>
@@ -201,51 +201,6 @@ Mat assemble(
   return A;
 }
 
-/// The lowest eigenvalues of K x = lambda M x (shift-and-invert about 0).
-std::vector<double> lowest_eigenvalues(Mat K, Mat M, int n, bool hermitian)
-{
-  MPI_Comm comm;
-  LCEFSI_PETSC_CHECK(
-      PetscObjectGetComm(reinterpret_cast<PetscObject>(K), &comm));
-  EPS eps;
-  LCEFSI_PETSC_CHECK(EPSCreate(comm, &eps));
-  LCEFSI_PETSC_CHECK(EPSSetOperators(eps, K, M));
-  LCEFSI_PETSC_CHECK(EPSSetProblemType(eps, hermitian ? EPS_GHEP : EPS_GNHEP));
-  LCEFSI_PETSC_CHECK(EPSSetDimensions(eps, n, PETSC_DEFAULT, PETSC_DEFAULT));
-  LCEFSI_PETSC_CHECK(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
-  LCEFSI_PETSC_CHECK(EPSSetTarget(eps, 0.0));
-  LCEFSI_PETSC_CHECK(EPSSetTolerances(eps, 1e-12, 1000));
-  ST st;
-  LCEFSI_PETSC_CHECK(EPSGetST(eps, &st));
-  LCEFSI_PETSC_CHECK(STSetType(st, STSINVERT));
-  KSP ksp;
-  LCEFSI_PETSC_CHECK(STGetKSP(st, &ksp));
-  PC pc;
-  LCEFSI_PETSC_CHECK(KSPSetType(ksp, KSPPREONLY));
-  LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
-  LCEFSI_PETSC_CHECK(PCSetType(pc, PCLU));
-  // the saddle-point HHJ operator needs a pivoting factorisation
-  LCEFSI_PETSC_CHECK(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-  LCEFSI_PETSC_CHECK(EPSSetOptionsPrefix(eps, "plate_hhj_"));
-  LCEFSI_PETSC_CHECK(EPSSetFromOptions(eps));
-  LCEFSI_PETSC_CHECK(EPSSolve(eps));
-  PetscInt n_conv = 0;
-  LCEFSI_PETSC_CHECK(EPSGetConverged(eps, &n_conv));
-  std::vector<double> lambda;
-  for (PetscInt i = 0; i < n_conv; ++i)
-  {
-    PetscScalar kr, ki;
-    LCEFSI_PETSC_CHECK(EPSGetEigenvalue(eps, i, &kr, &ki));
-    lambda.push_back(PetscRealPart(kr));
-  }
-  EPSDestroy(&eps);
-  if (static_cast<int>(lambda.size()) < n)
-    throw Divergence(fmt::format("HHJ plate: SLEPc converged {} of {} modes",
-                                 lambda.size(), n));
-  std::sort(lambda.begin(), lambda.end());
-  lambda.resize(n);
-  return lambda;
-}
 } // namespace
 
 // ---------------------------------------------------------------------------

@@ -13,17 +13,23 @@
 namespace lcefsi::plate
 {
 
-std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
+namespace
 {
-  LCEFSI_CHECK(n_modes >= 1 && n_modes <= plate.size(),
-               "natural_modes: asked for {} modes of a plate with {} unknowns",
-               n_modes, plate.size());
-  EPS eps;
-  LCEFSI_PETSC_CHECK(EPSCreate(plate.comm(), &eps));
-  LCEFSI_PETSC_CHECK(EPSSetOperators(eps, plate.stiffness(), plate.mass()));
-  LCEFSI_PETSC_CHECK(EPSSetProblemType(eps, EPS_GHEP));
+/// SLEPc for the n lowest eigenpairs of K x = lambda M x (M semi-definite):
+/// shift-and-invert about 0 with a direct factorisation, MUMPS (pivoting)
+/// for a saddle-point K. The caller destroys the returned EPS.
+/// @throws lcefsi::Divergence when fewer than n converge
+EPS solve_lowest(Mat K, Mat M, int n, bool saddle_point,
+                 const std::string& prefix)
+{
+  MPI_Comm comm;
   LCEFSI_PETSC_CHECK(
-      EPSSetDimensions(eps, n_modes, PETSC_DEFAULT, PETSC_DEFAULT));
+      PetscObjectGetComm(reinterpret_cast<PetscObject>(K), &comm));
+  EPS eps;
+  LCEFSI_PETSC_CHECK(EPSCreate(comm, &eps));
+  LCEFSI_PETSC_CHECK(EPSSetOperators(eps, K, M));
+  LCEFSI_PETSC_CHECK(EPSSetProblemType(eps, EPS_GHEP));
+  LCEFSI_PETSC_CHECK(EPSSetDimensions(eps, n, PETSC_DEFAULT, PETSC_DEFAULT));
   LCEFSI_PETSC_CHECK(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
   LCEFSI_PETSC_CHECK(EPSSetTarget(eps, 0.0));
   // Relative eigenvalue tolerance: far below any discretisation error.
@@ -35,18 +41,55 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
   KSP ksp;
   LCEFSI_PETSC_CHECK(STGetKSP(st, &ksp));
   petsc::make_direct(ksp, "");
-  LCEFSI_PETSC_CHECK(EPSSetOptionsPrefix(eps, "plate_modes_"));
+  if (saddle_point)
+  {
+    PC pc;
+    LCEFSI_PETSC_CHECK(KSPGetPC(ksp, &pc));
+    LCEFSI_PETSC_CHECK(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  }
+  LCEFSI_PETSC_CHECK(EPSSetOptionsPrefix(eps, prefix.c_str()));
   LCEFSI_PETSC_CHECK(EPSSetFromOptions(eps));
   LCEFSI_PETSC_CHECK(EPSSolve(eps));
-
   PetscInt n_conv = 0;
   LCEFSI_PETSC_CHECK(EPSGetConverged(eps, &n_conv));
-  if (n_conv < n_modes)
+  if (n_conv < n)
   {
     EPSDestroy(&eps);
-    throw Divergence(fmt::format(
-        "natural_modes: SLEPc converged {} of {} modes", n_conv, n_modes));
+    throw Divergence(fmt::format("eigenmodes: SLEPc (options prefix {}) "
+                                 "converged {} of {} modes",
+                                 prefix, n_conv, n));
   }
+  return eps;
+}
+} // namespace
+
+std::vector<double> lowest_eigenvalues(Mat K, Mat M, int n, bool saddle_point)
+{
+  EPS eps = solve_lowest(K, M, n, saddle_point, "plate_eigenvalues_");
+  PetscInt n_conv = 0;
+  EPSGetConverged(eps, &n_conv);
+  std::vector<double> lambda;
+  for (PetscInt i = 0; i < n_conv; ++i)
+  {
+    PetscScalar kr, ki;
+    LCEFSI_PETSC_CHECK(EPSGetEigenvalue(eps, i, &kr, &ki));
+    lambda.push_back(PetscRealPart(kr));
+  }
+  EPSDestroy(&eps);
+  std::sort(lambda.begin(), lambda.end());
+  lambda.resize(n);
+  return lambda;
+}
+
+std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
+{
+  LCEFSI_CHECK(n_modes >= 1 && n_modes <= plate.size(),
+               "natural_modes: asked for {} modes of a plate with {} unknowns",
+               n_modes, plate.size());
+  EPS eps = solve_lowest(plate.stiffness(), plate.mass(), n_modes, false,
+                         "plate_modes_");
+  PetscInt n_conv = 0;
+  LCEFSI_PETSC_CHECK(EPSGetConverged(eps, &n_conv));
 
   // Free-edge points used to fix the sign of each shape.
   const std::vector<Point> edge = plate.tip_points();

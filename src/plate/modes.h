@@ -30,4 +30,12 @@ struct Mode
 /// @throws lcefsi::Divergence when SLEPc converges fewer than n_modes
 std::vector<Mode> natural_modes(const Plate& plate, int n_modes);
 
+/// @brief The n lowest eigenvalues of K x = lambda M x, ascending, by the
+/// same SLEPc solve (M symmetric positive semi-definite; a saddle-point K,
+/// such as a mixed form's, is factored by MUMPS with pivoting).
+/// @note Collective on K's communicator
+/// @throws lcefsi::Divergence when SLEPc converges fewer than n
+std::vector<double> lowest_eigenvalues(Mat K, Mat M, int n,
+                                       bool saddle_point = false);
+
 } // namespace lcefsi::plate
