@@ -704,14 +704,27 @@ RunResult run(const Scene& s)
   load_at(0.0);
   integrator.initialize(u0.vec(), v0.vec(), f.vec());
 
+  // the tip probe as a 1-row evaluation matrix, built once: w(tip) = H w
+  const std::array<plate::Point, 1> probe = {tip};
+  dolfinx::la::petsc::Matrix h_tip(plate->evaluation_matrix(probe), false);
+  Vec w_tip;
+  LCEFSI_PETSC_CHECK(MatCreateVecs(h_tip.mat(), nullptr, &w_tip));
+  Vector w_tip_owner(w_tip, false);
+  auto at_tip = [&](Vec w)
+  {
+    LCEFSI_PETSC_CHECK(MatMult(h_tip.mat(), w, w_tip));
+    PetscScalar value;
+    LCEFSI_PETSC_CHECK(VecSum(w_tip, &value)); // on every rank
+    return static_cast<double>(value);
+  };
   Probes& pr = r.probes;
   double work = 0.0;
   double fu_prev = dot(f_photo.vec(), integrator.u());
   auto record = [&](double t)
   {
     pr.time.push_back(t);
-    pr.tip_displacement.push_back(plate->evaluate(integrator.u(), tip));
-    pr.tip_velocity.push_back(plate->evaluate(integrator.v(), tip));
+    pr.tip_displacement.push_back(at_tip(integrator.u()));
+    pr.tip_velocity.push_back(at_tip(integrator.v()));
     pr.light.push_back(light.value(t));
     pr.photo_moment_x.push_back(light.value(t) * moment[0]);
     pr.photo_work.push_back(work);
