@@ -23,7 +23,6 @@
 #include <xtensor/xview.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <climits>
 #include <cmath>
 #include <numeric>
@@ -79,7 +78,6 @@ struct MeshFacts
 {
   int quadrilateral = 0;
   std::array<double, 4> bounds{};
-  double area = 0.0;
   std::vector<Point> tip;
 };
 
@@ -91,7 +89,6 @@ MeshFacts share_facts(MPI_Comm comm, const FilmMesh& fm)
   {
     f.quadrilateral = fm.cell == CellShape::Quadrilateral;
     f.bounds = fm.bounds();
-    f.area = fm.area();
     // nodes on the tip edge x = x_max: nine of them, evenly by their order
     // in y, sign the modes and read the tip deflection
     const double size
@@ -111,7 +108,6 @@ MeshFacts share_facts(MPI_Comm comm, const FilmMesh& fm)
   }
   MPI_Bcast(&f.quadrilateral, 1, MPI_INT, 0, comm);
   MPI_Bcast(f.bounds.data(), 4, MPI_DOUBLE, 0, comm);
-  MPI_Bcast(&f.area, 1, MPI_DOUBLE, 0, comm);
   int n_tip = static_cast<int>(tip_flat.size());
   MPI_Bcast(&n_tip, 1, MPI_INT, 0, comm);
   tip_flat.resize(n_tip);
@@ -221,7 +217,6 @@ struct FePlate::Impl
   std::shared_ptr<df::fem::Form<T>> a, m, L_moment, L_pressure;
   Mat K = nullptr, M = nullptr, Q = nullptr;
   std::unique_ptr<df::geometry::BoundingBoxTree> tree;
-  double assembly_seconds = 0.0;
 
   ~Impl()
   {
@@ -335,7 +330,6 @@ FePlate::FePlate(MPI_Comm comm, const PlateGeometry& g, const FilmMesh& fm,
                "{}: the film reaches x = {} m; allowed: a film on x >= 0, "
                "clamped along x = 0",
                source, b[0]);
-  const auto t0 = std::chrono::steady_clock::now();
   I.mesh = make_mesh(comm, fm, I.facts.quadrilateral != 0);
   const auto clamp = clamp_facets(*I.mesh, tol);
   const std::int64_t n_local = static_cast<std::int64_t>(clamp.size());
@@ -426,9 +420,6 @@ FePlate::FePlate(MPI_Comm comm, const PlateGeometry& g, const FilmMesh& fm,
   std::iota(cells.begin(), cells.end(), 0);
   I.tree = std::make_unique<df::geometry::BoundingBoxTree>(*I.mesh, tdim, cells,
                                                            1e-12 * size);
-  I.assembly_seconds
-      = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-            .count();
 }
 
 FePlate::~FePlate() = default;
@@ -579,16 +570,6 @@ double FePlate::flexural_rigidity() const
   const auto& g = _impl->geometry;
   return g.youngs_modulus * g.thickness * g.thickness * g.thickness
          / (12.0 * (1.0 - g.poisson_ratio * g.poisson_ratio));
-}
-
-double FePlate::area() const
-{
-  return _impl->facts.area;
-}
-
-double FePlate::assembly_seconds() const
-{
-  return _impl->assembly_seconds;
 }
 
 // ---------------------------------------------------------------------------

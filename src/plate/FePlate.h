@@ -79,10 +79,6 @@ public:
 
   /// @return Flexural rigidity D [N m]
   double flexural_rigidity() const;
-  /// @return Film area [m^2]
-  double area() const;
-  /// @return Wall time [s] of building the forms and assembling M, K
-  double assembly_seconds() const;
 
 private:
   struct Impl;
