@@ -33,6 +33,34 @@ double norm(Mat a)
 }
 } // namespace
 
+void validate(const NewmarkParameters& p)
+{
+  const bool alpha = p.alpha_m != 0.0 || p.alpha_f != 0.0;
+  if (!alpha)
+    // classical Newmark: the range of the scene keys (beta = 1/4, gamma =
+    // 1/2 is unconditionally stable; smaller beta are conditionally stable)
+    LCEFSI_CHECK(p.beta > 0.0 && p.beta <= 0.5 && p.gamma >= 0.5
+                     && p.gamma <= 1.0,
+                 "Newmark: beta = {} must be in (0, 0.5] and gamma = {} in "
+                 "[0.5, 1]",
+                 p.beta, p.gamma);
+  else
+    // unconditional stability of generalised-alpha (Chung and Hulbert 1993,
+    // Eq. 24-25, in the convention x_i = (1 - alpha) x_n+1 + alpha x_n):
+    // alpha_m <= alpha_f <= 1/2 and beta >= 1/4 + (alpha_f - alpha_m) / 2,
+    // with gamma >= 1/2; rho_inf = 0 gives alpha_m = -1, beta = 1,
+    // gamma = 3/2, outside the classical Newmark bounds but stable
+    LCEFSI_CHECK(p.alpha_m >= -1.0 && p.alpha_m <= p.alpha_f
+                     && p.alpha_f <= 0.5 && p.gamma >= 0.5
+                     && p.beta >= 0.25 + 0.5 * (p.alpha_f - p.alpha_m)
+                                      - 1e-14,
+                 "generalised-alpha: alpha_m = {}, alpha_f = {}, beta = {}, "
+                 "gamma = {}; allowed (unconditional stability): -1 <= "
+                 "alpha_m <= alpha_f <= 1/2, gamma >= 1/2, beta >= 1/4 + "
+                 "(alpha_f - alpha_m)/2",
+                 p.alpha_m, p.alpha_f, p.beta, p.gamma);
+}
+
 Newmark::Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p)
     : _m(mass), _q(damping), _k(stiffness), _p(p), _u(duplicate(mass)),
       _v(duplicate(mass)), _a(duplicate(mass)), _u_pred(duplicate(mass)),
@@ -41,17 +69,7 @@ Newmark::Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p)
       _f_n(duplicate(mass)), _u_i(duplicate(mass)), _v_i(duplicate(mass)),
       _a_i(duplicate(mass)), _f_i(duplicate(mass))
 {
-  LCEFSI_CHECK(p.beta > 0.0 && p.beta <= 0.5 && p.gamma >= 0.5
-                   && p.gamma <= 1.0,
-               "Newmark: beta = {} must be in (0, 0.5] and gamma = {} in "
-               "[0.5, 1]",
-               p.beta, p.gamma);
-  // unconditional stability of generalised-alpha: alpha_m <= alpha_f <= 1/2
-  LCEFSI_CHECK(p.alpha_f >= 0.0 && p.alpha_f <= 0.5 && p.alpha_m <= p.alpha_f
-                   && p.alpha_m > -1.0,
-               "Newmark: alpha_m = {} and alpha_f = {}; allowed: -1 < "
-               "alpha_m <= alpha_f <= 1/2",
-               p.alpha_m, p.alpha_f);
+  validate(p);
   _norm_m = norm(mass);
   _norm_q = norm(damping);
   _norm_k = norm(stiffness);
@@ -177,8 +195,15 @@ int Newmark::step(double dt, Vec f_next)
   {
     LCEFSI_PETSC_CHECK(VecWAXPY(u, b, a, up));
     LCEFSI_PETSC_CHECK(VecWAXPY(v, g, a, vp));
+    // u = up + b a and v = vp + g a are rounded against the sizes of their
+    // terms, which at steps far beyond a mode's period (b omega^2 >> 1) can
+    // exceed |u| by far: the backward error is measured against those
+    const double na = norm(a);
+    const double nu = norm(up) + b * na, nv = norm(vp) + g * na;
     if (!alpha)
-      return residual(a, u, v, f_next, r);
+      return residual(a, u, v, f_next, r,
+                      _norm_m * na + _norm_q * nv + _norm_k * nu
+                          + norm(f_next));
     level(_a_i.vec(), _p.alpha_m, a, _a_n.vec());
     level(_u_i.vec(), _p.alpha_f, u, _u_n.vec());
     level(_v_i.vec(), _p.alpha_f, v, _v_n.vec());
@@ -186,9 +211,9 @@ int Newmark::step(double dt, Vec f_next)
     // level of an alternating stiff mode can be near zero
     const double am = _p.alpha_m, af = _p.alpha_f;
     const double scale
-        = _norm_m * (std::abs(1 - am) * norm(a) + std::abs(am) * a_n_norm)
-          + _norm_q * ((1 - af) * norm(v) + af * v_n_norm)
-          + _norm_k * ((1 - af) * norm(u) + af * u_n_norm)
+        = _norm_m * (std::abs(1 - am) * na + std::abs(am) * a_n_norm)
+          + _norm_q * ((1 - af) * nv + af * v_n_norm)
+          + _norm_k * ((1 - af) * nu + af * u_n_norm)
           + (1 - af) * norm(f_next) + af * f_n_norm;
     return residual(_a_i.vec(), _u_i.vec(), _v_i.vec(), _f_i.vec(), r, scale);
   };

@@ -41,6 +41,11 @@ struct NewmarkParameters
   int max_iterations = 10;
 };
 
+/// @brief Check the parameters: classical Newmark within beta in (0, 1/2],
+/// gamma in [1/2, 1]; generalised-alpha within its unconditional-stability
+/// bounds (Chung and Hulbert 1993). Throws lcefsi::Error naming them.
+void validate(const NewmarkParameters& p);
+
 /// @brief Newmark (and generalised-alpha) time integration of
 /// M a + Q v + K u = f(t), with a Newton-Raphson loop on the residual in
 /// each step.

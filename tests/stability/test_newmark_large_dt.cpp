@@ -95,7 +95,11 @@ TEST(StabilityNewmark, GeneralizedAlphaDampsStepsBeyondEveryPeriod)
   SplinePlate p({5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.33, 0.0}, {16, 8});
   const auto modes = natural_modes(p, 2);
   const double dt = 10.0 * 2 * std::numbers::pi / modes[0].omega;
-  for (double rho : {1.0, 0.8, 0.5})
+  // every rho_inf of the key's range, its ends included. Energies fall by
+  // rho^2 a step; a window of 20 steps over which the energy stays far above
+  // underflow: from step 180 for rho >= 0.5, from step 20 below (0.2^80 is
+  // 1e-56)
+  for (double rho : {1.0, 0.8, 0.5, 0.3, 0.2, 0.1, 0.0})
   {
     const auto params = time::NewmarkParameters::generalized_alpha(rho);
     Vector u0(p.create_vector(), false), v0(p.create_vector(), false),
@@ -104,26 +108,37 @@ TEST(StabilityNewmark, GeneralizedAlphaDampsStepsBeyondEveryPeriod)
     time::Newmark nm(p.mass(), nullptr, p.stiffness(), params);
     nm.initialize(u0.vec(), v0.vec(), zero.vec());
     const double e0 = test::energy(p, u0.vec(), v0.vec());
+    const int n_steps = rho >= 0.5 ? 200 : 120;
     std::vector<double> e;
-    for (int n = 0; n < 200; ++n)
+    for (int n = 0; n < n_steps; ++n)
     {
       ASSERT_NO_THROW(nm.step(dt, zero.vec()));
       e.push_back(test::energy(p, nm.u(), nm.v()));
       ASSERT_TRUE(std::isfinite(e.back()));
     }
-    // the amplitude ratio a step over the last 20 steps
-    const double ratio = std::pow(e[199] / e[179], 1.0 / 40.0);
     const double radius = spectral_radius(params, modes[0].omega * dt);
-    std::printf("generalised-alpha rho_inf %.1f, dt = 10 T_1: E_200 / E_0 = "
-                "%.2e, amplitude ratio a step %.5f, spectral radius at "
-                "omega_1 dt %.5f (at 1e6: %.5f)\n",
-                rho, e[199] / e0, ratio, radius, spectral_radius(params, 1e6));
+    std::printf("generalised-alpha rho_inf %.1f, dt = 10 T_1: E_%d / E_0 = "
+                "%.2e, spectral radius at omega_1 dt %.5f (at 1e6: %.5f)\n",
+                rho, n_steps, e[n_steps - 1] / e0, radius,
+                spectral_radius(params, 1e6));
     EXPECT_NEAR(spectral_radius(params, 1e6), rho, 1e-3);
     if (rho == 1.0)
+    {
       // round-off of a step ~ eps cond(S) ~ 1e-7, over 200 steps
       EXPECT_NEAR(e[199] / e0, 1.0, 2e-5);
+      continue;
+    }
+    // the amplitude ratio a step over the last 20 steps
+    const double ratio
+        = std::pow(e[n_steps - 1] / e[n_steps - 21], 1.0 / 40.0);
+    std::printf("  amplitude ratio a step %.5f, / radius %.5f\n", ratio,
+                ratio / radius);
+    if (rho == 0.0)
+      // annihilating: the radius at omega_1 dt (0.066) is itself small;
+      // measured 1.3 % below it, with the energy down to 1e-282 of its start
+      EXPECT_NEAR(ratio / radius, 1.0, 2e-2);
     else
-      // measured 0.2 % (0.8) and 0.34 % (0.5): near Omega = infinity the
+      // measured 0.2 % (0.8), 0.34 % (0.5), 0.02-0.17 % (0.3-0.1): near Omega = infinity the
       // three eigenvalues nearly coincide, so the ratio approaches the
       // radius slowly, like n^(2/n)
       EXPECT_NEAR(ratio / radius, 1.0, 1e-2);

@@ -3,6 +3,7 @@
 //
 // [time] Newmark (average acceleration) on the spline plate: energy
 // conservation, second order in dt, modal damping decay.
+#include <fmt/format.h>
 #include "../common/ConvergenceTable.h"
 #include "../common/plate_helpers.h"
 #include "common/error.h"
@@ -100,11 +101,12 @@ TEST(Newmark, SecondOrderInTime)
   EXPECT_LT(t.fitted_order(), 2.2);
 }
 
-TEST(Newmark, GeneralizedAlphaIsSecondOrder)
+TEST(Newmark, GeneralizedAlphaIsSecondOrderForEveryRhoInfinity)
 {
-  // The same free vibration with generalised-alpha (rho_inf = 0.8): still
-  // second order (its dissipation of the resolved modes is O((omega dt)^3)
-  // per step)
+  // The same free vibration with generalised-alpha over the whole range of
+  // time.rho_infinity, its ends included: second order for every rho (its
+  // dissipation of the resolved modes is O((omega dt)^3) per step). rho < 0.41
+  // gives beta > 1/2 and gamma > 1, outside the classical Newmark bounds.
   SplinePlate p(film(0.0), {8, 4});
   const Eigen::MatrixXd M = test::dense(p.mass()),
                         K = test::dense(p.stiffness());
@@ -118,19 +120,43 @@ TEST(Newmark, GeneralizedAlphaIsSecondOrder)
   const double w1 = p.evaluate(u0.vec(), tip);
   const double t_end = 1.37 * 2 * std::numbers::pi / om1;
   const double exact = w1 * std::cos(om1 * t_end);
-  test::ConvergenceTable t("generalised-alpha (rho 0.8) tip error, relative");
-  for (int steps : {200, 400, 800, 1600})
+  for (double rho : {0.0, 0.2, 0.4, 0.6, 0.8, 1.0})
   {
-    time::Newmark nm(p.mass(), nullptr, p.stiffness(),
-                     time::NewmarkParameters::generalized_alpha(0.8));
-    nm.initialize(u0.vec(), v0.vec(), zero.vec());
-    for (int k = 0; k < steps; ++k)
-      nm.step(t_end / steps, zero.vec());
-    t.add(steps, std::abs(p.evaluate(nm.u(), tip) - exact) / std::abs(w1));
+    test::ConvergenceTable t(fmt::format(
+        "generalised-alpha (rho_inf {}) tip error, relative", rho));
+    for (int steps : {200, 400, 800, 1600})
+    {
+      time::Newmark nm(p.mass(), nullptr, p.stiffness(),
+                       time::NewmarkParameters::generalized_alpha(rho));
+      nm.initialize(u0.vec(), v0.vec(), zero.vec());
+      for (int k = 0; k < steps; ++k)
+        nm.step(t_end / steps, zero.vec());
+      t.add(steps, std::abs(p.evaluate(nm.u(), tip) - exact) / std::abs(w1));
+    }
+    t.print();
+    EXPECT_GT(t.fitted_order(), 1.8) << "rho_inf " << rho;
+    EXPECT_LT(t.fitted_order(), 2.2) << "rho_inf " << rho;
   }
-  t.print();
-  EXPECT_GT(t.fitted_order(), 1.8);
-  EXPECT_LT(t.fitted_order(), 2.2);
+}
+
+TEST(Newmark, ParameterBoundsBelongToTheMethod)
+{
+  // generalised-alpha for every rho_inf in [0, 1] is accepted (its own
+  // stability bounds), while classical Newmark keeps beta <= 1/2
+  for (int m = 0; m <= 20; ++m)
+    EXPECT_NO_THROW(
+        time::validate(time::NewmarkParameters::generalized_alpha(m / 20.0)))
+        << "rho_inf " << m / 20.0;
+  time::NewmarkParameters bad;
+  bad.beta = 0.7;
+  EXPECT_THROW(time::validate(bad), Error);
+  // alpha_m > alpha_f, or beta below 1/4 + (alpha_f - alpha_m)/2: unstable
+  auto p = time::NewmarkParameters::generalized_alpha(0.5);
+  p.alpha_m = p.alpha_f + 0.1;
+  EXPECT_THROW(time::validate(p), Error);
+  p = time::NewmarkParameters::generalized_alpha(0.5);
+  p.beta = 0.2;
+  EXPECT_THROW(time::validate(p), Error);
 }
 
 TEST(Newmark, GeneralizedAlphaParameters)
