@@ -10,9 +10,14 @@
 #include "scene/run.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -51,18 +56,97 @@ void print(const std::string& s)
   }
 }
 
+/// An error every rank raises alike (a bad scene, a bad output folder):
+/// printed once, and every rank returns 1.
+struct CollectiveError : lcefsi::Error
+{
+  using lcefsi::Error::Error;
+};
+
+/// The output folder, prepared on rank 0 before any work; a refusal there
+/// stops every rank with rank 0's message.
+void prepare_output(const std::filesystem::path& out, const std::string& label,
+                    const lcefsi::scene::Scene& scene)
+{
+  std::string failure;
+  if (lcefsi::Runtime::rank() == 0)
+    try
+    {
+      lcefsi::io::prepare_output(out, label, scene);
+    }
+    catch (const lcefsi::Error& e)
+    {
+      failure = e.what();
+    }
+  int length = static_cast<int>(failure.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (length > 0)
+  {
+    failure.resize(length);
+    MPI_Bcast(failure.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+    throw CollectiveError(failure);
+  }
+}
+
+/// Test hook: LCEFSI_TEST_FAIL_ON_RANK=r raises an error on rank r only,
+/// after the set-up, to test that such an error ends every rank.
+void test_failure_hook()
+{
+  if (const char* r = std::getenv("LCEFSI_TEST_FAIL_ON_RANK"))
+    if (std::atoi(r) == lcefsi::Runtime::rank())
+      throw lcefsi::Error(fmt::format(
+          "test failure raised on rank {} only (LCEFSI_TEST_FAIL_ON_RANK)",
+          lcefsi::Runtime::rank()));
+}
+
+/// Levenshtein distance, for the nearest command to a mistyped one.
+std::size_t edit_distance(const std::string& a, const std::string& b)
+{
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+  {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+    {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// A scene loaded on every rank: its refusal is the same on all.
+lcefsi::scene::Scene load_scene(const Options& o)
+{
+  try
+  {
+    return lcefsi::scene::load(o.scene_file, o.overrides);
+  }
+  catch (const lcefsi::Error& e)
+  {
+    throw CollectiveError(e.what(), e.where());
+  }
+}
+
 int cmd_check(const Options& o)
 {
-  const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
+  const auto scene = load_scene(o);
   print(lcefsi::scene::describe(scene));
   return 0;
 }
 
 int cmd_run(const Options& o)
 {
-  const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
+  const auto scene = load_scene(o);
   const std::filesystem::path out
       = o.out_dir.empty() ? scene.output.dir : std::filesystem::path(o.out_dir);
+  prepare_output(out, o.out_dir.empty() ? "output.dir" : "--out", scene);
+  test_failure_hook();
   if (scene.effects.fluid && !scene.effects.structure)
   {
     lcefsi::log::info("scene {}: {} flow, output {}", scene.file.string(),
@@ -157,7 +241,13 @@ int cmd_run(const Options& o)
 
 int cmd_modes(const Options& o)
 {
-  const auto scene = lcefsi::scene::load(o.scene_file, o.overrides);
+  const auto scene = load_scene(o);
+  if (!scene.effects.structure)
+    throw CollectiveError(fmt::format(
+        "{}: the scene has no film (effects.structure = false: a flow past "
+        "rigid walls), so it has no natural frequencies; allowed: a scene "
+        "with a [film] table",
+        scene.file.string()));
   const auto hz = lcefsi::scene::film_modes_hz(scene);
   if (o.json)
   {
@@ -205,6 +295,31 @@ int main(int argc, char** argv)
   add_scene_options(modes, o);
   modes->add_flag("--json", o.json, "Print {\"modes_hz\": [...]} as JSON");
 
+  // a mistyped command: name it and the commands there are
+  const std::vector<std::string> commands = {"check", "run", "modes"};
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a.empty() || a[0] == '-')
+      continue;
+    if (std::find(commands.begin(), commands.end(), a) == commands.end())
+    {
+      std::string near;
+      std::size_t best = 3; // at most two edits away
+      for (const auto& c : commands)
+        if (const std::size_t d = edit_distance(a, c); d < best)
+        {
+          best = d;
+          near = c;
+        }
+      fmt::print(stderr, "error: unknown command '{}'{}; allowed: {} (see "
+                 "lcefsi --help)\n",
+                 a, near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near),
+                 fmt::join(commands, ", "));
+      return 1;
+    }
+    break;
+  }
   try
   {
     app.parse(argc, argv);
@@ -215,6 +330,8 @@ int main(int argc, char** argv)
   }
 
   lcefsi::Runtime runtime(argc, argv, o.verbosity);
+  const int rank = lcefsi::Runtime::rank();
+  const bool parallel = lcefsi::Runtime::size() > 1;
   try
   {
     if (*check)
@@ -224,20 +341,34 @@ int main(int argc, char** argv)
     if (*modes)
       return cmd_modes(o);
   }
-  catch (const lcefsi::Error& e)
+  catch (const CollectiveError& e)
   {
-    if (lcefsi::Runtime::rank() == 0)
+    // raised alike on every rank: printed once, every rank returns
+    if (rank == 0)
       fmt::print(stderr, "error: {}\n", e.what());
-    if (!e.where().empty())
-      lcefsi::log::debug("raised at {}", e.where());
     return 1;
   }
   catch (const std::exception& e)
   {
-    fmt::print(stderr, "error on rank {}: {}\n", lcefsi::Runtime::rank(),
-               e.what());
-    if (lcefsi::Runtime::size() > 1)
-      MPI_Abort(MPI_COMM_WORLD, 1);
+    // raised on some ranks only, perhaps on one: the others may be waiting
+    // in a collective call for it, so the run ends on every rank. Rank 0
+    // prints at once; another rank prints after a moment, unless rank 0's
+    // abort (the same error raised there too) has ended it first, so that
+    // a message is printed once.
+    const auto* lerr = dynamic_cast<const lcefsi::Error*>(&e);
+    if (!parallel)
+    {
+      fmt::print(stderr, "error: {}\n", e.what());
+      if (lerr && !lerr->where().empty())
+        lcefsi::log::debug("raised at {}", lerr->where());
+      return 1;
+    }
+    if (rank != 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    fmt::print(stderr, "error on rank {} of {}: {}\n", rank,
+               lcefsi::Runtime::size(), e.what());
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 1);
     return 1;
   }
   return 0;

@@ -149,6 +149,11 @@ inline double increment(Reconstruction r, double far, double near, double kappa,
     return 0.25 * ((1.0 - kappa) * far + (1.0 + kappa) * near);
   case Reconstruction::Minmod:
   {
+    // kappa = 1 (central): the compression b = (3 - kappa) / (1 - kappa)
+    // grows without bound, and the limit of the expression is the central
+    // increment near / 2 where far and near have one sign, else 0
+    if (kappa == 1.0)
+      return far * near > 0.0 ? 0.5 * near : 0.0;
     const double b = (3.0 - kappa) / (1.0 - kappa);
     return 0.25
            * ((1.0 - kappa) * minmod(far, b * near)

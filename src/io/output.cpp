@@ -11,6 +11,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
+#include <unistd.h>
 
 namespace lcefsi::io
 {
@@ -273,6 +275,112 @@ void write_run(const std::filesystem::path& dir, const scene::Scene& s,
     csv.print("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", p.time[i],
               p.tip_displacement[i], p.tip_velocity[i], p.light[i],
               p.photo_moment_x[i], p.photo_work[i]);
+}
+
+std::vector<std::string> planned_outputs(const scene::Scene& s)
+{
+  if (!(s.effects.fluid && !s.effects.structure))
+    // tip.png is drawn by scripts/plot_tip.py from probes.csv
+    return {"results.json", "probes.csv", "scene.toml", "tip.png"};
+  std::vector<std::string> f
+      = {"results.json", "scene.toml", "residual.csv", "fluid.xdmf", "fluid.h5"};
+  if (s.fluid.mode == scene::FluidMode::Unsteady)
+  {
+    f.push_back("steps.csv");
+    f.push_back("forces.csv");
+  }
+  for (const auto& l : s.output.lines)
+    f.push_back("line_" + l.name + ".csv");
+  return f;
+}
+
+void prepare_output(const std::filesystem::path& dir, const std::string& label,
+                    const scene::Scene& s)
+{
+  namespace fs = std::filesystem;
+  const std::string name = dir.string();
+  std::error_code ec;
+  // a path below a file: name the file
+  for (fs::path p = dir; !p.empty() && p != p.parent_path();
+       p = p.parent_path())
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+      throw Error(fmt::format(
+          "output folder {} '{}': '{}' is a file, not a folder; allowed: a "
+          "folder, or a path where one can be created",
+          label, name, p.string()));
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw Error(fmt::format("output folder {} '{}' cannot be created: {}",
+                            label, name, ec.message()));
+  // a folder can exist and still refuse new files
+  const fs::path probe
+      = dir / fmt::format(".lcefsi_write_probe_{}", static_cast<long>(getpid()));
+  {
+    std::ofstream out(probe);
+    out << "probe\n";
+    out.flush();
+    if (!out.good())
+    {
+      fs::remove(probe, ec);
+      throw Error(fmt::format("output folder {} '{}' is not writable: a test "
+                              "file cannot be created there",
+                              label, name));
+    }
+  }
+  fs::remove(probe, ec);
+
+  // what an earlier lcefsi run wrote here
+  std::set<std::string> earlier;
+  const fs::path manifest = dir / manifest_name;
+  if (fs::exists(manifest))
+  {
+    std::ifstream in(manifest);
+    std::string line;
+    while (std::getline(in, line))
+      // plain file names only: a manifest never points outside its folder
+      if (!line.empty() && line.find('/') == std::string::npos && line != "."
+          && line != "..")
+        earlier.insert(line);
+  }
+  const auto planned = planned_outputs(s);
+  const fs::path scene_file = s.file;
+  std::vector<std::string> conflicts;
+  for (const auto& f : planned)
+  {
+    const fs::path p = dir / f;
+    if (!fs::exists(p, ec))
+      continue;
+    if (fs::exists(scene_file, ec) && fs::equivalent(p, scene_file, ec))
+      conflicts.push_back(
+          fmt::format("'{}' is the scene file of this run", p.string()));
+    else if (!earlier.count(f))
+      conflicts.push_back(fmt::format(
+          "'{}' exists and no lcefsi run wrote it (it is not listed in {})",
+          p.string(), (dir / manifest_name).string()));
+  }
+  if (!conflicts.empty())
+  {
+    std::string msg = fmt::format(
+        "output folder {} '{}' holds files this run would overwrite:", label,
+        name);
+    for (const auto& c : conflicts)
+      msg += "\n  " + c;
+    msg += "\nallowed: a new or empty folder, or one an earlier lcefsi run "
+           "wrote; choose another output folder or move these files";
+    throw Error(msg);
+  }
+  // the earlier run's files go, so that none stays beside the new results
+  for (const auto& f : earlier)
+  {
+    const fs::path p = dir / f;
+    if (fs::is_regular_file(p, ec)
+        && !(fs::exists(scene_file, ec) && fs::equivalent(p, scene_file, ec)))
+      fs::remove(p, ec);
+  }
+  std::string text;
+  for (const auto& f : planned)
+    text += f + "\n";
+  write_text(manifest, text);
 }
 
 } // namespace lcefsi::io

@@ -30,6 +30,26 @@ std::string results_json(const scene::Scene& scene,
 /// @return {"modes_hz": [...]} text
 std::string modes_json(const std::vector<double>& modes_hz);
 
+/// The file in an output folder that lists what the lcefsi run there wrote
+/// (one file name a line): an earlier run's files are recognised by it.
+inline constexpr const char* manifest_name = "lcefsi_outputs.txt";
+
+/// @return The names of the files a run of the scene writes into its output
+/// folder (the manifest excluded)
+std::vector<std::string> planned_outputs(const scene::Scene& scene);
+
+/// @brief Make the output folder ready before any work is done: create it,
+/// check that files can be written there, refuse a folder holding a file this
+/// run would write that no lcefsi run wrote (a user's file, or the scene file
+/// itself), remove the files an earlier run listed in the manifest (so no
+/// stale output stays beside the new), and write the new manifest.
+/// @param[in] dir The output folder
+/// @param[in] label How the user named it ("--out" or "output.dir")
+/// @param[in] scene The scene to run (its file is never overwritten)
+/// @throws lcefsi::Error naming the folder, the file and what is allowed
+void prepare_output(const std::filesystem::path& dir, const std::string& label,
+                    const scene::Scene& scene);
+
 /// Column header of probes.csv
 inline constexpr const char* probes_header
     = "time_s,tip_displacement_m,tip_velocity_m_s,light_intensity,"

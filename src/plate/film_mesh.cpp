@@ -101,6 +101,12 @@ FilmMesh extract(const std::string& source)
     }
     m.cells.push_back(it->second);
   }
+  for (std::size_t n = 0; n < m.num_nodes(); ++n)
+    LCEFSI_CHECK(std::isfinite(m.x[3 * n]) && std::isfinite(m.x[3 * n + 1])
+                     && std::isfinite(m.x[3 * n + 2]),
+                 "{}: node {} has coordinates ({}, {}, {}) m; allowed: finite "
+                 "numbers",
+                 source, n, m.x[3 * n], m.x[3 * n + 1], m.x[3 * n + 2]);
   const auto b = m.bounds();
   const double size = std::max(b[1] - b[0], b[3] - b[2]);
   for (std::size_t n = 0; n < m.num_nodes(); ++n)

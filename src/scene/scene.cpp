@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
+#include <unistd.h>
 
 namespace lcefsi::scene
 {
@@ -133,10 +134,16 @@ constexpr Bounds positive{Bounds::Kind::Positive};
 constexpr Bounds non_negative{Bounds::Kind::NonNegative};
 constexpr Bounds any_real{Bounds::Kind::Any};
 
+/// A finite number (nan and inf are refused like a string would be).
 std::optional<double> as_real(const toml::node& n)
 {
   if (n.is_floating_point())
-    return n.as_floating_point()->get();
+  {
+    const double v = n.as_floating_point()->get();
+    if (!std::isfinite(v))
+      return std::nullopt;
+    return v;
+  }
   if (n.is_integer())
     return static_cast<double>(n.as_integer()->get());
   return std::nullopt;
@@ -734,7 +741,8 @@ std::vector<KeySpec> make_specs()
                  auto r = as_real(*v.as_array()->get(c));
                  if (!r)
                    return fmt::format(
-                       "patch {}: velocity must be three numbers [m/s]", i + 1);
+                       "patch {}: velocity must be three finite numbers [m/s]",
+                       i + 1);
                  fp.condition.velocity[c] = *r;
                }
              }
@@ -972,8 +980,9 @@ std::vector<KeySpec> make_specs()
                {
                  auto r = as_real(*v.as_array()->get(c));
                  if (!r)
-                   return fmt::format("line {}: '{}' must be three numbers [m]",
-                                      i + 1, kk);
+                   return fmt::format(
+                       "line {}: '{}' must be three finite numbers [m]", i + 1,
+                       kk);
                  x[c] = *r;
                }
              }
@@ -1087,6 +1096,32 @@ std::string unknown_key_message(const std::string& where,
   return msg;
 }
 
+std::string unknown_table_message(const std::string& where,
+                                  const std::string& table)
+{
+  std::set<std::string> tables;
+  for (auto& s : specs())
+    for (auto dot = s.key.find('.'); dot != std::string::npos;
+         dot = s.key.find('.', dot + 1))
+      tables.insert(s.key.substr(0, dot));
+  std::string best;
+  std::size_t best_d = 3;
+  for (auto& t : tables)
+    if (const std::size_t d = edit_distance(table, t); d < best_d)
+    {
+      best_d = d;
+      best = t;
+    }
+  std::string t;
+  for (auto& n : tables)
+    if (n.find('.') == std::string::npos)
+      t += (t.empty() ? "[" : ", [") + n + "]";
+  return fmt::format("{}: unknown table [{}]{}; scene tables are: {}", where,
+                     table,
+                     best.empty() ? "" : fmt::format(" (did you mean [{}]?)", best),
+                     t);
+}
+
 /// Parse the value of a --set override: TOML syntax, else a bare string.
 toml::table parse_override_value(const std::string& value)
 {
@@ -1140,7 +1175,7 @@ void leaves(const toml::table& t, const std::string& prefix,
     const std::string name = prefix.empty()
                                  ? std::string(k.str())
                                  : prefix + "." + std::string(k.str());
-    if (v.is_table())
+    if (v.is_table() && !v.as_table()->empty())
       leaves(*v.as_table(), name, out);
     else
       out.emplace_back(name, &v);
@@ -1246,6 +1281,92 @@ void resolve_effects(Draft& d, const std::string& where,
         "{}: key 'effects.coupling' = \"none\" with a fluid and a flexible "
         "structure; allowed: \"strong\", \"weak\", \"one_way\"",
         where));
+}
+
+/// The largest step count a scene may ask for: beyond it a run would take
+/// years at the cheapest measured step (0.03 ms, bench_plate), and step
+/// counters near 2^31 would overflow.
+constexpr double max_time_steps = 1e9;
+
+/// Memory of the solvers a scene builds [bytes], from the peak resident set
+/// measured with /usr/bin/time -v (bench/memory_estimate.sh; one rank, the
+/// sizes it lists): a fit a + b n over the unknowns n.
+struct MemoryModel
+{
+  double base;     ///< [bytes]
+  double per_unit; ///< [bytes] per cell or unknown
+};
+// fluid: per cell, steady and unsteady alike (the dual-time levels included)
+constexpr MemoryModel fluid_memory{150e6, 1500.0};
+// spline plate: per unknown (M, K, Q, the direct factorisation, SLEPc)
+constexpr MemoryModel spline_memory{150e6, 20000.0};
+// FE plate (P3 on triangles, the largest per unknown of its elements)
+constexpr MemoryModel fe_memory{250e6, 20000.0};
+
+/// Physical memory of this machine [bytes] (0 if unknown).
+double machine_memory()
+{
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * size : 0.0;
+}
+
+/// Refuse what cannot be built: indices beyond PETSc's 32-bit PetscInt, and
+/// solvers whose estimated memory exceeds the machine's.
+void size_checks(const Scene& s, const std::string& where,
+                 std::vector<std::string>& errors)
+{
+  constexpr double index_limit = 2147483647.0; // 2^31 - 1, PetscInt
+  const double memory = machine_memory();
+  auto gib = [](double b) { return b / (1024.0 * 1024.0 * 1024.0); };
+  const auto& c = s.fluid.grid.cells;
+  const double cells = static_cast<double>(c[0]) * c[1] * c[2];
+  // four unknowns a cell in the DMDA vectors, and the nodes of every rank
+  const double fluid_index
+      = std::max(4.0 * cells,
+                 static_cast<double>(c[0] + 1) * (c[1] + 1) * (c[2] + 1));
+  if (fluid_index > index_limit)
+    errors.push_back(fmt::format(
+        "{}: key 'fluid.grid.cells' = [{}, {}, {}]: {:.3g} cells need {:.3g} "
+        "indices, beyond the limit of {:.0f} of 32-bit PETSc indices; "
+        "allowed: at most {:.3g} cells",
+        where, c[0], c[1], c[2], cells, fluid_index, index_limit,
+        index_limit / 4.0));
+  else if (const double need
+           = fluid_memory.base + fluid_memory.per_unit * cells;
+           memory > 0.0 && need > memory)
+    errors.push_back(fmt::format(
+        "{}: key 'fluid.grid.cells' = [{}, {}, {}]: {:.3g} cells need about "
+        "{:.1f} GiB, more than this machine's {:.1f} GiB; allowed: at most "
+        "about {:.3g} cells here",
+        where, c[0], c[1], c[2], cells, gib(need), gib(memory),
+        (memory - fluid_memory.base) / fluid_memory.per_unit));
+  if (s.plate.mesh.empty())
+  {
+    const auto& n = s.plate.elements;
+    const int k = s.plate.degree;
+    const bool spline = s.plate.model == PlateModel::Spline;
+    // unknowns, and the nonzeros of a stiffness row: 7 x 7 B-splines, or
+    // the CIP stencil of degree k (the cell's and its facet neighbours')
+    const double unknowns
+        = spline ? static_cast<double>(n[0] + 1) * (n[1] + 3)
+                 : static_cast<double>(k * n[0] + 1) * (k * n[1] + 1);
+    const double row = spline ? 49.0 : 4.0 * (k + 1) * (k + 2);
+    const MemoryModel& m = spline ? spline_memory : fe_memory;
+    if (unknowns * row > index_limit)
+      errors.push_back(fmt::format(
+          "{}: key 'plate.elements' = [{}, {}]: {:.3g} unknowns with about "
+          "{:.3g} matrix entries, beyond the limit of {:.0f} of 32-bit PETSc "
+          "indices",
+          where, n[0], n[1], unknowns, unknowns * row, index_limit));
+    else if (const double need = m.base + m.per_unit * unknowns;
+             memory > 0.0 && need > memory)
+      errors.push_back(fmt::format(
+          "{}: key 'plate.elements' = [{}, {}]: {:.3g} plate unknowns need "
+          "about {:.1f} GiB, more than this machine's {:.1f} GiB; allowed: at "
+          "most about {:.3g} unknowns here",
+          where, n[0], n[1], unknowns, gib(need), gib(memory),
+          (memory - m.base) / m.per_unit));
+  }
 }
 
 /// Checks between keys, after every key has been read.
@@ -1455,7 +1576,119 @@ void cross_checks(Draft& d, const std::string& where,
             "xyz"[e], ncell, ncell));
     }
   }
-  (void)given;
+  // the step count: an absurd one is refused before it overflows a counter
+  // or runs for years (every run kind with a [time] loop)
+  if (const double steps = s.time.end / s.time.dt;
+      s.time.dt <= s.time.end && steps > max_time_steps)
+    errors.push_back(fmt::format(
+        "{}: keys 'time.end' = {} and 'time.dt' = {} make {:.3g} time steps; "
+        "allowed: at most {:.0e} steps (raise time.dt or lower time.end)",
+        where, s.time.end, s.time.dt, steps, max_time_steps));
+  // a direction of one cell is a 2-D span: symmetry faces on both sides
+  const bool has_fluid
+      = std::any_of(given.begin(), given.end(),
+                    [](const std::string& k) { return k.rfind("fluid.", 0) == 0; });
+  for (int dd = 0; dd < 3; ++dd)
+    if (s.fluid.grid.cells[dd] == 1
+        && (fb[2 * dd].type != FluidBoundaryType::Symmetry
+            || fb[2 * dd + 1].type != FluidBoundaryType::Symmetry)
+        && has_fluid)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.grid.cells' = [{}, {}, {}] has one cell along {}, "
+          "which is a 2-D span, but fluid.boundary.{}.type = \"{}\" and "
+          "fluid.boundary.{}.type = \"{}\"; allowed: \"symmetry\" on both "
+          "faces of a one-cell direction, or at least 2 cells there",
+          where, s.fluid.grid.cells[0], s.fluid.grid.cells[1],
+          s.fluid.grid.cells[2], "xyz"[dd], face_names[2 * dd],
+          to_string(fb[2 * dd].type), face_names[2 * dd + 1],
+          to_string(fb[2 * dd + 1].type)));
+  // line probes inside the fluid (the grid's outline: a box, or the annulus
+  // of an o_grid around the origin), and not inside a block body
+  for (const LineProbe& lp : s.output.lines)
+    for (const auto* end : {&lp.from, &lp.to})
+    {
+      const auto& x = *end;
+      const auto& g = s.fluid.grid;
+      const bool two_d = g.cells[1] == 1;
+      const char* which = end == &lp.from ? "from" : "to";
+      std::string problem;
+      if (g.type == FluidGridType::OGrid)
+      {
+        // the straight line between two points of the annulus may still cut
+        // the circle: check the distance of the segment from the centre
+        const double r = std::hypot(x[0], x[2]);
+        if (r < g.radius * (1.0 - 1e-12) || r > g.outer_radius * (1.0 + 1e-12))
+          problem = fmt::format("lies {} m from the o_grid's centre; allowed: "
+                                "between fluid.grid.radius = {} and "
+                                "fluid.grid.outer_radius = {} m",
+                                r, g.radius, g.outer_radius);
+      }
+      else
+        for (int c = 0; c < 3 && problem.empty(); ++c)
+        {
+          if (c == 1 && two_d)
+            continue; // a 2-D scene is sampled at mid-span
+          const double lo = g.origin[c], hi = g.origin[c] + g.length[c];
+          const double tol = 1e-12 * g.length[c];
+          if (x[c] < lo - tol || x[c] > hi + tol)
+            problem = fmt::format("has {} = {} m outside the grid's [{}, {}] m",
+                                  "xyz"[c], x[c], lo, hi);
+        }
+      if (!problem.empty())
+        errors.push_back(fmt::format(
+            "{}: key 'output.line' (line '{}'): {} = [{}, {}, {}] {}", where,
+            lp.name, which, x[0], x[1], x[2], problem));
+    }
+  // no sample point inside a block body (its cells are blanked)
+  for (const LineProbe& lp : s.output.lines)
+    for (const FluidBody& b : s.fluid.bodies)
+    {
+      if (b.type != FluidBodyType::Block)
+        continue;
+      const bool two_d = s.fluid.grid.cells[1] == 1;
+      for (int i = 0; i < lp.points; ++i)
+      {
+        const double t = static_cast<double>(i) / (lp.points - 1);
+        bool in = true;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double x = lp.from[c] + t * (lp.to[c] - lp.from[c]);
+          if (!(c == 1 && two_d))
+            in &= x > b.min[c] && x < b.max[c];
+        }
+        if (in)
+        {
+          errors.push_back(fmt::format(
+              "{}: key 'output.line' (line '{}'): point {} of {} lies inside "
+              "the block body '{}', where there is no fluid; allowed: a line "
+              "in the fluid",
+              where, lp.name, i + 1, lp.points, b.name));
+          break;
+        }
+      }
+    }
+  if (s.fluid.grid.type == FluidGridType::OGrid)
+    for (const LineProbe& lp : s.output.lines)
+    {
+      // the segment's nearest approach to the centre in the x-z plane
+      const double ax = lp.from[0], az = lp.from[2];
+      const double dx = lp.to[0] - ax, dz = lp.to[2] - az;
+      const double l2 = dx * dx + dz * dz;
+      const double t
+          = l2 > 0.0 ? std::clamp(-(ax * dx + az * dz) / l2, 0.0, 1.0) : 0.0;
+      const double r = std::hypot(ax + t * dx, az + t * dz);
+      const double r_ends
+          = std::min(std::hypot(ax, az), std::hypot(lp.to[0], lp.to[2]));
+      if (r < s.fluid.grid.radius * (1.0 - 1e-12)
+          && r_ends >= s.fluid.grid.radius * (1.0 - 1e-12))
+        errors.push_back(fmt::format(
+            "{}: key 'output.line' (line '{}'): the line from [{}, {}, {}] to "
+            "[{}, {}, {}] passes through the circle of fluid.grid.radius = {} "
+            "m (nearest approach {} m); allowed: a line in the fluid",
+            where, lp.name, lp.from[0], lp.from[1], lp.from[2], lp.to[0],
+            lp.to[1], lp.to[2], s.fluid.grid.radius, r));
+    }
+  size_checks(s, where, errors);
 }
 
 Scene load_table(toml::table root, const std::string& name,
@@ -1470,10 +1703,27 @@ Scene load_table(toml::table root, const std::string& name,
   leaves(root, "", file_leaves);
   for (auto& [key, node] : file_leaves)
   {
+    if (node->is_table())
+    {
+      // an empty table: a known one (say [light]) gives nothing, an unknown
+      // one is a misspelling
+      const bool known = std::any_of(
+          specs().begin(), specs().end(),
+          [&](const KeySpec& k) { return k.key.rfind(key + ".", 0) == 0; });
+      if (!known)
+        errors.push_back(unknown_table_message(name, key));
+      continue;
+    }
     if (!find_spec(key))
       errors.push_back(unknown_key_message(name, key));
     source[key] = Source::File;
   }
+  if (file_leaves.empty() && overrides.empty())
+    errors.push_back(fmt::format(
+        "{}: the scene gives no keys; allowed: a scene with a [film] table (a "
+        "film in vacuum) or a [fluid] table (a flow), for example "
+        "scenes/film_default.toml",
+        name));
 
   // --set overrides.
   for (const std::string& o : overrides)
@@ -1900,7 +2150,15 @@ std::string describe(const Scene& scene)
                          scene.plate.quadrilaterals ? "Q" : "P", k, n[0], n[1],
                          (k * n[0] + 1) * (k * n[1] + 1));
     }
-    out += "  time                   Newmark (average acceleration)\n";
+    if (scene.time.scheme == TimeScheme::GeneralizedAlpha)
+      out += fmt::format("  time                   generalised-alpha (Chung "
+                         "and Hulbert), rho_infinity {}\n",
+                         scene.time.rho_infinity);
+    else if (scene.time.newmark_beta == 0.25 && scene.time.newmark_gamma == 0.5)
+      out += "  time                   Newmark (average acceleration)\n";
+    else
+      out += fmt::format("  time                   Newmark, beta {}, gamma {}\n",
+                         scene.time.newmark_beta, scene.time.newmark_gamma);
     const long steps
         = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
     out += fmt::format("  steps                  {} of {:.6g} s to {:.6g} s\n",

@@ -41,7 +41,12 @@ foreach(case typo_key:thicknes negative_thickness:film.thickness
              fe_no_clamp:plate.mesh.*no.edge.on.x.=.0
              fe_unreadable:plate.mesh.*film_unreadable.msh
              fe_degree:plate.degree.*1
-             time_scheme:time.newmark_beta.*generalized_alpha)
+             time_scheme:time.newmark_beta.*generalized_alpha
+             empty:gives.no.keys empty_table:unknown.table.*flim.*did.you.mean..film
+             nan_probe:output.line.*finite nan_patch:patch.1.*velocity.*finite
+             probe_outside:line.'probe'.*z.=.1.5.*outside
+             one_cell_walls:fluid.grid.cells.*one.cell.along.y.*symmetry
+             fe_nan_node:plate.mesh.*node.2.*nan)
   string(REPLACE ":" ";" _pair ${case})
   list(GET _pair 0 _name)
   list(GET _pair 1 _key)
@@ -58,3 +63,53 @@ add_test(NAME cli_rejects_unknown_set
           ${_scenes}/film_default.toml --set film.thicknes=1e-5)
 set_tests_properties(cli_rejects_bad_set cli_rejects_unknown_set PROPERTIES
   LABELS unit ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# Command lines that must be refused before any work, naming what is wrong.
+set(_film ${_scenes}/film_default.toml)
+set(_cavity ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml)
+add_test(NAME cli_rejects_unknown_command
+  COMMAND ${_expect} "unknown command 'runn'.*did you mean 'run'.*check, run, modes"
+          $<TARGET_FILE:lcefsi> runn ${_film})
+add_test(NAME cli_rejects_tiny_dt
+  COMMAND ${_expect} "time.end.*time.dt.*=.1e-300.*at most 1e\\+09 steps"
+          $<TARGET_FILE:lcefsi> check ${_film} --set time.dt=1e-300)
+add_test(NAME cli_rejects_absurd_step_count
+  COMMAND ${_expect} "time.end.*5e.13 time steps"
+          $<TARGET_FILE:lcefsi> check ${_film} --set time.end=1e9)
+add_test(NAME cli_rejects_index_overflow
+  COMMAND ${_expect} "fluid.grid.cells.*32-bit PETSc indices"
+          $<TARGET_FILE:lcefsi> check ${_cavity} --set "fluid.grid.cells=[100000,1,100000]")
+# 4e8 cells need some 500 GiB: more than any machine the tests run on
+add_test(NAME cli_rejects_fluid_beyond_memory
+  COMMAND ${_expect} "fluid.grid.cells.*GiB, more than this machine"
+          $<TARGET_FILE:lcefsi> check ${_cavity} --set "fluid.grid.cells=[20000,1,20000]")
+add_test(NAME cli_rejects_plate_beyond_memory
+  COMMAND ${_expect} "plate.elements.*GiB, more than this machine"
+          $<TARGET_FILE:lcefsi> check ${_film} --set "plate.elements=[4096,4096]")
+add_test(NAME cli_rejects_modes_of_a_flow
+  COMMAND ${_expect} "no film.*effects.structure = false"
+          $<TARGET_FILE:lcefsi> modes ${_cavity})
+add_test(NAME cli_rejects_out_below_a_file
+  COMMAND ${_expect} "output folder --out.*CMakeLists.txt' is a file"
+          $<TARGET_FILE:lcefsi> run ${_film} --out ${PROJECT_SOURCE_DIR}/CMakeLists.txt/out)
+set_tests_properties(cli_rejects_unknown_command cli_rejects_tiny_dt
+  cli_rejects_absurd_step_count cli_rejects_index_overflow
+  cli_rejects_fluid_beyond_memory cli_rejects_plate_beyond_memory
+  cli_rejects_modes_of_a_flow cli_rejects_out_below_a_file
+  PROPERTIES LABELS unit ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The output folder: a user's files are never overwritten, an earlier run's
+# files do not stay beside the new ones, --out is checked before any work.
+add_test(NAME cli_output_folder
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/output_folder.sh $<TARGET_FILE:lcefsi>
+          ${_film} ${_cavity} ${CMAKE_CURRENT_BINARY_DIR}/output_folder)
+set_tests_properties(cli_output_folder PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# An error raised on one rank only ends both ranks (no hang): the test hook
+# LCEFSI_TEST_FAIL_ON_RANK raises it on rank 1 after the set-up.
+add_test(NAME cli_error_on_one_rank_ends_all
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/error_on_one_rank.sh ${MPIEXEC_BIN}
+          $<TARGET_FILE:lcefsi> ${_film} ${CMAKE_CURRENT_BINARY_DIR}/one_rank)
+set_tests_properties(cli_error_on_one_rank_ends_all PROPERTIES
+  LABELS "unit;mpi" PROCESSORS 2 TIMEOUT 60 ENVIRONMENT "${LCEFSI_MPI_ENV}")

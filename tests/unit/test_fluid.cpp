@@ -148,6 +148,25 @@ TEST(FluidAc, UpwindFluxIsConsistentAndPressureGaugeInvariant)
   EXPECT_LT(d.norm(), 1e-13);
 }
 
+TEST(FluidAc, MinmodAtKappaOneIsTheLimitOfTheKappaScheme)
+{
+  // (3 - kappa) / (1 - kappa) is infinite at kappa = 1: the increment there
+  // is the limit kappa -> 1, the central near / 2 where far and near have one
+  // sign, else 0. It must be finite and match kappa = 1 - 1e-9 to O(1e-9).
+  using fluid::ac::increment;
+  using fluid::ac::Reconstruction;
+  for (double far : {-2.0, -0.3, 0.0, 0.5, 3.0})
+    for (double near : {-1.0, -0.1, 0.0, 0.2, 4.0})
+    {
+      const double at_one = increment(Reconstruction::Minmod, far, near, 1.0, 0.0);
+      const double below
+          = increment(Reconstruction::Minmod, far, near, 1.0 - 1e-9, 0.0);
+      ASSERT_TRUE(std::isfinite(at_one)) << far << " " << near;
+      EXPECT_NEAR(at_one, below, 1e-8) << far << " " << near;
+      EXPECT_DOUBLE_EQ(at_one, far * near > 0.0 ? 0.5 * near : 0.0);
+    }
+}
+
 TEST(FluidSolver, UniformFlowIsPreservedOnARandomCurvilinearGrid)
 {
   // Free-stream preservation: closed cells (Eq. 32) make a uniform flow an
