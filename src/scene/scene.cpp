@@ -1288,20 +1288,32 @@ void resolve_effects(Draft& d, const std::string& where,
 /// counters near 2^31 would overflow.
 constexpr double max_time_steps = 1e9;
 
-/// Memory of the solvers a scene builds [bytes], from the peak resident set
-/// measured with /usr/bin/time -v (bench/memory_estimate.sh; one rank, the
-/// sizes it lists): a fit a + b n over the unknowns n.
+/// Memory of the solvers a scene builds [bytes]: base + c n^exponent over
+/// the cells or unknowns n, fitted to the peak resident set measured with
+/// /usr/bin/time -f %M on one rank (bash bench/memory_estimate.sh; release
+/// build, 2026-12):
+///   fluid, steady cavity: 192 / 501 MB at 256^2 / 512^2 cells (1.6 kB a
+///     cell); unsteady o_grid with a moving wall: 367 / 1189 MB (4.2 kB);
+///   spline plate, run: 126 / 249 / 513 MB at 4355 / 16899 / 37635 unknowns
+///     (the direct factorisation grows faster than n: exponent 1.25 fits
+///     all three to 6 %);
+///   FE plate P3, run: 143 / 322 MB at 9409 / 37249 unknowns.
 struct MemoryModel
 {
   double base;     ///< [bytes]
-  double per_unit; ///< [bytes] per cell or unknown
+  double c;        ///< [bytes]
+  double exponent; ///< [-]
+  double operator()(double n) const { return base + c * std::pow(n, exponent); }
+  /// The largest n within the memory m
+  double limit(double m) const
+  {
+    return m > base ? std::pow((m - base) / c, 1.0 / exponent) : 0.0;
+  }
 };
-// fluid: per cell, steady and unsteady alike (the dual-time levels included)
-constexpr MemoryModel fluid_memory{150e6, 1500.0};
-// spline plate: per unknown (M, K, Q, the direct factorisation, SLEPc)
-constexpr MemoryModel spline_memory{150e6, 20000.0};
-// FE plate (P3 on triangles, the largest per unknown of its elements)
-constexpr MemoryModel fe_memory{250e6, 20000.0};
+constexpr MemoryModel fluid_steady_memory{90e6, 1650.0, 1.0};
+constexpr MemoryModel fluid_unsteady_memory{95e6, 4300.0, 1.0};
+constexpr MemoryModel spline_memory{90e6, 806.0, 1.25};
+constexpr MemoryModel fe_memory{104e6, 422.0, 1.25};
 
 /// Physical memory of this machine [bytes] (0 if unknown).
 double machine_memory()
@@ -1331,15 +1343,16 @@ void size_checks(const Scene& s, const std::string& where,
         "allowed: at most {:.3g} cells",
         where, c[0], c[1], c[2], cells, fluid_index, index_limit,
         index_limit / 4.0));
-  else if (const double need
-           = fluid_memory.base + fluid_memory.per_unit * cells;
-           memory > 0.0 && need > memory)
+  else if (const MemoryModel& fm = s.fluid.mode == FluidMode::Unsteady
+                                       ? fluid_unsteady_memory
+                                       : fluid_steady_memory;
+           memory > 0.0 && fm(cells) > memory)
     errors.push_back(fmt::format(
         "{}: key 'fluid.grid.cells' = [{}, {}, {}]: {:.3g} cells need about "
         "{:.1f} GiB, more than this machine's {:.1f} GiB; allowed: at most "
         "about {:.3g} cells here",
-        where, c[0], c[1], c[2], cells, gib(need), gib(memory),
-        (memory - fluid_memory.base) / fluid_memory.per_unit));
+        where, c[0], c[1], c[2], cells, gib(fm(cells)), gib(memory),
+        fm.limit(memory)));
   if (s.plate.mesh.empty())
   {
     const auto& n = s.plate.elements;
@@ -1358,14 +1371,13 @@ void size_checks(const Scene& s, const std::string& where,
           "{:.3g} matrix entries, beyond the limit of {:.0f} of 32-bit PETSc "
           "indices",
           where, n[0], n[1], unknowns, unknowns * row, index_limit));
-    else if (const double need = m.base + m.per_unit * unknowns;
-             memory > 0.0 && need > memory)
+    else if (memory > 0.0 && m(unknowns) > memory)
       errors.push_back(fmt::format(
           "{}: key 'plate.elements' = [{}, {}]: {:.3g} plate unknowns need "
           "about {:.1f} GiB, more than this machine's {:.1f} GiB; allowed: at "
           "most about {:.3g} unknowns here",
-          where, n[0], n[1], unknowns, gib(need), gib(memory),
-          (memory - m.base) / m.per_unit));
+          where, n[0], n[1], unknowns, gib(m(unknowns)), gib(memory),
+          m.limit(memory)));
   }
 }
 
