@@ -298,6 +298,11 @@ struct FluidSceneParameters
   /// unsteady: sub-iterations per time step, their relative residual drop
   /// (the floor is absolute_tolerance) and what an unconverged step does
   int subiterations = 30;
+  /// Unsteady: the first startup_steps steps may take up to
+  /// startup_subiterations sub-iterations (the transient of an impulsive
+  /// start needs more than the periodic state; 0 steps = no allowance)
+  int startup_steps = 20;
+  int startup_subiterations = 300;
   double subiteration_tolerance = 1e-3;
   UnconvergedStep on_unconverged_step = UnconvergedStep::Stop;
   /// unsteady: start each step's sub-iterations from the linear

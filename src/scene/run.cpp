@@ -316,6 +316,11 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
       w.max_skewness = std::max(w.max_skewness, q.max_skewness);
       w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
     }
+    // the start's allowance (fluid.startup_steps)
+    dp.max_subiterations
+        = n <= s.fluid.startup_steps
+              ? std::max(s.fluid.subiterations, s.fluid.startup_subiterations)
+              : s.fluid.subiterations;
     const fluid::StepResult st = solver.advance(dt, dp);
     r.time.push_back(st.time);
     r.subiterations.push_back(st.subiterations);
@@ -335,7 +340,9 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
           st.worst_cell[2]);
       if (s.fluid.on_unconverged_step == UnconvergedStep::Stop)
         throw Divergence(msg
-                         + "; raise fluid.subiterations or "
+                         + "; raise fluid.subiterations (or, in the first "
+                           "fluid.startup_steps steps, "
+                           "fluid.startup_subiterations) or "
                            "fluid.subiteration_tolerance, or set "
                            "fluid.on_unconverged_step = \"warn\"");
       log::warn("{}", msg);

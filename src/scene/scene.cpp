@@ -591,6 +591,14 @@ std::vector<KeySpec> make_specs()
                       1, 100000000, "pseudo-iteration limit"));
   k.push_back(int_key("fluid.subiterations", LCEFSI_REF(fluid.subiterations), 1,
                       100000, "unsteady: sub-iteration limit per step"));
+  k.push_back(int_key("fluid.startup_steps", LCEFSI_REF(fluid.startup_steps),
+                      0, 1000000,
+                      "unsteady: first steps allowed startup_subiterations "
+                      "(an impulsive start's transient)"));
+  k.push_back(int_key("fluid.startup_subiterations",
+                      LCEFSI_REF(fluid.startup_subiterations), 1, 100000,
+                      "unsteady: sub-iteration limit of the first "
+                      "startup_steps steps (at least fluid.subiterations)"));
   k.push_back(real_key("fluid.subiteration_tolerance",
                        LCEFSI_REF(fluid.subiteration_tolerance), "",
                        Bounds{Bounds::Kind::Open, 0.0, 1.0},

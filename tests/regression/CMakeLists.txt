@@ -27,3 +27,11 @@ add_test(NAME regression_cavity_mpi_same_answer
           --set "fluid.grid.cells=[24,1,24]" --set fluid.tolerance=1e-12)
 set_tests_properties(regression_cavity_mpi_same_answer PROPERTIES
   LABELS "regression;mpi" PROCESSORS 2 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# Every shipped scene (scenes/, demos/) runs as shipped: its first steps
+# (5 time steps, or 5 pseudo-iterations of a steady flow) without an error.
+add_test(NAME smoke_every_scene_runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_scenes.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+set_tests_properties(smoke_every_scene_runs PROPERTIES
+  LABELS "smoke;regression" TIMEOUT 600 ENVIRONMENT "${LCEFSI_MPI_ENV}")
