@@ -1112,6 +1112,7 @@ FluidSolver::sample(const std::vector<Vec3>& points)
     MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, gr.comm());
     std::array<double, 4> v{0, 0, 0, 0};
     int inside = 1;
+    std::string locate_failure;
     if (rank == best.rank)
     {
       // lower corner of the stencil along each direction
@@ -1128,32 +1129,80 @@ FluidSolver::sample(const std::vector<Vec3>& points)
       auto corner = [&](int a, int b, int c) {
         return Idx{lo[0] + a, lo[1] + b, lo[2] + c};
       };
-      // Newton for the local coordinates t of the trilinear map
+      // Newton for the local coordinates t of the trilinear map of the
+      // stencil's eight cell centres; false if it does not converge
       Vec3d t(0.5, 0.5, 0.5);
-      for (int it = 0; it < 20; ++it)
+      double f_norm = 0.0;
+      auto locate = [&]()
       {
-        Vec3d f = -x;
-        Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();
-        for (int a = 0; a < 2; ++a)
-          for (int b = 0; b < 2; ++b)
-            for (int c = 0; c < 2; ++c)
+        t = Vec3d(0.5, 0.5, 0.5);
+        for (int it = 0; it < 30; ++it)
+        {
+          Vec3d f = -x;
+          Eigen::Matrix3d jac = Eigen::Matrix3d::Zero();
+          for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+              for (int c = 0; c < 2; ++c)
+              {
+                const Idx q = corner(a, b, c);
+                const Vec3d xc = v3(gr.centre(q[0], q[1], q[2]));
+                const double wa = a ? t[0] : 1 - t[0],
+                             wb = b ? t[1] : 1 - t[1],
+                             wc = c ? t[2] : 1 - t[2];
+                f += wa * wb * wc * xc;
+                jac.col(0) += (a ? 1.0 : -1.0) * wb * wc * xc;
+                jac.col(1) += (b ? 1.0 : -1.0) * wa * wc * xc;
+                jac.col(2) += (c ? 1.0 : -1.0) * wa * wb * xc;
+              }
+          f_norm = f.norm();
+          if (f_norm < 1e-13 * (1.0 + x.norm()))
+            return true;
+          t -= jac.partialPivLu().solve(f);
+          if (!t.allFinite())
+            return false;
+        }
+        return false;
+      };
+      // The stencil around the nearest centre need not hold the point on a
+      // distorted grid: walk it one cell towards t until 0 <= t <= 1, within
+      // the ghost layers and, along a non-periodic direction, the boundary's
+      // mirror cells (lo from -1 to n - 1)
+      const Box& gb = gr.ghosted();
+      const double slack = 1e-9;
+      bool converged = false;
+      for (int walk = 0; walk < 8; ++walk)
+      {
+        converged = locate();
+        bool moved = false;
+        for (int d = 0; d < 3; ++d)
+        {
+          const std::int32_t lo_min
+              = gr.periodic()[d] ? gb.lo[d] : std::max(gb.lo[d], -1);
+          const std::int32_t lo_max = gr.periodic()[d]
+                                          ? gb.lo[d] + gb.n[d] - 2
+                                          : std::min(gb.lo[d] + gb.n[d] - 2,
+                                                     n[d] - 1);
+          if (!converged || !(t[d] >= -slack && t[d] <= 1 + slack))
+          {
+            const int step = converged ? (t[d] < 0.0 ? -1 : 1) : 0;
+            if (step != 0 && lo[d] + step >= lo_min && lo[d] + step <= lo_max)
             {
-              const Idx q = corner(a, b, c);
-              const Vec3d xc = v3(gr.centre(q[0], q[1], q[2]));
-              const double wa = a ? t[0] : 1 - t[0], wb = b ? t[1] : 1 - t[1],
-                           wc = c ? t[2] : 1 - t[2];
-              f += wa * wb * wc * xc;
-              jac.col(0) += (a ? 1.0 : -1.0) * wb * wc * xc;
-              jac.col(1) += (b ? 1.0 : -1.0) * wa * wc * xc;
-              jac.col(2) += (c ? 1.0 : -1.0) * wa * wb * xc;
+              lo[d] += step;
+              moved = true;
             }
-        // a span of one cell: the transverse direction is degenerate only
-        // if the grid is; t stays where the Newton step puts it
-        t -= jac.partialPivLu().solve(f);
-        if (f.norm() < 1e-13 * (1.0 + x.norm()))
+          }
+        }
+        if (!moved)
           break;
       }
-      const double slack = 1e-9;
+      if (!converged)
+        locate_failure
+            = fmt::format("probe point ({}, {}, {}) m could not be located "
+                          "near cell ({}, {}, {}): the Newton iteration on "
+                          "the cell-centre map stopped at |x(t) - x| = {:.3e} "
+                          "m",
+                          points[pi][0], points[pi][1], points[pi][2], near[0],
+                          near[1], near[2], f_norm);
       for (int d = 0; d < 3; ++d)
         if (t[d] < -slack || t[d] > 1 + slack)
           inside = 0;
@@ -1168,8 +1217,21 @@ FluidSolver::sample(const std::vector<Vec3>& points)
           }
       v = {q[0] * _p.density, q[1], q[2], q[3]};
     }
+    int located = locate_failure.empty() ? 1 : 0;
+    MPI_Bcast(&located, 1, MPI_INT, best.rank, gr.comm());
     MPI_Bcast(&inside, 1, MPI_INT, best.rank, gr.comm());
     MPI_Bcast(v.data(), 4, MPI_DOUBLE, best.rank, gr.comm());
+    if (!located)
+    {
+      LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+      _ql = nullptr;
+      throw Error(locate_failure.empty()
+                      ? fmt::format("probe point ({}, {}, {}) m could not be "
+                                    "located (on rank {})",
+                                    points[pi][0], points[pi][1],
+                                    points[pi][2], best.rank)
+                      : locate_failure);
+    }
     if (!inside)
     {
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));

@@ -205,6 +205,55 @@ TEST(FluidSolver, UniformFlowIsPreservedOnARandomCurvilinearGrid)
   EXPECT_LT(all, 1e-12);
 }
 
+TEST(FluidSolver, SamplesALinearFieldExactlyOnADistortedGrid)
+{
+  // The trilinear map of a stencil's cell centres reproduces a linear field
+  // exactly, whatever the grid's distortion, once the point is located in
+  // the right stencil. On a strongly perturbed box the nearest centre's
+  // stencil often does not hold the point: the location must walk to the
+  // one that does (a point well inside was refused as "outside the grid").
+  const auto p = box({12, 10, 11});
+  auto g = std::make_shared<Grid>(MPI_COMM_WORLD, p.cells,
+                                  std::array<bool, 3>{false, false, false},
+                                  perturbed_box_nodes(p, 0.05, 0.4));
+  FluidParameters fp;
+  fp.density = 1.3;
+  for (auto& b : fp.boundary)
+    b.type = BoundaryType::Extrapolation;
+  FluidSolver solver(g, fp);
+  auto field = [](const Vec3& x) -> std::array<double, 4>
+  {
+    return {0.2 + x[0] - 2.0 * x[1] + 0.5 * x[2], 1.0 + 3.0 * x[2],
+            -x[0] + x[1], 0.3 * x[0] + 0.7 * x[1] - x[2]};
+  };
+  solver.set(field);
+  // points at least 1.5 cells from the boundary: their stencils are interior
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.15, 0.85);
+  std::vector<Vec3> pts;
+  for (int m = 0; m < 200; ++m)
+  {
+    Vec3 x;
+    for (int c = 0; c < 3; ++c)
+      x[c] = p.origin[c] + u(rng) * p.length[c];
+    pts.push_back(x);
+  }
+  std::vector<std::array<double, 4>> got;
+  ASSERT_NO_THROW(got = solver.sample(pts));
+  double worst = 0.0;
+  for (std::size_t m = 0; m < pts.size(); ++m)
+  {
+    const auto e = field(pts[m]);
+    worst = std::max(worst, std::abs(got[m][0] - e[0])); // [Pa] both
+    for (int c = 1; c < 4; ++c)
+      worst = std::max(worst, std::abs(got[m][c] - e[c]));
+  }
+  std::printf("linear field sampled at 200 points, worst error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-11);
+  // a point outside the grid is still refused, naming it
+  EXPECT_THROW(solver.sample({Vec3{0.2, 0.4, 1.6}}), Error);
+}
+
 TEST(FluidAdi, BlockTridiagonalSolvesMatchDenseSolves)
 {
   std::mt19937 rng(3);
