@@ -1427,7 +1427,8 @@ std::pair<Idx3, double> FluidSolver::worst_cell() const
 FluidSolver::PseudoRun
 FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
                             std::vector<std::pair<int, double>>* history,
-                            bool progress, const std::string& where)
+                            bool progress, const std::string& where,
+                            double reference)
 {
   PseudoRun res;
   std::array<double, 4> r0{};
@@ -1452,13 +1453,16 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       finite &= std::isfinite(norms[c]);
       worst = std::max(worst, norms[c]);
     }
-    const double worst0 = *std::max_element(r0.begin(), r0.end());
+    const double worst0
+        = reference > 0.0 ? reference : *std::max_element(r0.begin(), r0.end());
     const double worst_rel = worst0 > 0.0 ? worst / worst0 : 0.0;
     const bool done = worst <= std::max(rtol * worst0, atol);
     res.residual = norms;
     res.iterations = it;
     res.worst = worst;
     res.drop = worst_rel;
+    if (it == 0)
+      res.first = worst;
     if (history)
       history->emplace_back(it, worst);
     // progress on rank 0 about every 5 s, with a guess of the iterations
@@ -1615,6 +1619,8 @@ void FluidSolver::start_unsteady(double t0)
   LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
   store_time_level(q, _qn);
   _qnm1 = _qn;
+  _q_level_n.assign(q, q + _r.size());
+  _q_level_nm1 = _q_level_n;
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
 }
 
@@ -1634,31 +1640,46 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
             w * w / ((1.0 + w) * dt)};
   }
   compute_grid_fluxes();
-  // first sub-iterate: Q^n, or extrapolated linearly from Q^n and Q^(n-1)
-  // when the last step converged (extrapolating an unconverged step
-  // amplifies its error: the impulsive start of a cylinder diverged)
+  // first sub-iterate: Q^n, or its velocity extrapolated linearly from the
+  // levels n and n-1 when the last step converged (extrapolating an unconverged step
+  // amplifies its error: the impulsive start of a cylinder diverged).
+  // Q^(n-1) is kept as a state, not recovered from V^(n-1) Q^(n-1): the
+  // grid's volume now is that of level n+1
+  // The step's residual drop is measured from the residual of Q^n at the
+  // new level in both cases, so that a better first iterate ends the step
+  // sooner instead of asking for a smaller residual.
+  double reference = 0.0;
   if (p.extrapolate && _step > 0 && _last_converged)
   {
+    update_ghosts();
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
+    compute_residual();
+    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+    _ql = nullptr;
+    const auto r0 = residual_norms(_r);
+    reference = *std::max_element(r0.begin(), r0.end());
     const double w = dt / _dt_last;
-    const Box& o = _grid->owned();
     PetscScalar* q;
     LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
-    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-        {
-          const auto id = 4 * o(i, j, k);
-          const double v = _grid->volume(i, j, k);
-          for (int c = 0; c < 4; ++c)
-            q[id + c] += w * (q[id + c] - _qnm1[id + c] / v);
-        }
+    // the velocity only: an extrapolated pressure (the multiplier of the
+    // divergence constraint) starts pseudo-acoustic waves that the
+    // sub-iterations must then damp; on the oscillating wire, extrapolating
+    // all of Q took 30 sub-iterations a step, the velocity only 17, none 19
+    for (std::size_t id = 0; id < _q_level_n.size(); ++id)
+      q[id] = id % 4 == 0 ? _q_level_n[id]
+                          : _q_level_n[id]
+                                + w * (_q_level_n[id] - _q_level_nm1[id]);
     LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
   }
   StepResult res;
   res.step = _step + 1;
   const PseudoRun run
       = pseudo_iterate(p.rtol, p.atol, p.max_subiterations, nullptr, false,
-                       fmt::format("in time step {} ", res.step));
+                       fmt::format("in time step {} ", res.step), reference);
+  if (reference > 0.0)
+    log::debug("fluid: step {}: residual of Q^n {:.3e}, extrapolated first "
+               "iterate {:.3e}, {} sub-iterations",
+               res.step, reference, run.first, run.iterations);
   res.subiterations = run.iterations;
   res.converged = run.converged;
   res.residual = run.residual;
@@ -1672,6 +1693,8 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
   LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
   std::swap(_qnm1, _qn);
   store_time_level(q, _qn);
+  std::swap(_q_level_nm1, _q_level_n);
+  _q_level_n.assign(q, q + _r.size());
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
   _grid->commit();
   _time += dt;

@@ -314,12 +314,17 @@ private:
     bool converged = false;
     std::array<double, 4> residual{};
     double worst = 0.0, drop = 1.0;
+    /// residual of the first iterate [m/s^2]
+    double first = 0.0;
   };
   /// Pseudo-iterate until the residual dropped by rtol or fell below atol,
-  /// or max_iterations; `history` (optional) receives every residual
+  /// or max_iterations; `history` (optional) receives every residual. The
+  /// drop is measured from `reference` if > 0 [m/s^2], else from the first
+  /// iterate's residual
   PseudoRun pseudo_iterate(double rtol, double atol, int max_iterations,
                            std::vector<std::pair<int, double>>* history,
-                           bool progress, const std::string& where);
+                           bool progress, const std::string& where,
+                           double reference = 0.0);
   /// Cell with the largest |R_c| / V over all ranks (non-finite first)
   std::pair<Idx3, double> worst_cell() const;
   /// Set the volume-mean pressure to zero when no outflow fixes it
@@ -440,6 +445,10 @@ private:
   // two previous time levels (owned cells), time, step and last dt
   std::array<double, 3> _bdf{0.0, 0.0, 0.0};
   std::vector<double> _qn, _qnm1;
+  // Q itself (not V Q) at the levels n and n-1, for the extrapolated first
+  // sub-iterate: on a moving grid V^(n-1) is not the volume of any level
+  // the grid still holds
+  std::vector<double> _q_level_n, _q_level_nm1;
   double _time = 0.0, _dt_last = 0.0;
   int _step = 0;
   bool _last_converged = false;

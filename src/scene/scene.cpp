@@ -613,7 +613,8 @@ std::vector<KeySpec> make_specs()
       "fluid.extrapolate",
       [](Draft& d, bool v) { d.scene.fluid.extrapolate = v; },
       [](const Draft& d) { return d.scene.fluid.extrapolate; },
-      "unsteady: first sub-iterate extrapolated from the last two steps"));
+      "unsteady: velocity of the first sub-iterate extrapolated from the "
+      "last two steps (the drop is measured from the residual of Q^n)"));
   k.push_back(real3_key("fluid.initial_velocity",
                         LCEFSI_REF(fluid.initial_velocity), "m/s", any_real,
                         "uniform initial velocity"));

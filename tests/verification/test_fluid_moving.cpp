@@ -146,6 +146,54 @@ TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
   EXPECT_LT(worst_velocity, 1e-12);
 }
 
+// The extrapolated first sub-iterate on a deforming grid: Q^(n+1) ~ Q^n +
+// w (Q^n - Q^(n-1)) of a uniform flow is the uniform flow itself, so every
+// step starts converged (0 sub-iterations) and stays exact. Recovering
+// Q^(n-1) from V^(n-1) Q^(n-1) with the volume of level n+1 (the old way)
+// perturbs it by the volume change: measured 380 sub-iterations (20 steps
+// at most 20 each, none converged) and a velocity error of 1.6e-5 m/s.
+TEST(FluidGcl, ExtrapolatedStartIsExactOnADeformingGrid)
+{
+  const int n = 8;
+  const Vec3 u0 = {0.3, -0.2, 0.5};
+  auto grid = std::make_shared<Grid>(
+      MPI_COMM_WORLD, std::array<std::int32_t, 3>{n, n, n},
+      std::array<bool, 3>{true, true, true}, deformed_box(n, 0.0));
+  FluidSolver solver(grid, periodic_parameters(u0));
+  const double scale = (u0[0] * u0[0] + u0[1] * u0[1] + u0[2] * u0[2]) * n;
+  DualTimeParameters dt;
+  dt.rtol = 1e-6;
+  dt.atol = 1e-12 * scale;
+  dt.max_subiterations = 20;
+  dt.extrapolate = true;
+  solver.start_unsteady(0.0);
+  double t = 0.0, worst_velocity = 0.0;
+  int subiterations = 0;
+  for (int step = 0; step < 20; ++step)
+  {
+    const double h = step % 3 == 0 ? 0.05 : (step % 3 == 1 ? 0.08 : 0.035);
+    t += h;
+    solver.move_grid(deformed_box(n, t));
+    const StepResult r = solver.advance(h, dt);
+    subiterations += r.subiterations;
+    const Box& o = grid->owned();
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        {
+          const auto q = solver.cell_state(i, j, k);
+          for (int c = 0; c < 3; ++c)
+            worst_velocity
+                = std::max(worst_velocity, std::abs(q[1 + c] - u0[c]));
+        }
+  }
+  std::printf("free stream with the extrapolated start, 20 steps: %d "
+              "sub-iterations, velocity error %.2e m/s\n",
+              subiterations, worst_velocity);
+  EXPECT_EQ(subiterations, 0);
+  EXPECT_LT(worst_velocity, 1e-12);
+}
+
 // ---------------------------------------------------------------------------
 // A cylinder oscillating in a still viscous fluid against the unsteady Stokes
 // solution (Sader 1998, Eq. 18): the grid follows the cylinder through the
@@ -537,6 +585,32 @@ TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
   EXPECT_LT(uniform_stretch_error(false, true), 1e-8);
   // held fixed, the wall nodes keep the algebraic spacing
   EXPECT_GT(uniform_stretch_error(false, false), 1e-3);
+}
+
+// The scene over two periods with the extrapolated first sub-iterate
+// (fluid.extrapolate): the same force as without it, within the
+// sub-iteration tolerance (measured 4e-5 relative over four periods), for
+// fewer sub-iterations (measured 17.3 against 18.7 a step).
+TEST(FluidOscillatingCylinder, SceneExtrapolatedStart)
+{
+  const auto file = std::filesystem::path(LCEFSI_SOURCE_DIR) / "scenes"
+                    / "oscillating_cylinder.toml";
+  std::array<scene::FluidRunResult, 2> r;
+  for (int e = 0; e < 2; ++e)
+    r[e] = scene::run_fluid(scene::load(
+        file, {"time.end=2e-3", e ? "fluid.extrapolate=true"
+                                  : "fluid.extrapolate=false"}));
+  const double per_step[2] = {double(r[0].iterations) / r[0].time.size(),
+                              double(r[1].iterations) / r[1].time.size()};
+  std::printf("oscillating_cylinder, two periods: A %.6e N/m (%.1f "
+              "sub-iterations a step), extrapolated %.6e N/m (%.1f)\n",
+              r[0].motion_force_amplitude, per_step[0],
+              r[1].motion_force_amplitude, per_step[1]);
+  EXPECT_TRUE(r[0].converged && r[1].converged);
+  EXPECT_NEAR(r[1].motion_force_amplitude / r[0].motion_force_amplitude, 1.0,
+              1e-3);
+  EXPECT_NEAR(r[1].motion_force_phase, r[0].motion_force_phase, 1e-3);
+  EXPECT_LT(per_step[1], per_step[0]);
 }
 
 // The same scene with the grid moved by ASMRM (two periods): the force
