@@ -122,6 +122,13 @@ struct Effects
   Coupling coupling = Coupling::None;
 };
 
+/// What a time step that misses its sub-iteration tolerance does.
+enum class UnconvergedStep
+{
+  Stop, ///< stop the run with the diagnosis
+  Warn  ///< log a warning and go on
+};
+
 /// The ASMRM mover's pseudo-time iteration ([mesh_motion]).
 struct MeshMotionParameters
 {
@@ -133,6 +140,9 @@ struct MeshMotionParameters
   int wall_layers = 3;
   /// Nodes on planar fixed faces slide along them
   bool slide = true;
+  /// An update short of its tolerance after max_iterations stops the run
+  /// (naming step, iterations and update size) or is counted and warned
+  UnconvergedStep on_unconverged = UnconvergedStep::Stop;
 };
 
 /// Time integration of the structure.
@@ -233,13 +243,6 @@ enum class FluidMode
 {
   Steady,  ///< pseudo-time iterations to a steady state
   Unsteady ///< dual time stepping over [time]
-};
-
-/// What a time step that misses its sub-iteration tolerance does.
-enum class UnconvergedStep
-{
-  Stop, ///< stop the run with the diagnosis
-  Warn  ///< log a warning and go on
 };
 
 enum class FluidBodyType

@@ -563,7 +563,10 @@ FluidRunResult run_fluid(const Scene& s)
     const double omega = 2.0 * std::numbers::pi * mo.frequency;
     const double x = mo.amplitude;
     auto* rr = &r;
-    nodes_at = [mover, asmrm, e, omega, x, rr](double t)
+    const double dt = s.time.dt;
+    const bool stop = s.mesh_motion.on_unconverged == UnconvergedStep::Stop;
+    const double tolerance = s.mesh_motion.tolerance;
+    nodes_at = [mover, asmrm, e, omega, x, rr, dt, stop, tolerance](double t)
     {
       const double a = x * std::cos(omega * t);
       const mesh_motion::SurfaceMotion m
@@ -577,7 +580,22 @@ FluidRunResult run_fluid(const Scene& s)
       fluid::NodeFunction f = asmrm->nodes(m, &res);
       rr->mesh_iterations.push_back(res.iterations);
       if (!res.converged)
+      {
         ++rr->mesh_unconverged;
+        const std::string msg = fmt::format(
+            "mesh motion {}: ASMRM did not converge in {} iterations, last "
+            "node update {:.3e} of the local spacing (mesh_motion.tolerance "
+            "{:.1e})",
+            t == 0.0 ? std::string("of the initial grid (t = 0 s)")
+                     : fmt::format("at time step {} (t = {:.6g} s)",
+                                   std::lround(t / dt), t),
+            res.iterations, res.change, tolerance);
+        if (stop)
+          throw Divergence(msg + "; raise mesh_motion.max_iterations or "
+                                 "mesh_motion.tolerance, or set "
+                                 "mesh_motion.on_unconverged = \"warn\"");
+        log::warn("{}", msg);
+      }
       return f;
     };
     r.moving = true;

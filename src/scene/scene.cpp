@@ -919,6 +919,11 @@ std::vector<KeySpec> make_specs()
                       LCEFSI_REF(mesh_motion.max_iterations), 1, 1000000,
                       "asmrm: pseudo-time iterations per grid update, at "
                       "most"));
+  k.push_back(enum_key<UnconvergedStep>(
+      "mesh_motion.on_unconverged", unconverged_steps,
+      [](Draft& d, UnconvergedStep u) { d.scene.mesh_motion.on_unconverged = u; },
+      [](const Draft& d) { return d.scene.mesh_motion.on_unconverged; },
+      "asmrm: an update short of its tolerance stops the run or warns"));
   k.push_back(int_key("mesh_motion.wall_layers",
                       LCEFSI_REF(mesh_motion.wall_layers), 0, 1000,
                       "asmrm: node layers next to the moving wall that move "

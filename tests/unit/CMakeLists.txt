@@ -92,11 +92,17 @@ add_test(NAME cli_rejects_modes_of_a_flow
 add_test(NAME cli_rejects_out_below_a_file
   COMMAND ${_expect} "output folder --out.*CMakeLists.txt' is a file"
           $<TARGET_FILE:lcefsi> run ${_film} --out ${PROJECT_SOURCE_DIR}/CMakeLists.txt/out)
+# an ASMRM update short of its tolerance stops the run by default, naming it
+add_test(NAME cli_stops_unconverged_mesh_motion
+  COMMAND ${_expect} "mesh motion of the initial grid.*ASMRM did not converge in 2 iterations.*mesh_motion.on_unconverged"
+          $<TARGET_FILE:lcefsi> run ${PROJECT_SOURCE_DIR}/scenes/oscillating_cylinder.toml
+          --out ${CMAKE_CURRENT_BINARY_DIR}/asmrm_unconverged
+          --set "effects.mesh_motion=\"asmrm\"" --set mesh_motion.max_iterations=2)
 set_tests_properties(cli_rejects_unknown_command cli_rejects_tiny_dt
   cli_rejects_absurd_step_count cli_rejects_index_overflow
   cli_rejects_fluid_beyond_memory cli_rejects_plate_beyond_memory
   cli_rejects_modes_of_a_flow cli_rejects_out_below_a_file
-  PROPERTIES LABELS unit ENVIRONMENT "${LCEFSI_MPI_ENV}")
+  cli_stops_unconverged_mesh_motion PROPERTIES LABELS unit ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
 # The output folder: a user's files are never overwritten, an earlier run's
 # files do not stay beside the new ones, --out is checked before any work.
