@@ -634,8 +634,9 @@ std::vector<double> hhj_frequencies(MPI_Comm comm, const PlateGeometry& g,
   MatDestroy(&K);
   MatDestroy(&M);
   std::vector<double> omega;
-  for (double l : lambda)
-    omega.push_back(std::sqrt(std::max(l, 0.0)));
+  for (std::size_t i = 0; i < lambda.size(); ++i)
+    omega.push_back(angular_frequency(lambda[i], static_cast<int>(i),
+                                      "HHJ plate frequencies"));
   return omega;
 }
 

@@ -63,6 +63,22 @@ EPS solve_lowest(Mat K, Mat M, int n, bool saddle_point,
 }
 } // namespace
 
+double angular_frequency(double lambda, int index, const std::string& what)
+{
+  // K and M of a clamped film are positive definite: every eigenvalue of
+  // K x = lambda M x is > 0. A zero or negative one is a defect of the
+  // operators (a free rigid-body motion, an indefinite stiffness), never
+  // round-off to hide behind sqrt(max(lambda, 0)).
+  if (!(lambda > 0.0))
+    throw Divergence(fmt::format(
+        "{}: eigenvalue {} of K x = lambda M x is {:.6e} (1/s^2); a clamped "
+        "film has only positive ones: the stiffness is singular or "
+        "indefinite (an unclamped film, a negative modulus or a defective "
+        "assembly)",
+        what, index + 1, lambda));
+  return std::sqrt(lambda);
+}
+
 std::vector<double> lowest_eigenvalues(Mat K, Mat M, int n, bool saddle_point)
 {
   EPS eps = solve_lowest(K, M, n, saddle_point, "plate_eigenvalues_");
@@ -108,6 +124,11 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
     PetscScalar xmx;
     LCEFSI_PETSC_CHECK(VecDot(x, mx, &xmx));
     VecDestroy(&mx);
+    if (!(PetscRealPart(xmx) > 0.0))
+      throw Divergence(fmt::format(
+          "eigenmodes: mode {} has x^T M x = {:.6e}: the mass matrix is not "
+          "positive on it",
+          i + 1, PetscRealPart(xmx)));
     LCEFSI_PETSC_CHECK(VecScale(x, 1.0 / std::sqrt(xmx)));
     double big = 0.0;
     for (const Point& p : edge)
@@ -118,7 +139,8 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
     }
     if (big < 0.0)
       LCEFSI_PETSC_CHECK(VecScale(x, -1.0));
-    const double omega = std::sqrt(std::max(kr, 0.0));
+    const double omega
+        = angular_frequency(PetscRealPart(kr), i, "eigenmodes of the plate");
     modes.push_back({omega, omega / (2.0 * std::numbers::pi),
                      dolfinx::la::petsc::Vector(x, false)});
   }

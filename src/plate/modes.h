@@ -5,6 +5,7 @@
 #include "plate/Plate.h"
 
 #include <dolfinx/la/petsc.h>
+#include <string>
 #include <vector>
 
 namespace lcefsi::plate
@@ -29,6 +30,13 @@ struct Mode
 /// @note Collective on plate.comm()
 /// @throws lcefsi::Divergence when SLEPc converges fewer than n_modes
 std::vector<Mode> natural_modes(const Plate& plate, int n_modes);
+
+/// @brief omega = sqrt(lambda) of an eigenvalue of K x = lambda M x.
+/// @param[in] index 0-based number of the eigenvalue, for the message
+/// @param[in] what Which problem (named in the message)
+/// @throws lcefsi::Divergence if lambda <= 0 (a singular or indefinite
+/// stiffness: a defect, reported, never clamped to 0)
+double angular_frequency(double lambda, int index, const std::string& what);
 
 /// @brief The n lowest eigenvalues of K x = lambda M x, ascending, by the
 /// same SLEPc solve (M symmetric positive semi-definite; a saddle-point K,

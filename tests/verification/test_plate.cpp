@@ -6,6 +6,7 @@
 #include "../common/ConvergenceTable.h"
 #include "../common/csv.h"
 #include "../common/plate_helpers.h"
+#include "common/error.h"
 #include "common/petsc.h"
 #include "photo/photostrain.h"
 #include "plate/SplinePlate.h"
@@ -38,7 +39,75 @@ PlateGeometry square(double nu)
   return {1e-2, 1e-2, 1e-4, 1000.0, 2e9, nu, 0.0};
 }
 
+/// A spline plate whose stiffness is shifted to K - s M: indefinite for s
+/// above its lowest eigenvalue (a defective operator, for the mode solver).
+class ShiftedPlate final : public Plate
+{
+public:
+  ShiftedPlate(const PlateGeometry& g, std::array<int, 2> n, double s)
+      : _p(g, n)
+  {
+    MatDuplicate(_p.stiffness(), MAT_COPY_VALUES, &_k);
+    MatAXPY(_k, -s, _p.mass(), SUBSET_NONZERO_PATTERN);
+  }
+  ShiftedPlate(const ShiftedPlate&) = delete;
+  ShiftedPlate& operator=(const ShiftedPlate&) = delete;
+  ShiftedPlate(ShiftedPlate&&) = delete;
+  ShiftedPlate& operator=(ShiftedPlate&&) = delete;
+  ~ShiftedPlate() override { MatDestroy(&_k); }
+  MPI_Comm comm() const override { return _p.comm(); }
+  std::int64_t size() const override { return _p.size(); }
+  Mat mass() const override { return _p.mass(); }
+  Mat stiffness() const override { return _k; }
+  Mat damping() const override { return _p.damping(); }
+  Vec create_vector() const override { return _p.create_vector(); }
+  void photo_moment_load(std::array<double, 3> m, Vec f) const override
+  {
+    _p.photo_moment_load(m, f);
+  }
+  void pressure_load(const std::function<double(Point)>& p,
+                     Vec f) const override
+  {
+    _p.pressure_load(p, f);
+  }
+  Mat evaluation_matrix(std::span<const Point> x) const override
+  {
+    return _p.evaluation_matrix(x);
+  }
+  double evaluate(Vec w, Point x) const override { return _p.evaluate(w, x); }
+  std::array<double, 2> extent() const override { return _p.extent(); }
+
+private:
+  SplinePlate _p;
+  Mat _k = nullptr;
+};
+
 } // namespace
+
+// A negative eigenvalue of K x = lambda M x is a defect (an indefinite or
+// singular stiffness) and is reported as one, never clamped to omega = 0.
+TEST(PlateModes, NegativeEigenvalueIsReported)
+{
+  const PlateGeometry g = square(0.3);
+  const double omega1 = natural_modes(SplinePlate(g, {8, 8}), 1)[0].omega;
+  // K - 0.5 omega1^2 M: positive, its lowest omega is omega1 / sqrt(2)
+  const auto shifted = natural_modes(ShiftedPlate(g, {8, 8}, 0.5 * omega1 * omega1), 2);
+  EXPECT_NEAR(shifted[0].omega, omega1 / std::sqrt(2.0), 1e-8 * omega1);
+  // K - 2 omega1^2 M: its lowest eigenvalue is -omega1^2
+  try
+  {
+    natural_modes(ShiftedPlate(g, {8, 8}, 2.0 * omega1 * omega1), 2);
+    ADD_FAILURE() << "an indefinite stiffness gave modes";
+  }
+  catch (const Divergence& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("singular or indefinite"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(angular_frequency(0.0, 0, "test"), Divergence);
+  EXPECT_DOUBLE_EQ(angular_frequency(4.0, 0, "test"), 2.0);
+}
 
 TEST(PlateSpline, SquareCantileverAgainstLeissa)
 {
