@@ -168,11 +168,14 @@ int cmd_run(const Options& o)
             w.strouhal ? fmt::format("{:.4f}", *w.strouhal) : "-");
       if (f.moving)
         walls += fmt::format(
-            "moving wall {:<9} in-line force {:.6g} N/m cos(omega t - "
-            "{:.4f} rad); grid: min volume {:.3e} m^3, max skewness {:.3f}, "
-            "aspect change x{:.3f}\n",
-            scene.fluid.motion.wall, f.motion_force_amplitude,
-            f.motion_force_phase, f.grid_quality_worst.min_volume,
+            "moving wall {:<9} in-line force {}; grid: min volume {:.3e} "
+            "m^3, max skewness {:.3f}, aspect change x{:.3f}\n",
+            scene.fluid.motion.wall,
+            f.motion_force_fitted
+                ? fmt::format("{:.6g} N/m cos(omega t - {:.4f} rad)",
+                              f.motion_force_amplitude, f.motion_force_phase)
+                : std::string("- (run too short for the fit)"),
+            f.grid_quality_worst.min_volume,
             f.grid_quality_worst.max_skewness,
             f.grid_quality_worst.max_aspect_change);
       print(fmt::format(

@@ -71,6 +71,7 @@ std::string results_json(const scene::Scene& s, const scene::RunResult& r)
   j["photo_work_per_cycle_j"] = optional(r.photo_work_per_cycle_j);
   j["steady_window_s"] = r.steady_window_s;
   j["wall_time_s"] = r.wall_time_s;
+  j["not_computed"] = r.not_computed;
   j["cost"] = {{"plate_model", scene::to_string(s.plate.model)},
                {"plate_unknowns", r.plate_unknowns},
                {"steps", r.steps},
@@ -109,8 +110,11 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
   {
     const auto& mo = s.fluid.motion;
     j["moving_wall"] = mo.wall;
-    j["force_amplitude_n_per_m"] = r.motion_force_amplitude;
-    j["force_phase_rad"] = r.motion_force_phase;
+    j["force_amplitude_n_per_m"] = r.motion_force_fitted
+                                        ? json(r.motion_force_amplitude)
+                                        : json(nullptr);
+    j["force_phase_rad"] = r.motion_force_fitted ? json(r.motion_force_phase)
+                                                 : json(nullptr);
     j["diameter_m"] = r.body_size;
     j["frequency_hz"] = mo.frequency;
     j["amplitude_m"] = mo.amplitude;
@@ -206,6 +210,7 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
       = r.iterations > 0 ? 1e6 * r.wall_time_s.at("fluid")
                                / (static_cast<double>(r.cells) * r.iterations)
                          : 0.0;
+  j["not_computed"] = r.not_computed;
   j["scene"] = scene_json(s);
   write_text(dir / "results.json", j.dump(2) + "\n");
   write_text(dir / "scene.toml", scene::to_toml(s));

@@ -385,11 +385,20 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
                              0.5 * std::numbers::pi, t1 - k * period, t1);
       r.motion_force_amplitude = h.amplitude;
       r.motion_force_phase = -h.phase;
+      r.motion_force_fitted = true;
     }
     else
-      log::warn("fluid: the run ({:.4g} s) is shorter than two periods of "
-                "the wall motion ({:.4g} s): no force amplitude or phase",
-                t1, 2.0 * period);
+    {
+      const std::string why = fmt::format(
+          "the run ({:.4g} s) is shorter than two periods of the wall motion "
+          "({:.4g} s)",
+          t1, 2.0 * period);
+      log::warn("fluid: {}: no force amplitude or phase (the force history "
+                "is in forces.csv)",
+                why);
+      r.not_computed["force_amplitude_n_per_m"] = why;
+      r.not_computed["force_phase_rad"] = why;
+    }
   }
   for (auto& w : r.walls)
   {
@@ -789,9 +798,17 @@ RunResult run(const Scene& s)
     if (have_window)
       t0 = t_end - k * period;
     else
-      log::warn("the run ({:.4g} s) is shorter than two light periods "
-                "({:.4g} s): no steady period, phase or work per cycle",
-                t_end, 2 * period);
+    {
+      const std::string why = fmt::format(
+          "the run ({:.4g} s) is shorter than two light periods ({:.4g} s)",
+          t_end, 2 * period);
+      log::warn("{}: no steady period, phase or work per cycle (the tip "
+                "history is in probes.csv)",
+                why);
+      for (const char* k :
+           {"period_s", "phase_lag_rad", "photo_work_per_cycle_j"})
+        r.not_computed[k] = why;
+    }
   }
   r.steady_window_s = {t0, t_end};
   const auto [lo, hi] = signal::range(pr.time, pr.tip_displacement, t0, t_end);

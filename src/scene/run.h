@@ -61,6 +61,9 @@ struct RunResult
   std::optional<double> photo_work_per_cycle_j;
   /// Steady window [s, s] used for the numbers above
   std::array<double, 2> steady_window_s = {0.0, 0.0};
+  /// Results that could not be computed from this run, with the reason
+  /// (results.json "not_computed"; their values are null there)
+  std::map<std::string, std::string> not_computed;
   /// Steps taken, largest Newton iterations in a step, largest residual
   long steps = 0;
   int newton_iterations_max = 0;
@@ -121,6 +124,8 @@ struct FluidRunResult
   bool moving = false;
   fluid::Vec3 motion_direction{}; ///< unit direction of the motion
   double motion_force_amplitude = 0.0, motion_force_phase = 0.0;
+  /// false when the run was too short for the force's harmonic fit
+  bool motion_force_fitted = false;
   double body_size = 0.0; ///< o_grid: the diameter; box: reference length
   std::vector<double> motion_force; ///< in-line force at every step
   fluid::GridQuality grid_quality_worst;
@@ -129,6 +134,9 @@ struct FluidRunResult
   std::vector<int> mesh_iterations;
   int mesh_unconverged = 0;
   std::array<double, 2> analysis_window_s = {0.0, 0.0};
+  /// Results that could not be computed from this run, with the reason
+  /// (results.json "not_computed"; their values are null there)
+  std::map<std::string, std::string> not_computed;
   double reference_length = 0.0;
   std::int64_t cells = 0;
   int iterations = 0;

@@ -8,7 +8,9 @@
 #  3. a second run into a folder an earlier run wrote replaces its files and
 #     removes the ones it does not write itself (no stale forces.csv beside a
 #     steady flow's results);
-#  4. --out below a file is refused before any time step.
+#  4. --out below a file is refused before any time step;
+#  5. a run too short for the harmonic fit keeps its histories and results
+#     and says what it could not compute (null values, "not_computed").
 set -u
 lcefsi=$1 film=$2 cavity=$3 work=$4
 fails=0
@@ -55,6 +57,19 @@ touch "$work/afile"
 out=$("$lcefsi" run "$film" --out "$work/afile/out" 2>&1) && fail "--out below a file was accepted"
 echo "$out" | grep -q "afile' is a file" || fail "the refusal does not name the file: $out"
 echo "$out" | grep -q "step 1/" && fail "the refused run did time steps first"
+
+# 5: 12 steps of a wire oscillating at 1 kHz, 0.2 of a period
+short="$work/short"
+"$lcefsi" run "$(dirname "$cavity")/oscillating_cylinder.toml" --out "$short" --set time.end=2e-4 \
+  >/dev/null 2>&1 || fail "the short oscillation run failed"
+[ "$(wc -l <"$short/forces.csv")" -eq 13 ] || fail "forces.csv does not hold the 12 steps"
+/usr/bin/python3 - "$short/results.json" <<'PY' || fail "results.json of the short run"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["force_amplitude_n_per_m"] is None, r["force_amplitude_n_per_m"]
+assert "shorter than two periods" in r["not_computed"]["force_amplitude_n_per_m"]
+assert r["cells"] > 0 and r["iterations"] > 0
+PY
 
 [ $fails -eq 0 ] && echo "ok: output folder rules hold"
 exit $((fails > 0))
