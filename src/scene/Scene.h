@@ -434,6 +434,17 @@ struct GasState
 GasState gas_state(const Scene& scene);
 /// @return Velocity scale [m/s] (given, or the largest boundary speed)
 double fluid_velocity_scale(const Scene& scene);
+
+/// @return The film's expected tip speed [m/s], 2 pi f_1 |w_static|, of
+/// the film as a narrow Euler-Bernoulli strip (EI / b = E h^3 / 12):
+/// f_1 = 1.8751^2 / (2 pi L^2) sqrt(EI / (b rho h)), w_static = (M_x - nu
+/// M_y) L^2 / (2 EI / b) under the full-light photo-moment; 0 without a lit
+/// film. The velocity scale of a film in a still gas
+/// (fluid.velocity_scale = "auto").
+double film_tip_speed(const Scene& scene);
+
+/// @return How fluid.velocity_scale was found (for `lcefsi check`)
+std::string velocity_scale_source(const Scene& scene);
 /// @return beta [m^2/s^2] (given, or 4 U_ref^2)
 double fluid_beta(const Scene& scene);
 

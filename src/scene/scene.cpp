@@ -578,7 +578,9 @@ std::vector<KeySpec> make_specs()
                                "velocity_scale^2"));
   k.push_back(real_or_word_key(
       "fluid.velocity_scale", LCEFSI_REF(fluid.velocity_scale), "m/s", positive,
-      "auto", "velocity scale; \"auto\" = largest boundary speed"));
+      "auto",
+      "velocity scale; \"auto\" = the largest boundary speed, wall motion "
+      "speed 2 pi f X or lit film's tip speed 2 pi f_1 |w_static|"));
   k.push_back(real_key("fluid.cfl", LCEFSI_REF(fluid.cfl), "", positive,
                        "pseudo-time CFL number (AF-ADI)"));
   k.push_back(real_key("fluid.tolerance", LCEFSI_REF(fluid.tolerance), "",
@@ -1287,8 +1289,8 @@ void resolve_effects(Draft& d, const std::string& where,
         where, to_string(e.coupling)));
   if (e.fluid && !s.fluid.velocity_scale && fluid_velocity_scale(s) <= 0.0)
     errors.push_back(fmt::format(
-        "{}: key 'fluid.velocity_scale' = \"auto\" finds no moving wall or "
-        "inflow; allowed: a number > 0 [m/s]",
+        "{}: key 'fluid.velocity_scale' = \"auto\" finds no moving wall, "
+        "inflow or lit film to derive it from; allowed: a number > 0 [m/s]",
         where));
   if (e.coupling == Coupling::None && fsi)
     errors.push_back(fmt::format(
@@ -1958,7 +1960,56 @@ double fluid_velocity_scale(const Scene& s)
   if (!s.fluid.motion.wall.empty())
     u = std::max(u, 2.0 * std::numbers::pi * s.fluid.motion.frequency
                         * s.fluid.motion.amplitude);
-  return u;
+  // a lit film in a still gas: its expected tip speed
+  return std::max(u, film_tip_speed(s));
+}
+
+double film_tip_speed(const Scene& s)
+{
+  if (!(s.effects.structure && s.effects.light))
+    return 0.0;
+  // the film as a narrow strip (free long edges): the beam's rigidity per
+  // width E h^3 / 12, and the curvature of the photo-moment with the
+  // strip's transverse moment free, kappa = (M_x - nu M_y) / (E h^3 / 12)
+  constexpr double beta1_l = 1.87510407; // 1 + cos(x) cosh(x) = 0
+  const auto& f = s.film;
+  const double nu = f.poisson_ratio;
+  const double ei = f.youngs_modulus * std::pow(f.thickness, 3) / 12.0;
+  const double f1 = beta1_l * beta1_l
+                    / (2.0 * std::numbers::pi * f.length * f.length)
+                    * std::sqrt(ei / (f.density * f.thickness));
+  const auto& l = s.light;
+  const auto m = photo::resultants(
+                     {f.youngs_modulus, nu},
+                     photo::profile_moments(f.thickness, l.absorption_depth,
+                                            l.surface_strain),
+                     l.polarization_angle)
+                     .moment;
+  const double w = std::abs(m[0] - nu * m[1]) * f.length * f.length / (2.0 * ei);
+  return 2.0 * std::numbers::pi * f1 * w;
+}
+
+std::string velocity_scale_source(const Scene& s)
+{
+  if (s.fluid.velocity_scale)
+    return "given";
+  double boundary = 0.0;
+  for (auto& b : s.fluid.boundary)
+    if (b.type == FluidBoundaryType::Wall || b.type == FluidBoundaryType::Inflow
+        || b.type == FluidBoundaryType::Farfield)
+      boundary = std::max(
+          boundary, std::hypot(b.velocity[0], b.velocity[1], b.velocity[2]));
+  const double motion = s.fluid.motion.wall.empty()
+                            ? 0.0
+                            : 2.0 * std::numbers::pi * s.fluid.motion.frequency
+                                  * s.fluid.motion.amplitude;
+  const double film = film_tip_speed(s);
+  if (film >= boundary && film >= motion && film > 0.0)
+    return "auto: the film's tip speed 2 pi f_1 |w_static| (Euler-Bernoulli "
+           "estimate)";
+  if (motion >= boundary && motion > 0.0)
+    return "auto: the wall motion's speed 2 pi f X";
+  return "auto: the largest boundary speed";
 }
 
 double fluid_beta(const Scene& s)
@@ -2118,12 +2169,13 @@ std::string describe(const Scene& scene)
         "{} x {} x {} cells ({}), AF-ADI\n"
         "                         rho {:.6g} kg/m^3, mu {:.6g} Pa s, Re "
         "{:.6g}, "
-        "beta {:.6g} m^2/s^2, CFL {}\n",
+        "beta {:.6g} m^2/s^2, CFL {}\n"
+        "                         velocity scale {:.6g} m/s ({})\n",
         g.cells[0], g.cells[1], g.cells[2],
         g.cells[1] == 1 ? "2-D, span y" : "3-D", fluid_density(scene),
         fluid_viscosity(scene),
         u * l * fluid_density(scene) / fluid_viscosity(scene),
-        fluid_beta(scene), scene.fluid.cfl);
+        fluid_beta(scene), scene.fluid.cfl, u, velocity_scale_source(scene));
     if (const FluidMotion& mo = scene.fluid.motion; !mo.wall.empty())
     {
       const double rho = fluid_density(scene), mu = fluid_viscosity(scene);

@@ -105,3 +105,35 @@ TEST(FilmVacuum, ResonantDriveMatchesHarmonicSolution)
               *r.photo_work_per_cycle_j, work);
   EXPECT_NEAR(*r.photo_work_per_cycle_j / work, 1.0, 0.01);
 }
+
+// The velocity scale a film in a still gas derives (fluid.velocity_scale =
+// "auto"): the narrow-strip Euler-Bernoulli estimate 2 pi f_1 |w_static|
+// against the same product from the plate's own first mode and static
+// photo-bending. The 5:1 film is not quite a narrow strip (the clamp holds
+// its transverse curvature): measured estimate / plate = 1.010 (f_1 457.1
+// against 465.4 Hz, tip 1.829 against 1.777 mm); 5 % allowed.
+TEST(FilmVacuum, VelocityScaleFromTheFilm)
+{
+  const scene::Scene s
+      = scene::load_from_string(film, "film.toml", {"time.end=1e-4"});
+  const scene::RunResult r = scene::run(s);
+  const double plate
+      = 2.0 * std::numbers::pi * r.modes_hz[0] * std::abs(r.tip_static_m);
+  const double estimate = scene::film_tip_speed(s);
+  std::printf("film tip speed: estimate %.6g m/s, plate %.6g m/s (f_1 %.6g "
+              "Hz, static tip %.6g m), ratio %.4f\n",
+              estimate, plate, r.modes_hz[0], r.tip_static_m,
+              estimate / plate);
+  EXPECT_NEAR(estimate / plate, 1.0, 0.05);
+  // it is what the fluid takes with "auto" (and nothing else moves)
+  scene::Scene in_gas = s;
+  in_gas.effects.fluid = true;
+  in_gas.fluid.boundary = {};
+  EXPECT_DOUBLE_EQ(scene::fluid_velocity_scale(in_gas), estimate);
+  EXPECT_NE(scene::velocity_scale_source(in_gas).find("film"),
+            std::string::npos);
+  // no light, no scale from the film
+  scene::Scene dark = in_gas;
+  dark.effects.light = false;
+  EXPECT_EQ(scene::fluid_velocity_scale(dark), 0.0);
+}
