@@ -35,3 +35,14 @@ add_test(NAME smoke_every_scene_runs
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(smoke_every_scene_runs PROPERTIES
   LABELS "smoke;regression" TIMEOUT 600 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The documented answers, pinned (tests/data/pinned_*.csv say where each
+# value came from and why its tolerance): the default film's modes,
+# resonant amplitude and phase lag.
+add_test(NAME regression_film_default_pinned
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned_run.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_default.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/film_pinned
+          ${PROJECT_SOURCE_DIR}/tests/data/pinned_film_default.csv)
+set_tests_properties(regression_film_default_pinned PROPERTIES
+  LABELS regression ENVIRONMENT "${LCEFSI_MPI_ENV}")
