@@ -38,9 +38,10 @@ struct FePlateOptions
 /// Clamped along x = 0 (w = 0 on the clamp's nodes, the slope by Nitsche's
 /// penalty), free elsewhere. Unknowns are distributed over the ranks of the
 /// communicator (mesh ghosted by shared facets, as the interior-facet
-/// integrals need). The clamped rows of K and M hold s_bc and 1 on their
-/// diagonal, s_bc = 1e3 max_i K_ii / M_ii (ratio of the assembled diagonals):
-/// a non-singular M for Newmark's first acceleration, and eigenvalues s_bc
+/// integrals need). The clamped rows of M and K hold M_bc and K_bc on their
+/// diagonal, M_bc = max_i M_ii (the largest assembled mass diagonal) and
+/// K_bc = 1e3 max_i (K_ii / M_ii) M_bc: a non-singular M of the assembled
+/// scale for Newmark's first acceleration, and clamp eigenvalues K_bc / M_bc
 /// far above every mode of the mesh, which never appear among the lowest.
 ///
 /// All DOLFINx types stay in FePlate.cpp.
