@@ -2014,7 +2014,9 @@ std::string velocity_scale_source(const Scene& s)
 
 double fluid_beta(const Scene& s)
 {
-  // 4 U_ref^2: inside the working range 1-10 U_ref^2 of the notes (Sec. 4)
+  // 4 U_ref^2: inside the working range 1-10 U_ref^2 where the pseudo-time
+  // waves neither stiffen the iteration nor decouple p and u
+  // (docs/theory.md, "Dual time stepping")
   constexpr double beta_factor = 4.0;
   const double u = fluid_velocity_scale(s);
   return s.fluid.beta.value_or(beta_factor * u * u);
