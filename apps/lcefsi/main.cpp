@@ -5,6 +5,7 @@
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/rank0.h"
 #include "io/output.h"
 #include "scene/Scene.h"
 #include "scene/run.h"
@@ -68,24 +69,10 @@ struct CollectiveError : lcefsi::Error
 void prepare_output(const std::filesystem::path& out, const std::string& label,
                     const lcefsi::scene::Scene& scene)
 {
-  std::string failure;
-  if (lcefsi::Runtime::rank() == 0)
-    try
-    {
-      lcefsi::io::prepare_output(out, label, scene);
-    }
-    catch (const lcefsi::Error& e)
-    {
-      failure = e.what();
-    }
-  int length = static_cast<int>(failure.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (length > 0)
-  {
-    failure.resize(length);
-    MPI_Bcast(failure.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  const std::string failure = lcefsi::run_on_rank0(
+      MPI_COMM_WORLD, [&] { lcefsi::io::prepare_output(out, label, scene); });
+  if (!failure.empty())
     throw CollectiveError(failure);
-  }
 }
 
 /// Test hook: LCEFSI_TEST_FAIL_ON_RANK=r raises an error on rank r only,

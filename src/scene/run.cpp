@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/petsc.h"
+#include "common/rank0.h"
 #include "common/signal.h"
 #include "common/solver.h"
 #include "fluid/FluidSolver.h"
@@ -108,41 +109,31 @@ std::unique_ptr<plate::Plate> make_plate(const Scene& s)
   // every rank with rank 0's message
   const MPI_Comm comm = MPI_COMM_WORLD;
   plate::FilmMesh mesh;
-  std::string failure;
   const std::string source
       = s.plate.mesh.empty()
             ? fmt::format("{} (generated {} x {} rectangle)", s.file.string(),
                           s.plate.elements[0], s.plate.elements[1])
             : s.plate.mesh.string();
-  if (Runtime::rank() == 0)
-    try
-    {
-      if (!s.plate.mesh.empty())
-        mesh = plate::read_film_mesh(s.plate.mesh);
-      else
+  const std::string failure = run_on_rank0(
+      comm,
+      [&]
       {
-        plate::FilmShape shape;
-        shape.length = f.length;
-        shape.width = f.width;
-        plate::FilmMeshOptions o;
-        o.divisions = s.plate.elements;
-        o.cell = s.plate.quadrilaterals ? plate::CellShape::Quadrilateral
-                                        : plate::CellShape::Triangle;
-        mesh = plate::generate_film_mesh(shape, o);
-      }
-    }
-    catch (const Error& e)
-    {
-      failure = e.what();
-    }
-  int length = static_cast<int>(failure.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
-  if (length > 0)
-  {
-    failure.resize(length);
-    MPI_Bcast(failure.data(), length, MPI_CHAR, 0, comm);
+        if (!s.plate.mesh.empty())
+          mesh = plate::read_film_mesh(s.plate.mesh);
+        else
+        {
+          plate::FilmShape shape;
+          shape.length = f.length;
+          shape.width = f.width;
+          plate::FilmMeshOptions o;
+          o.divisions = s.plate.elements;
+          o.cell = s.plate.quadrilaterals ? plate::CellShape::Quadrilateral
+                                          : plate::CellShape::Triangle;
+          mesh = plate::generate_film_mesh(shape, o);
+        }
+      });
+  if (!failure.empty())
     throw Error(failure);
-  }
   return std::make_unique<plate::FePlate>(
       comm, g, mesh, plate::FePlateOptions{s.plate.degree, s.plate.penalty},
       source);

@@ -65,7 +65,8 @@ FluidParameters periodic_parameters(const Vec3& u0)
 } // namespace
 
 // The swept volumes of a cell's six faces add up to its volume change, on
-// every cell, for a non-rigid motion (notes Sec. 7: an exact identity).
+// every cell, for a non-rigid motion (an exact identity: docs/theory.md,
+// moving grids, grid fluxes).
 TEST(FluidGcl, SweptVolumesAddUpToTheVolumeChange)
 {
   const int n = 6;
@@ -101,10 +102,18 @@ TEST(FluidGcl, SweptVolumesAddUpToTheVolumeChange)
   EXPECT_LT(worst, 1e-14 * h3);
 }
 
-// A uniform flow stays uniform on a non-uniformly deforming 3-D grid over
-// 40 BDF2 steps of varying size: the residual of the uniform state stays at
-// round-off at every step, relative to |u|^2 / h (notes Eq. 34).
-TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
+namespace
+{
+/// A uniform flow on the deforming periodic box over `steps` BDF2 steps of
+/// three sizes: the largest residual relative to |u|^2 / h, the largest
+/// velocity error [m/s] and the sub-iterations of all steps.
+struct FreeStream
+{
+  double residual = 0.0, velocity = 0.0, skewness = 0.0;
+  int subiterations = 0;
+};
+
+FreeStream free_stream(int steps, bool extrapolate)
 {
   const int n = 8;
   const Vec3 u0 = {0.3, -0.2, 0.5};
@@ -117,15 +126,18 @@ TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
   dt.rtol = 1e-6;
   dt.atol = 1e-12 * scale;
   dt.max_subiterations = 20;
+  dt.extrapolate = extrapolate;
   solver.start_unsteady(0.0);
-  double t = 0.0, worst_residual = 0.0, worst_velocity = 0.0;
-  for (int step = 0; step < 40; ++step)
+  double t = 0.0;
+  FreeStream fs;
+  for (int step = 0; step < steps; ++step)
   {
     const double h = step % 3 == 0 ? 0.05 : (step % 3 == 1 ? 0.08 : 0.035);
     t += h;
     solver.move_grid(deformed_box(n, t));
     const StepResult r = solver.advance(h, dt);
-    worst_residual = std::max(worst_residual, r.residual_max);
+    fs.residual = std::max(fs.residual, r.residual_max / scale);
+    fs.subiterations += r.subiterations;
     const Box& o = grid->owned();
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
       for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
@@ -133,17 +145,27 @@ TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
         {
           const auto q = solver.cell_state(i, j, k);
           for (int c = 0; c < 3; ++c)
-            worst_velocity
-                = std::max(worst_velocity, std::abs(q[1 + c] - u0[c]));
+            fs.velocity = std::max(fs.velocity, std::abs(q[1 + c] - u0[c]));
         }
   }
-  const GridQuality quality = grid->quality();
+  fs.skewness = grid->quality().max_skewness;
+  return fs;
+}
+} // namespace
+
+// A uniform flow stays uniform on a non-uniformly deforming 3-D grid over
+// 40 BDF2 steps of varying size: the residual of the uniform state stays at
+// round-off at every step, relative to |u|^2 / h (docs/theory.md, moving
+// grids: the discrete GCL).
+TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
+{
+  const FreeStream fs = free_stream(40, false);
   std::printf("free stream, 40 steps: residual %.2e of |u|^2/h, velocity "
               "error %.2e m/s, max skewness %.3f\n",
-              worst_residual / scale, worst_velocity, quality.max_skewness);
-  EXPECT_GT(quality.max_skewness, 0.1); // the grid did deform
-  EXPECT_LT(worst_residual / scale, 1e-12);
-  EXPECT_LT(worst_velocity, 1e-12);
+              fs.residual, fs.velocity, fs.skewness);
+  EXPECT_GT(fs.skewness, 0.1); // the grid did deform
+  EXPECT_LT(fs.residual, 1e-12);
+  EXPECT_LT(fs.velocity, 1e-12);
 }
 
 // The extrapolated first sub-iterate on a deforming grid: Q^(n+1) ~ Q^n +
@@ -154,44 +176,12 @@ TEST(FluidGcl, FreeStreamPreservedOnADeformingGrid)
 // at most 20 each, none converged) and a velocity error of 1.6e-5 m/s.
 TEST(FluidGcl, ExtrapolatedStartIsExactOnADeformingGrid)
 {
-  const int n = 8;
-  const Vec3 u0 = {0.3, -0.2, 0.5};
-  auto grid = std::make_shared<Grid>(
-      MPI_COMM_WORLD, std::array<std::int32_t, 3>{n, n, n},
-      std::array<bool, 3>{true, true, true}, deformed_box(n, 0.0));
-  FluidSolver solver(grid, periodic_parameters(u0));
-  const double scale = (u0[0] * u0[0] + u0[1] * u0[1] + u0[2] * u0[2]) * n;
-  DualTimeParameters dt;
-  dt.rtol = 1e-6;
-  dt.atol = 1e-12 * scale;
-  dt.max_subiterations = 20;
-  dt.extrapolate = true;
-  solver.start_unsteady(0.0);
-  double t = 0.0, worst_velocity = 0.0;
-  int subiterations = 0;
-  for (int step = 0; step < 20; ++step)
-  {
-    const double h = step % 3 == 0 ? 0.05 : (step % 3 == 1 ? 0.08 : 0.035);
-    t += h;
-    solver.move_grid(deformed_box(n, t));
-    const StepResult r = solver.advance(h, dt);
-    subiterations += r.subiterations;
-    const Box& o = grid->owned();
-    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-        {
-          const auto q = solver.cell_state(i, j, k);
-          for (int c = 0; c < 3; ++c)
-            worst_velocity
-                = std::max(worst_velocity, std::abs(q[1 + c] - u0[c]));
-        }
-  }
+  const FreeStream fs = free_stream(20, true);
   std::printf("free stream with the extrapolated start, 20 steps: %d "
               "sub-iterations, velocity error %.2e m/s\n",
-              subiterations, worst_velocity);
-  EXPECT_EQ(subiterations, 0);
-  EXPECT_LT(worst_velocity, 1e-12);
+              fs.subiterations, fs.velocity);
+  EXPECT_EQ(fs.subiterations, 0);
+  EXPECT_LT(fs.velocity, 1e-12);
 }
 
 // ---------------------------------------------------------------------------
