@@ -652,6 +652,32 @@ double FluidSolver::wall_pressure(int d, const Idx3& f, const Idx3& c,
   return p_c - dn * face_acceleration(d, f).dot(n);
 }
 
+FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
+                                             const Idx3& c, int body) const
+{
+  const Vec3d s = v3(_grid->face(d, f[0], f[1], f[2]));
+  const double kt = grid_flux(d, f[0], f[1], f[2]);
+  WallFlux w;
+  if (body < 0)
+  {
+    // a domain wall: the face state of boundary_state, the viscous flux from
+    // the ghost cells (quadratic through the wall velocity, docs/theory.md)
+    const int side = c == f ? 0 : 1;
+    const Idx c2 = shifted(c, d, side == 0 ? 1 : -1);
+    w.inviscid = ac::flux(boundary_state(d, side, c, c2, f), s, kt, _p.beta);
+    w.viscous = face_viscous_flux(d, f[0], f[1], f[2]).tail<3>();
+    return w;
+  }
+  // a wall inside the grid: this side's own face state and quadratic ghost
+  const Vec3d uw = body_velocity(body, d, f);
+  State qb = local_state(c[0], c[1], c[2]);
+  qb[0] = wall_pressure(d, f, c, qb[0], _wall_info[body].moving);
+  qb.tail<3>() = uw;
+  w.inviscid = ac::flux(qb, s, kt, _p.beta);
+  w.viscous = _nu * (wall_gradient(d, f, c, uw).transpose() * s);
+  return w;
+}
+
 void FluidSolver::compute_grid_fluxes()
 {
   // G_f = a0 dV^(n+1/2) - a2 dV^(n-1/2) (notes Eq. 33 with the step's BDF
@@ -730,9 +756,15 @@ void FluidSolver::compute_residual()
           if (lower || upper)
           {
             const Idx ci = lower ? cn : cp; // interior cell
-            const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
-            const State qb = boundary_state(d, lower ? 0 : 1, ci, ci2, cn);
-            flux = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
+            if (bc(d, lower ? 0 : 1, ci).type == BoundaryType::Wall)
+              flux = wall_flux(d, cn, ci, -1).total();
+            else
+            {
+              const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
+              const State qb = boundary_state(d, lower ? 0 : 1, ci, ci2, cn);
+              flux = ac::flux(qb, s, grid_flux(d, i, j, k), beta)
+                     - face_viscous_flux(d, i, j, k);
+            }
           }
           else
           {
@@ -743,18 +775,12 @@ void FluidSolver::compute_residual()
               // face, with its own pressure and viscous stress
               if (w < 0)
                 continue; // both cells blanked
-              const Vec3d uw = body_velocity(w, d, cn);
               for (int side = 0; side < 2; ++side)
               {
                 const Idx c = side == 0 ? cp : cn;
                 if (blanked(c) || !o.contains(c[0], c[1], c[2]))
                   continue;
-                State qb = local_state(c[0], c[1], c[2]);
-                qb[0] = wall_pressure(d, cn, c, qb[0], _wall_info[w].moving);
-                qb.tail<3>() = uw;
-                State fw = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
-                fw.tail<3>()
-                    -= _nu * (wall_gradient(d, cn, c, uw).transpose() * s);
+                const State fw = wall_flux(d, cn, c, w).total();
                 const auto id = 4 * o(c[0], c[1], c[2]);
                 for (int q = 0; q < 4; ++q)
                   _r[id + q] += side == 0 ? fw[q] : -fw[q];
@@ -793,9 +819,9 @@ void FluidSolver::compute_residual()
               qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
                                      qn[c] - qp[c], _p.kappa, eps);
             }
-            flux = ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta);
+            flux = ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta)
+                   - face_viscous_flux(d, i, j, k);
           }
-          flux -= face_viscous_flux(d, i, j, k);
           if (o.contains(cp[0], cp[1], cp[2]))
           {
             const auto id = 4 * o(cp[0], cp[1], cp[2]);
@@ -1193,6 +1219,18 @@ WallForce FluidSolver::wall_force(const std::string& name)
   const Box& o = gr.owned();
   const auto& n = gr.n_cells();
   double sum[7] = {0, 0, 0, 0, 0, 0, 0};
+  // the flux of wall face f out of fluid cell c, sign +1 if c lies below
+  // the face (S points out of the fluid), -1 above it
+  auto add = [&](int d, const Idx& f, const Idx& c, int body, double sign)
+  {
+    const WallFlux w = wall_flux(d, f, c, body);
+    for (int q = 0; q < 3; ++q)
+    {
+      sum[q] += sign * _p.density * w.inviscid[1 + q];
+      sum[3 + q] -= sign * _p.density * w.viscous[q];
+    }
+    sum[6] += v3(gr.face(d, f[0], f[1], f[2])).norm();
+  };
   for (int d = 0; d < 3; ++d)
   {
     if (gr.periodic()[d] || _skip[d])
@@ -1211,27 +1249,11 @@ WallForce FluidSolver::wall_force(const std::string& name)
           ci[e1] = t1;
           ci[e2] = t2;
           const BoundaryCondition& b = bc(d, side, ci);
-          if (b.type != BoundaryType::Wall || b.name != name)
+          if (b.type != BoundaryType::Wall || b.name != name || blanked(ci))
             continue;
           Idx cf = ci;
           cf[d] = side == 0 ? 0 : n[d];
-          const Idx ci2 = shifted(ci, d, side == 0 ? 1 : -1);
-          // S from the wall into the fluid
-          const Vec3d s
-              = (side == 0 ? 1.0 : -1.0) * v3(gr.face(d, cf[0], cf[1], cf[2]));
-          const double p1 = local_state(ci[0], ci[1], ci[2])[0];
-          const double p2
-              = n[d] >= 2 ? local_state(ci2[0], ci2[1], ci2[2])[0] : p1;
-          const double pw = 1.5 * p1 - 0.5 * p2;
-          const Eigen::Matrix3d g = face_gradient(d, cf[0], cf[1], cf[2]);
-          // (grad u + grad u^T) S with g(m, c) = du_c / dx_m
-          const Vec3d tv = _nu * (g.transpose() * s + g * s);
-          for (int c = 0; c < 3; ++c)
-          {
-            sum[c] += -_p.density * pw * s[c];
-            sum[3 + c] += _p.density * tv[c];
-          }
-          sum[6] += s.norm();
+          add(d, cf, ci, -1, side == 0 ? -1.0 : 1.0);
         }
     }
   }
@@ -1250,30 +1272,12 @@ WallForce FluidSolver::wall_force(const std::string& name)
             if (w < 0 || _wall_info[w].name != name)
               continue;
             const Idx cp = shifted(cn, d, -1);
-            const Vec3d uw = body_velocity(w, d, cn);
             for (int side = 0; side < 2; ++side)
             {
               const Idx c = side == 0 ? cp : cn;
               if (blanked(c) || !o.contains(c[0], c[1], c[2]))
                 continue;
-              // S from the wall into this side's fluid
-              const Vec3d s
-                  = (side == 0 ? -1.0 : 1.0) * v3(gr.face(d, i, j, k));
-              const Idx c2 = shifted(c, d, side == 0 ? -1 : 1);
-              const double p1 = local_state(c[0], c[1], c[2])[0];
-              const bool have2 = wall_at(d, side == 0 ? c : c2) < 0
-                                 && c2[d] >= 0 && c2[d] < n[d];
-              const double p2
-                  = have2 ? local_state(c2[0], c2[1], c2[2])[0] : p1;
-              const double pw = 1.5 * p1 - 0.5 * p2;
-              const Eigen::Matrix3d g = wall_gradient(d, cn, c, uw);
-              const Vec3d tv = _nu * (g.transpose() * s + g * s);
-              for (int q = 0; q < 3; ++q)
-              {
-                sum[q] += -_p.density * pw * s[q];
-                sum[3 + q] += _p.density * tv[q];
-              }
-              sum[6] += s.norm();
+              add(d, cn, c, w, side == 0 ? 1.0 : -1.0);
             }
           }
     }

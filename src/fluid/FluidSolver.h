@@ -262,11 +262,14 @@ public:
   /// @note Collective
   void move_grid(const NodeFunction& next);
 
-  /// @brief Force of the fluid on the wall faces named `name` (notes
-  /// Eq. 35): rho (-p S + nu (grad u + grad u^T) S) with S pointing from the
-  /// wall into the fluid, the wall pressure extrapolated linearly from the
-  /// first two cells and grad u from the wall-face differences (second
-  /// order in the wall-normal direction, Eq. 37).
+  /// @brief Force of the fluid on the wall faces named `name`: rho times
+  /// the momentum flux the residual sends through those faces out of the
+  /// fluid, computed by the same code (wall_flux), so the load handed to a
+  /// structure is the momentum the fluid loses (docs/theory.md, "Far field,
+  /// bodies and forces"). Pressure part: the inviscid flux
+  /// p_w S_out + u_w (u_w . S_out + kt_out), the second term zero on a wall
+  /// that moves with its faces; viscous part: -nu (grad u)^T S_out, grad u
+  /// from the wall-face differences. Faces of blanked cells are not wetted.
   /// @note Collective
   WallForce wall_force(const std::string& name);
 
@@ -375,6 +378,26 @@ private:
   /// part neglected); p_c itself on a fixed wall.
   double wall_pressure(int d, const Idx3& f, const Idx3& c, double p_c,
                        bool moving) const;
+  /// The flux through a wall face along the face's own S (from cell
+  /// f - e_d to f): the inviscid flux E(p_w, u_w) and the viscous momentum
+  /// flux nu (grad u)^T S it is reduced by.
+  struct WallFlux
+  {
+    ac::State inviscid;
+    ac::Vec3d viscous;
+    ac::State total() const
+    {
+      ac::State t = inviscid;
+      t.tail<3>() -= viscous;
+      return t;
+    }
+  };
+  /// @brief The flux through the wall face f of direction d seen from its
+  /// fluid cell c: a domain wall (body < 0; c is f on the lower, f - e_d on
+  /// the upper side) with its ghost-cell gradient, or the wall `body` inside
+  /// the grid with the quadratic ghost of wall_gradient. The residual and
+  /// wall_force both take the wall's flux from here.
+  WallFlux wall_flux(int d, const Idx3& f, const Idx3& c, int body) const;
   /// Velocity of the wall w of a body on face f of direction d
   ac::Vec3d body_velocity(int w, int d, const Idx3& f) const
   {

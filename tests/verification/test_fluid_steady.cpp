@@ -6,6 +6,7 @@
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <gtest/gtest.h>
@@ -449,4 +450,96 @@ TEST(FluidBodies, BlankedBlockBoundsAChannelExactly)
   EXPECT_LT(e[1], 1e-9);
   EXPECT_NEAR(f.viscous[0], 4 * nu * U / h * L * w, 1e-9);
   EXPECT_NEAR(f.pressure[2], -push, 1e-9);
+}
+
+// The load on the walls is the momentum the residual sends through the wall
+// faces (docs/theory.md, "Far field, bodies and forces"): in a closed box
+// whose every face is a named wall (a sliding lid patch on the top face), with
+// a blanked block standing on the floor and an internal plate, the momentum
+// rows of the residual summed over the fluid cells are the wall fluxes alone
+// (interior faces cancel), so rho times that sum must equal the sum of the
+// reported wall forces, for any state: here a smooth field with pressure and
+// velocity gradients at every wall, on a 3-D perturbed grid. A load that is
+// not the residual's flux fails: the force pressure 1.5 p_1 - 0.5 p_2 against
+// a flux with p_1 misses by 0.16 of the largest load, that and the stress
+// (grad u + grad u^T) S against the flux nu (grad u)^T S and the floor under
+// the block counted as wetted by 1.4; the identity holds to round-off
+// (measured 9e-16 on one rank, 1.3e-15 on two).
+TEST(FluidBodies, WallForceIsTheResidualsWallFlux)
+{
+  BoxGridParameters g;
+  g.cells = {12, 6, 10};
+  g.length = {1.2, 0.6, 1.0};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     perturbed_box_nodes(g, 0.05));
+  FluidParameters p;
+  p.density = 1.3;
+  p.viscosity = 0.02;
+  p.beta = 3.0;
+  const char* names[6] = {"west", "east", "south", "north", "floor", "top"};
+  for (int f = 0; f < 6; ++f)
+  {
+    p.boundary[f].type = BoundaryType::Wall;
+    p.boundary[f].name = names[f];
+  }
+  BoundaryPatch lid;
+  lid.face = 5;
+  lid.range = {{{2, 10}, {1, 5}}}; // x then y
+  lid.condition.type = BoundaryType::Wall;
+  lid.condition.velocity = {1.0, 0.2, 0.0};
+  lid.condition.name = "lid";
+  p.patches.push_back(lid);
+  BlankedBlock b;
+  b.lo = {3, 0, 0};
+  b.hi = {6, 4, 3};
+  b.name = "block";
+  b.velocity = {0.0, 0.1, 0.0};
+  p.blanked.push_back(b);
+  InternalWall w;
+  w.direction = 0;
+  w.index = 9;
+  w.range = {{{1, 5}, {2, 8}}}; // y then z
+  w.velocity = {0.0, 0.0, -0.3};
+  w.name = "plate";
+  p.internal_walls.push_back(w);
+  FluidSolver s(grid, p);
+  s.set(
+      [](const Vec3& x) -> std::array<double, 4>
+      {
+        return {0.7 * std::cos(2.0 * x[0] + x[2]) + 0.4 * x[1] * x[2],
+                std::sin(3.0 * x[2]) + 0.2 * x[1], 0.3 * std::cos(x[0] * x[2]),
+                0.5 * std::sin(2.0 * x[0]) * x[1]};
+      });
+  const std::vector<double>& r = s.residual();
+  const Box& o = grid->owned();
+  double local[3] = {0, 0, 0}, sum[3];
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        for (int c = 0; c < 3; ++c)
+          local[c] += r[4 * o(i, j, k) + 1 + c];
+  MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  Vec3 total{0, 0, 0};
+  double scale = 0.0;
+  for (const char* n : {"west", "east", "south", "north", "floor", "top", "lid",
+                        "block", "plate"})
+  {
+    const WallForce f = s.wall_force(n);
+    EXPECT_GT(f.area, 0.0) << n;
+    for (int c = 0; c < 3; ++c)
+    {
+      total[c] += f.total()[c];
+      scale = std::max({scale, std::abs(f.pressure[c]), std::abs(f.viscous[c])});
+    }
+  }
+  double miss = 0.0;
+  for (int c = 0; c < 3; ++c)
+    miss = std::max(miss, std::abs(total[c] - p.density * sum[c]));
+  std::printf("wall loads against the residual's wall fluxes: sum of forces "
+              "(%.6e, %.6e, %.6e) N, rho sum R (%.6e, %.6e, %.6e) N; miss "
+              "%.2e of the largest load %.3e N\n",
+              total[0], total[1], total[2], p.density * sum[0],
+              p.density * sum[1], p.density * sum[2], miss / scale, scale);
+  EXPECT_LT(miss, 1e-12 * scale);
 }

@@ -262,9 +262,10 @@ std::array<double, 2> reference_drag(double re)
 
 // Steady flow past a circular cylinder at Re = 20 on the O-grid (64 around,
 // 48 radial, far field at 30 radii): C_D against Fornberg (2.000) and
-// Dennis & Chang (2.045). Measured: 2.162 here, 2.105 at 128 x 96 (first
-// order in the grid: the wall pressure is the first cell's, dp/dn = 0), so
-// the tolerance is 8 % of the mean reference.
+// Dennis & Chang (2.045). The drag is the momentum flux through the wall
+// faces. Measured: 2.106 here, 2.075 at 128 x 96 (first order in the grid:
+// the wall pressure is the first cell's, dp/dn = 0), so the tolerance is 8 %
+// of the mean reference.
 TEST(FluidCylinder, SteadyDragAtRe20)
 {
   OGridParameters g;
