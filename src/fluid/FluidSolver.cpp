@@ -370,10 +370,22 @@ void FluidSolver::update_ghosts()
             // inflow: pressure extrapolated linearly from the interior
             if (b.type == BoundaryType::Inflow && layer == 1 && have2)
               pg = 2.0 * pm - q[i2];
-            // a moving wall: the mirror of the pressure its acceleration
-            // imposes on the face
-            if (b.type == BoundaryType::Wall && b.moving)
-              pg = 2.0 * wall_pressure(d, f, m, pm, true) - pm;
+            // a wall: the linear mirror of the face pressure of
+            // wall_pressure (both layers on the line through the first two
+            // cells)
+            if (b.type == BoundaryType::Wall)
+            {
+              Idx c1 = c, c2;
+              c1[d] = side == 0 ? 0 : n[d] - 1;
+              const bool wall2 = second_cell(d, f, c1, c2);
+              const double p1 = q[4 * g(c1[0], c1[1], c1[2])];
+              pg = 2.0
+                       * wall_pressure(
+                           d, f, c1, p1,
+                           wall2 ? q[4 * g(c2[0], c2[1], c2[2])] : p1, wall2,
+                           b.moving)
+                   - pm;
+            }
             break;
           }
           case BoundaryType::Outflow:
@@ -543,9 +555,13 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
   switch (b.type)
   {
   case BoundaryType::Wall:
-    qb[0] = wall_pressure(d, cf, ci, q1[0], b.moving);
+  {
+    Idx c2;
+    const bool wall2 = second_cell(d, cf, ci, c2);
+    qb[0] = wall_pressure(d, cf, ci, q1[0], q2[0], wall2, b.moving);
     qb.tail<3>() = boundary_velocity(b, d, cf);
     break;
+  }
   case BoundaryType::Inflow:
     qb[0] = 1.5 * q1[0] - 0.5 * q2[0];
     qb.tail<3>() = boundary_velocity(b, d, cf);
@@ -602,10 +618,16 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
   }
   case BoundaryType::Wall:
   case BoundaryType::Inflow:
+  {
     m.bottomRightCorner<3, 3>().setZero();
-    if (b.type == BoundaryType::Inflow)
-      m(0, 0) = 1.5;
+    Idx ci = cf, c2;
+    if (side == 1)
+      ci[d] -= 1;
+    m(0, 0) = b.type == BoundaryType::Inflow
+                  ? 1.5
+                  : wall_pressure_weight(second_cell(d, cf, ci, c2));
     break;
+  }
   case BoundaryType::Outflow:
     m(0, 0) = 0.0;
     m.bottomRightCorner<3, 3>() *= 1.5;
@@ -640,8 +662,11 @@ ac::Vec3d FluidSolver::boundary_velocity(const BoundaryCondition& b, int d,
 }
 
 double FluidSolver::wall_pressure(int d, const Idx3& f, const Idx3& c,
-                                  double p_c, bool moving) const
+                                  double p_c, double p_2, bool have2,
+                                  bool moving) const
 {
+  if (have2)
+    return 1.5 * p_c - 0.5 * p_2;
   if (!moving || _af[d].empty())
     return p_c;
   // p_w = p_c + (x_f - x_c) . grad p with grad p . n = -a . n
@@ -650,6 +675,15 @@ double FluidSolver::wall_pressure(int d, const Idx3& f, const Idx3& c,
                      - v3(_grid->centre(c[0], c[1], c[2])))
                         .dot(n);
   return p_c - dn * face_acceleration(d, f).dot(n);
+}
+
+bool FluidSolver::second_cell(int d, const Idx3& f, const Idx3& c,
+                              Idx3& c2) const
+{
+  const int away = c[d] == f[d] ? 1 : -1; // f is c's lower or upper face
+  c2 = shifted(c, d, away);
+  return c2[d] >= 0 && c2[d] < _grid->n_cells()[d]
+         && wall_at(d, away > 0 ? c2 : c) < 0;
 }
 
 FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
@@ -662,7 +696,7 @@ FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
   {
     // a domain wall: the face state of boundary_state, the viscous flux from
     // the ghost cells (quadratic through the wall velocity, docs/theory.md)
-    const int side = c == f ? 0 : 1;
+    const int side = c[d] == f[d] ? 0 : 1;
     const Idx c2 = shifted(c, d, side == 0 ? 1 : -1);
     w.inviscid = ac::flux(boundary_state(d, side, c, c2, f), s, kt, _p.beta);
     w.viscous = face_viscous_flux(d, f[0], f[1], f[2]).tail<3>();
@@ -671,7 +705,11 @@ FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
   // a wall inside the grid: this side's own face state and quadratic ghost
   const Vec3d uw = body_velocity(body, d, f);
   State qb = local_state(c[0], c[1], c[2]);
-  qb[0] = wall_pressure(d, f, c, qb[0], _wall_info[body].moving);
+  Idx c2;
+  const bool have2 = second_cell(d, f, c, c2);
+  qb[0] = wall_pressure(d, f, c, qb[0],
+                        have2 ? local_state(c2[0], c2[1], c2[2])[0] : qb[0],
+                        have2, _wall_info[body].moving);
   qb.tail<3>() = uw;
   w.inviscid = ac::flux(qb, s, kt, _p.beta);
   w.viscous = _nu * (wall_gradient(d, f, c, uw).transpose() * s);
@@ -788,26 +826,33 @@ void FluidSolver::compute_residual()
               continue;
             }
             // MUSCL states either side of the face (mirrored across a wall
-            // behind either cell)
+            // behind either cell: the wall velocity's mirror, and the
+            // linear mirror of wall_pressure through the cell and the one
+            // across this face, as at a domain wall)
             const State qp = local_state(cp[0], cp[1], cp[2]);
             const State qn = local_state(cn[0], cn[1], cn[2]);
-            auto behind = [&](const Idx& c, int dir, const State& qc)
+            auto behind = [&](const Idx& c, int dir, const State& qc,
+                              const State& qo)
             {
               const Idx nb = shifted(c, d, dir);
-              const int wb = wall_at(d, dir > 0 ? nb : c);
+              const Idx wf = dir > 0 ? nb : c;
+              const int wb = wall_at(d, wf);
               if (wb < 0)
                 return local_state(nb[0], nb[1], nb[2]);
-              State m = qc;
-              m.tail<3>()
-                  = 2.0 * body_velocity(wb, d, dir > 0 ? nb : c) - qc.tail<3>();
+              State m;
+              m[0] = 2.0
+                         * wall_pressure(d, wf, c, qc[0], qo[0], true,
+                                         _wall_info[wb].moving)
+                     - qc[0];
+              m.tail<3>() = 2.0 * body_velocity(wb, d, wf) - qc.tail<3>();
               return m;
             };
             const State qpp
-                = _bodies ? behind(cp, -1, qp)
+                = _bodies ? behind(cp, -1, qp, qn)
                           : local_state(cp[0] - (d == 0), cp[1] - (d == 1),
                                         cp[2] - (d == 2));
             const State qnn
-                = _bodies ? behind(cn, 1, qn)
+                = _bodies ? behind(cn, 1, qn, qp)
                           : local_state(cn[0] + (d == 0), cn[1] + (d == 1),
                                         cn[2] + (d == 2));
             State ql = qp, qr = qn;
@@ -977,13 +1022,16 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
             continue;
           const FaceBlocks& f = fb[t];
           const Vec3d s = v3(gr.face(d, cn[0], cn[1], cn[2]));
+          // the wall state takes p from its cell (dp_w / dp_c, the second
+          // cell lagged) and u from the wall
           Block bw = Block::Zero();
-          bw(0, 0) = 1.0; // the wall state takes p from its cell
           const Block vis = 2.0 * f.nv * ip;
+          Idx c2;
           if (!blanked(cp))
           {
             State qb = local_state(cp[0], cp[1], cp[2]);
             qb.tail<3>() = body_velocity(w, d, cn);
+            bw(0, 0) = wall_pressure_weight(second_cell(d, cn, cp, c2));
             b[t - 1] += -f.ap + ac::jacobian(qb, s, f.kt, _p.beta) * bw + vis
                         - f.nv * ip;
           }
@@ -991,6 +1039,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
           {
             State qb = local_state(cn[0], cn[1], cn[2]);
             qb.tail<3>() = body_velocity(w, d, cn);
+            bw(0, 0) = wall_pressure_weight(second_cell(d, cn, cn, c2));
             b[t] += f.am - ac::jacobian(qb, s, f.kt, _p.beta) * bw + vis
                     - f.nv * ip;
           }

@@ -372,12 +372,22 @@ private:
     return _af[d].empty() ? ac::Vec3d::Zero()
                           : _af[d][_grid->ghosted()(f[0], f[1], f[2])];
   }
-  /// @brief Pressure over density on a wall face from the cell c next to
-  /// it: p_c plus the normal gradient the wall's acceleration a imposes,
-  /// dp/dn = -a.n (the normal momentum balance at a no-slip wall, viscous
-  /// part neglected); p_c itself on a fixed wall.
+  /// @brief Pressure over density on the wall face f of direction d from
+  /// its fluid cell c (p_c) and the next cell away from the wall (p_2, if
+  /// have2): the linear extrapolation 1.5 p_c - 0.5 p_2, second order, for
+  /// fixed and moving walls alike (it carries the normal gradient the wall's
+  /// acceleration and the viscous stress impose). Without a second cell:
+  /// p_c, plus on a moving wall the normal gradient of its acceleration a,
+  /// dp/dn = -a.n (viscous part neglected). docs/theory.md, "Far field,
+  /// bodies and forces".
   double wall_pressure(int d, const Idx3& f, const Idx3& c, double p_c,
-                       bool moving) const;
+                       double p_2, bool have2, bool moving) const;
+  /// dp_w / dp_c of wall_pressure with p_2 lagged
+  static double wall_pressure_weight(bool have2) { return have2 ? 1.5 : 1.0; }
+  /// @brief The cell c2 next to fluid cell c away from its wall face f of
+  /// direction d, if it is fluid on the same side: inside the grid, with no
+  /// wall face between c and c2.
+  bool second_cell(int d, const Idx3& f, const Idx3& c, Idx3& c2) const;
   /// The flux through a wall face along the face's own S (from cell
   /// f - e_d to f): the inviscid flux E(p_w, u_w) and the viscous momentum
   /// flux nu (grad u)^T S it is reduced by.

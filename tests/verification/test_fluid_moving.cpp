@@ -238,13 +238,14 @@ Oscillation oscillate(double re, std::int32_t around, std::int32_t radial,
 }
 } // namespace
 
-// In-line force amplitude and phase within 3 % (phase within 0.03 rad) of
-// the Stokes solution at oscillatory Reynolds numbers 1, 10 and 100, on a
-// 64 x 48 O-grid with 60 steps a period. Measured: +2.9, +2.3, +1.5 % at 40
-// steps a period (about 1.6 % of it the BDF2 time error of the added-mass
-// force, which scales as (omega dt)^2: +0.56 % at Re 100 with 80 steps);
-// without the wall-acceleration pressure gradient on the moving wall the
-// error was +4 %, first order in the wall spacing.
+// In-line force amplitude within 1 % and phase within 0.01 rad of the
+// Stokes solution at oscillatory Reynolds numbers 1, 10 and 100, on a
+// 64 x 48 O-grid with 60 steps a period. The force is the momentum flux
+// through the wall faces (docs/theory.md, "Far field, bodies and forces").
+// Measured: +0.12, +0.29, +0.38 %, phase -0.0003, +0.0015, +0.0034 rad; a
+// load evaluated apart from the flux (1.5 p_1 - 0.5 p_2 against a flux with
+// the first cell's pressure, and the symmetric stress) gave +2.2, +1.6,
+// +0.9 % and +0.003 .. +0.007 rad.
 TEST(FluidOscillatingCylinder, ForceAgainstStokes)
 {
   for (double re : {1.0, 10.0, 100.0})
@@ -257,8 +258,8 @@ TEST(FluidOscillatingCylinder, ForceAgainstStokes)
                 "sub-iterations a step\n",
                 re, o.computed.amplitude, o.reference.amplitude, 100.0 * da,
                 o.computed.phase, o.reference.phase, dphi, o.subiterations);
-    EXPECT_LT(std::abs(da), 0.03) << "Re " << re;
-    EXPECT_LT(std::abs(dphi), 0.03) << "Re " << re;
+    EXPECT_LT(std::abs(da), 0.01) << "Re " << re;
+    EXPECT_LT(std::abs(dphi), 0.01) << "Re " << re;
   }
 }
 
@@ -308,8 +309,9 @@ TEST(FluidOscillatingCylinder, DecomposedHistory)
 }
 
 // The scene a user runs (scenes/oscillating_cylinder.toml: a 0.5 mm wire in
-// air at 1 kHz, Re 26) gives the Stokes force within 3 % (measured +1.3 %,
-// phase +0.007 rad) and reports what it was run with.
+// air at 1 kHz, Re 26) gives the Stokes force within 1 % and 0.01 rad
+// (measured +0.34 %, phase +0.0025 rad; +1.3 % and +0.007 rad with a load
+// evaluated apart from the wall flux) and reports what it was run with.
 TEST(FluidOscillatingCylinder, SceneAgainstStokes)
 {
   const scene::Scene s = scene::load(std::filesystem::path(LCEFSI_SOURCE_DIR)
@@ -327,8 +329,8 @@ TEST(FluidOscillatingCylinder, SceneAgainstStokes)
               100.0 * (r.motion_force_amplitude / ref.amplitude - 1.0),
               r.motion_force_phase, ref.phase,
               r.grid_quality_worst.max_skewness);
-  EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.03);
-  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
+  EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.01);
+  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.01);
   EXPECT_GT(r.grid_quality_worst.min_volume, 0.0);
 }
 
@@ -560,8 +562,8 @@ TEST(FluidOscillatingCylinder, SceneWithAsmrm)
               "%.1f mesh iterations a step\n",
               100.0 * (r.motion_force_amplitude / ref.amplitude - 1.0), mean);
   EXPECT_EQ(r.mesh_unconverged, 0);
-  EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.03);
-  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
+  EXPECT_NEAR(r.motion_force_amplitude / ref.amplitude, 1.0, 0.01);
+  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.01);
 }
 
 // A grid update that inverts a cell stops with the step and the cell named.

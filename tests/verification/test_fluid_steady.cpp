@@ -464,7 +464,7 @@ TEST(FluidBodies, BlankedBlockBoundsAChannelExactly)
 // a flux with p_1 misses by 0.16 of the largest load, that and the stress
 // (grad u + grad u^T) S against the flux nu (grad u)^T S and the floor under
 // the block counted as wetted by 1.4; the identity holds to round-off
-// (measured 9e-16 on one rank, 1.3e-15 on two).
+// (measured 1e-15 .. 2e-15 on one and two ranks).
 TEST(FluidBodies, WallForceIsTheResidualsWallFlux)
 {
   BoxGridParameters g;
@@ -542,4 +542,90 @@ TEST(FluidBodies, WallForceIsTheResidualsWallFlux)
               total[0], total[1], total[2], p.density * sum[0],
               p.density * sum[1], p.density * sum[2], miss / scale, scale);
   EXPECT_LT(miss, 1e-12 * scale);
+}
+
+// Fluid at rest under a uniform body force g: p = rho (p0 + g . x), u = 0.
+// With the wall pressure extrapolated linearly from the first two cells
+// (docs/theory.md, "Far field, bodies and forces") this is an exact discrete
+// steady state on a uniform grid, and every wall carries its exact load:
+// the floor, the lid and the side walls rho p(x_wall) A, a blanked block its
+// buoyancy -rho g V_block, an internal plate (pressure equal on its two
+// sides) nothing. With the first cell's pressure on the wall (dp/dn = 0) the
+// wall cells are out of balance by g h / 2 over their wall faces (residual
+// norms up to 0.7 m/s^2 here, against 2e-15), the block's buoyancy is off by
+// h / H_b (25 %) and the plate carries 5.6e-3 N.
+TEST(FluidBodies, FluidAtRestUnderGravityIsExact)
+{
+  constexpr double gx = 0.3, gz = -2.0, p0 = 1.7, rho = 1.2;
+  const std::int32_t n = 16;
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  g.length = {1.0, 0.1, 1.0};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     box_nodes(g));
+  FluidParameters p;
+  p.density = rho;
+  p.viscosity = 0.01;
+  p.beta = 2.0;
+  const char* names[6] = {"west", "east", "", "", "floor", "lid"};
+  for (int f = 0; f < 6; ++f)
+  {
+    p.boundary[f].type = f / 2 == 1 ? BoundaryType::Symmetry
+                                    : BoundaryType::Wall;
+    p.boundary[f].name = names[f];
+  }
+  BlankedBlock b; // x in [0.25, 0.5], z in [0.25, 0.5]
+  b.lo = {4, 0, 4};
+  b.hi = {8, 1, 8};
+  b.name = "block";
+  p.blanked.push_back(b);
+  InternalWall w; // z = 0.75, x in [0.5, 0.875]
+  w.direction = 2;
+  w.index = 12;
+  w.range = {{{8, 14}, {0, 1}}};
+  w.name = "plate";
+  p.internal_walls.push_back(w);
+  p.source = [](const Vec3&) -> std::array<double, 4> {
+    return {0.0, gx, 0.0, gz};
+  };
+  FluidSolver s(grid, p);
+  auto pk = [](double x, double z) { return p0 + gx * x + gz * z; };
+  s.set(
+      [&](const Vec3& x) -> std::array<double, 4> {
+        return {rho * pk(x[0], x[2]), 0.0, 0.0, 0.0};
+      });
+  const auto norms = s.residual_norms(s.residual());
+  std::printf("fluid at rest under gravity: residual norms %.2e %.2e %.2e "
+              "%.2e\n",
+              norms[0], norms[1], norms[2], norms[3]);
+  for (double r : norms)
+    EXPECT_LT(r, 1e-12);
+  const double span = 0.1, a = 1.0 * span;
+  const double vb = 0.25 * 0.25 * span;
+  struct Load
+  {
+    const char* name;
+    double x, z; // exact force [N]
+  };
+  // int p dA over a wall of the unit square: p linear, so the mean pressure
+  // at the wall's centre times its area; along the outward normal of the
+  // fluid
+  const Load loads[] = {
+      {"floor", 0.0, -rho * pk(0.5, 0.0) * a},
+      {"lid", 0.0, rho * pk(0.5, 1.0) * a},
+      {"west", -rho * pk(0.0, 0.5) * a, 0.0},
+      {"east", rho * pk(1.0, 0.5) * a, 0.0},
+      {"block", -rho * gx * vb, -rho * gz * vb},
+      {"plate", 0.0, 0.0},
+  };
+  for (const Load& l : loads)
+  {
+    const WallForce f = s.wall_force(l.name);
+    std::printf("  %-5s force (%.12f, %.12f) N, exact (%.12f, %.12f)\n",
+                l.name, f.total()[0], f.total()[2], l.x, l.z);
+    EXPECT_NEAR(f.total()[0], l.x, 1e-12) << l.name;
+    EXPECT_NEAR(f.total()[2], l.z, 1e-12) << l.name;
+    EXPECT_EQ(f.viscous[0], 0.0) << l.name;
+  }
 }

@@ -263,9 +263,15 @@ std::array<double, 2> reference_drag(double re)
 // Steady flow past a circular cylinder at Re = 20 on the O-grid (64 around,
 // 48 radial, far field at 30 radii): C_D against Fornberg (2.000) and
 // Dennis & Chang (2.045). The drag is the momentum flux through the wall
-// faces. Measured: 2.106 here, 2.075 at 128 x 96 (first order in the grid:
-// the wall pressure is the first cell's, dp/dn = 0), so the tolerance is 8 %
-// of the mean reference.
+// faces (docs/theory.md, "Far field, bodies and forces"). Measured: 2.106
+// here (+4.1 % of the mean reference), 2.075 at 128 x 96, 2.070 at
+// 256 x 192 (converging to about 2.07, 1 % above Dennis & Chang, with the
+// far field at 15 diameters), so the tolerance is 5 % of the mean
+// reference; a load evaluated apart from the flux (1.5 p_1 - 0.5 p_2 and
+// the symmetric stress) gave 2.162. The wall pressure's order moves drag
+// between its parts (pressure + viscous 1.268 + 0.837 here; 1.245 + 0.861
+// with the first cell's pressure) but not the total, which is the momentum
+// the wall cells' other faces carry.
 TEST(FluidCylinder, SteadyDragAtRe20)
 {
   OGridParameters g;
@@ -303,7 +309,7 @@ TEST(FluidCylinder, SteadyDragAtRe20)
               "%.2e; Fornberg %.4f, Dennis & Chang %.4f; %d iterations\n",
               cd, f.pressure[0] / q, f.viscous[0] / q, cl, ref[0], ref[1],
               r.iterations);
-  EXPECT_NEAR(cd, mean, 0.08 * mean);
+  EXPECT_NEAR(cd, mean, 0.05 * mean);
   // symmetric flow: no lift
   EXPECT_LT(std::abs(cl), 1e-6);
   // the wetted area is the circle's perimeter times the span
