@@ -3,9 +3,11 @@
 # (shedding saturates near t = 70): Strouhal number and mean drag against the
 # published values in tests/data/cylinder_re100.csv.
 # Tolerances from what this grid gives (unlimited kappa = 1/3 MUSCL): St
-# within 6 % of the mean published value (measured -3.7 %; -2.4 % at
-# dt = 0.1), C_D within 3 % (measured -1.0 %), the lift amplitude within 20 %
-# (measured +3 %; the published values spread from 0.25 to 0.34).
+# within 6 % of the mean published value (measured -3.6 %; -2.5 % at
+# dt = 0.1), C_D within 3 % (measured -1.8 %: the load is the momentum flux
+# through the wall faces, docs/theory.md; -1.0 % with the earlier load), the
+# lift amplitude within 20 % (measured +1.6 %; the published values spread
+# from 0.25 to 0.34).
 # Usage: cylinder_shedding.sh LCEFSI SCENE DATA WORKDIR
 set -euo pipefail
 lcefsi=$1 scene=$2 data=$3 work=$4
