@@ -370,10 +370,22 @@ void FluidSolver::update_ghosts()
             // inflow: pressure extrapolated linearly from the interior
             if (b.type == BoundaryType::Inflow && layer == 1 && have2)
               pg = 2.0 * pm - q[i2];
-            // a moving wall: the mirror of the pressure its acceleration
-            // imposes on the face
-            if (b.type == BoundaryType::Wall && b.moving)
-              pg = 2.0 * wall_pressure(d, f, m, pm, true) - pm;
+            // a wall: the linear mirror of the face pressure of
+            // wall_pressure (both layers on the line through the first two
+            // cells)
+            if (b.type == BoundaryType::Wall)
+            {
+              Idx c1 = c, c2;
+              c1[d] = side == 0 ? 0 : n[d] - 1;
+              const bool wall2 = second_cell(d, f, c1, c2);
+              const double p1 = q[4 * g(c1[0], c1[1], c1[2])];
+              pg = 2.0
+                       * wall_pressure(
+                           d, f, c1, p1,
+                           wall2 ? q[4 * g(c2[0], c2[1], c2[2])] : p1, wall2,
+                           b.moving)
+                   - pm;
+            }
             break;
           }
           case BoundaryType::Outflow:
@@ -543,9 +555,13 @@ ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
   switch (b.type)
   {
   case BoundaryType::Wall:
-    qb[0] = wall_pressure(d, cf, ci, q1[0], b.moving);
+  {
+    Idx c2;
+    const bool wall2 = second_cell(d, cf, ci, c2);
+    qb[0] = wall_pressure(d, cf, ci, q1[0], q2[0], wall2, b.moving);
     qb.tail<3>() = boundary_velocity(b, d, cf);
     break;
+  }
   case BoundaryType::Inflow:
     qb[0] = 1.5 * q1[0] - 0.5 * q2[0];
     qb.tail<3>() = boundary_velocity(b, d, cf);
@@ -602,10 +618,16 @@ ac::Block FluidSolver::boundary_state_derivative(int d, int side,
   }
   case BoundaryType::Wall:
   case BoundaryType::Inflow:
+  {
     m.bottomRightCorner<3, 3>().setZero();
-    if (b.type == BoundaryType::Inflow)
-      m(0, 0) = 1.5;
+    Idx ci = cf, c2;
+    if (side == 1)
+      ci[d] -= 1;
+    m(0, 0) = b.type == BoundaryType::Inflow
+                  ? 1.5
+                  : wall_pressure_weight(second_cell(d, cf, ci, c2));
     break;
+  }
   case BoundaryType::Outflow:
     m(0, 0) = 0.0;
     m.bottomRightCorner<3, 3>() *= 1.5;
@@ -640,8 +662,11 @@ ac::Vec3d FluidSolver::boundary_velocity(const BoundaryCondition& b, int d,
 }
 
 double FluidSolver::wall_pressure(int d, const Idx3& f, const Idx3& c,
-                                  double p_c, bool moving) const
+                                  double p_c, double p_2, bool have2,
+                                  bool moving) const
 {
+  if (have2)
+    return 1.5 * p_c - 0.5 * p_2;
   if (!moving || _af[d].empty())
     return p_c;
   // p_w = p_c + (x_f - x_c) . grad p with grad p . n = -a . n
@@ -650,6 +675,45 @@ double FluidSolver::wall_pressure(int d, const Idx3& f, const Idx3& c,
                      - v3(_grid->centre(c[0], c[1], c[2])))
                         .dot(n);
   return p_c - dn * face_acceleration(d, f).dot(n);
+}
+
+bool FluidSolver::second_cell(int d, const Idx3& f, const Idx3& c,
+                              Idx3& c2) const
+{
+  const int away = c[d] == f[d] ? 1 : -1; // f is c's lower or upper face
+  c2 = shifted(c, d, away);
+  return c2[d] >= 0 && c2[d] < _grid->n_cells()[d]
+         && wall_at(d, away > 0 ? c2 : c) < 0;
+}
+
+FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
+                                             const Idx3& c, int body) const
+{
+  const Vec3d s = v3(_grid->face(d, f[0], f[1], f[2]));
+  const double kt = grid_flux(d, f[0], f[1], f[2]);
+  WallFlux w;
+  if (body < 0)
+  {
+    // a domain wall: the face state of boundary_state, the viscous flux from
+    // the ghost cells (quadratic through the wall velocity, docs/theory.md)
+    const int side = c[d] == f[d] ? 0 : 1;
+    const Idx c2 = shifted(c, d, side == 0 ? 1 : -1);
+    w.inviscid = ac::flux(boundary_state(d, side, c, c2, f), s, kt, _p.beta);
+    w.viscous = face_viscous_flux(d, f[0], f[1], f[2]).tail<3>();
+    return w;
+  }
+  // a wall inside the grid: this side's own face state and quadratic ghost
+  const Vec3d uw = body_velocity(body, d, f);
+  State qb = local_state(c[0], c[1], c[2]);
+  Idx c2;
+  const bool have2 = second_cell(d, f, c, c2);
+  qb[0] = wall_pressure(d, f, c, qb[0],
+                        have2 ? local_state(c2[0], c2[1], c2[2])[0] : qb[0],
+                        have2, _wall_info[body].moving);
+  qb.tail<3>() = uw;
+  w.inviscid = ac::flux(qb, s, kt, _p.beta);
+  w.viscous = _nu * (wall_gradient(d, f, c, uw).transpose() * s);
+  return w;
 }
 
 void FluidSolver::compute_grid_fluxes()
@@ -730,9 +794,15 @@ void FluidSolver::compute_residual()
           if (lower || upper)
           {
             const Idx ci = lower ? cn : cp; // interior cell
-            const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
-            const State qb = boundary_state(d, lower ? 0 : 1, ci, ci2, cn);
-            flux = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
+            if (bc(d, lower ? 0 : 1, ci).type == BoundaryType::Wall)
+              flux = wall_flux(d, cn, ci, -1).total();
+            else
+            {
+              const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
+              const State qb = boundary_state(d, lower ? 0 : 1, ci, ci2, cn);
+              flux = ac::flux(qb, s, grid_flux(d, i, j, k), beta)
+                     - face_viscous_flux(d, i, j, k);
+            }
           }
           else
           {
@@ -743,18 +813,12 @@ void FluidSolver::compute_residual()
               // face, with its own pressure and viscous stress
               if (w < 0)
                 continue; // both cells blanked
-              const Vec3d uw = body_velocity(w, d, cn);
               for (int side = 0; side < 2; ++side)
               {
                 const Idx c = side == 0 ? cp : cn;
                 if (blanked(c) || !o.contains(c[0], c[1], c[2]))
                   continue;
-                State qb = local_state(c[0], c[1], c[2]);
-                qb[0] = wall_pressure(d, cn, c, qb[0], _wall_info[w].moving);
-                qb.tail<3>() = uw;
-                State fw = ac::flux(qb, s, grid_flux(d, i, j, k), beta);
-                fw.tail<3>()
-                    -= _nu * (wall_gradient(d, cn, c, uw).transpose() * s);
+                const State fw = wall_flux(d, cn, c, w).total();
                 const auto id = 4 * o(c[0], c[1], c[2]);
                 for (int q = 0; q < 4; ++q)
                   _r[id + q] += side == 0 ? fw[q] : -fw[q];
@@ -762,26 +826,33 @@ void FluidSolver::compute_residual()
               continue;
             }
             // MUSCL states either side of the face (mirrored across a wall
-            // behind either cell)
+            // behind either cell: the wall velocity's mirror, and the
+            // linear mirror of wall_pressure through the cell and the one
+            // across this face, as at a domain wall)
             const State qp = local_state(cp[0], cp[1], cp[2]);
             const State qn = local_state(cn[0], cn[1], cn[2]);
-            auto behind = [&](const Idx& c, int dir, const State& qc)
+            auto behind = [&](const Idx& c, int dir, const State& qc,
+                              const State& qo)
             {
               const Idx nb = shifted(c, d, dir);
-              const int wb = wall_at(d, dir > 0 ? nb : c);
+              const Idx wf = dir > 0 ? nb : c;
+              const int wb = wall_at(d, wf);
               if (wb < 0)
                 return local_state(nb[0], nb[1], nb[2]);
-              State m = qc;
-              m.tail<3>()
-                  = 2.0 * body_velocity(wb, d, dir > 0 ? nb : c) - qc.tail<3>();
+              State m;
+              m[0] = 2.0
+                         * wall_pressure(d, wf, c, qc[0], qo[0], true,
+                                         _wall_info[wb].moving)
+                     - qc[0];
+              m.tail<3>() = 2.0 * body_velocity(wb, d, wf) - qc.tail<3>();
               return m;
             };
             const State qpp
-                = _bodies ? behind(cp, -1, qp)
+                = _bodies ? behind(cp, -1, qp, qn)
                           : local_state(cp[0] - (d == 0), cp[1] - (d == 1),
                                         cp[2] - (d == 2));
             const State qnn
-                = _bodies ? behind(cn, 1, qn)
+                = _bodies ? behind(cn, 1, qn, qp)
                           : local_state(cn[0] + (d == 0), cn[1] + (d == 1),
                                         cn[2] + (d == 2));
             State ql = qp, qr = qn;
@@ -793,9 +864,9 @@ void FluidSolver::compute_residual()
               qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
                                      qn[c] - qp[c], _p.kappa, eps);
             }
-            flux = ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta);
+            flux = ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta)
+                   - face_viscous_flux(d, i, j, k);
           }
-          flux -= face_viscous_flux(d, i, j, k);
           if (o.contains(cp[0], cp[1], cp[2]))
           {
             const auto id = 4 * o(cp[0], cp[1], cp[2]);
@@ -951,13 +1022,16 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
             continue;
           const FaceBlocks& f = fb[t];
           const Vec3d s = v3(gr.face(d, cn[0], cn[1], cn[2]));
+          // the wall state takes p from its cell (dp_w / dp_c, the second
+          // cell lagged) and u from the wall
           Block bw = Block::Zero();
-          bw(0, 0) = 1.0; // the wall state takes p from its cell
           const Block vis = 2.0 * f.nv * ip;
+          Idx c2;
           if (!blanked(cp))
           {
             State qb = local_state(cp[0], cp[1], cp[2]);
             qb.tail<3>() = body_velocity(w, d, cn);
+            bw(0, 0) = wall_pressure_weight(second_cell(d, cn, cp, c2));
             b[t - 1] += -f.ap + ac::jacobian(qb, s, f.kt, _p.beta) * bw + vis
                         - f.nv * ip;
           }
@@ -965,6 +1039,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
           {
             State qb = local_state(cn[0], cn[1], cn[2]);
             qb.tail<3>() = body_velocity(w, d, cn);
+            bw(0, 0) = wall_pressure_weight(second_cell(d, cn, cn, c2));
             b[t] += f.am - ac::jacobian(qb, s, f.kt, _p.beta) * bw + vis
                     - f.nv * ip;
           }
@@ -1255,6 +1330,18 @@ WallForce FluidSolver::wall_force(const std::string& name)
   const Box& o = gr.owned();
   const auto& n = gr.n_cells();
   double sum[7] = {0, 0, 0, 0, 0, 0, 0};
+  // the flux of wall face f out of fluid cell c, sign +1 if c lies below
+  // the face (S points out of the fluid), -1 above it
+  auto add = [&](int d, const Idx& f, const Idx& c, int body, double sign)
+  {
+    const WallFlux w = wall_flux(d, f, c, body);
+    for (int q = 0; q < 3; ++q)
+    {
+      sum[q] += sign * _p.density * w.inviscid[1 + q];
+      sum[3 + q] -= sign * _p.density * w.viscous[q];
+    }
+    sum[6] += v3(gr.face(d, f[0], f[1], f[2])).norm();
+  };
   for (int d = 0; d < 3; ++d)
   {
     if (gr.periodic()[d] || _skip[d])
@@ -1273,27 +1360,11 @@ WallForce FluidSolver::wall_force(const std::string& name)
           ci[e1] = t1;
           ci[e2] = t2;
           const BoundaryCondition& b = bc(d, side, ci);
-          if (b.type != BoundaryType::Wall || b.name != name)
+          if (b.type != BoundaryType::Wall || b.name != name || blanked(ci))
             continue;
           Idx cf = ci;
           cf[d] = side == 0 ? 0 : n[d];
-          const Idx ci2 = shifted(ci, d, side == 0 ? 1 : -1);
-          // S from the wall into the fluid
-          const Vec3d s
-              = (side == 0 ? 1.0 : -1.0) * v3(gr.face(d, cf[0], cf[1], cf[2]));
-          const double p1 = local_state(ci[0], ci[1], ci[2])[0];
-          const double p2
-              = n[d] >= 2 ? local_state(ci2[0], ci2[1], ci2[2])[0] : p1;
-          const double pw = 1.5 * p1 - 0.5 * p2;
-          const Eigen::Matrix3d g = face_gradient(d, cf[0], cf[1], cf[2]);
-          // (grad u + grad u^T) S with g(m, c) = du_c / dx_m
-          const Vec3d tv = _nu * (g.transpose() * s + g * s);
-          for (int c = 0; c < 3; ++c)
-          {
-            sum[c] += -_p.density * pw * s[c];
-            sum[3 + c] += _p.density * tv[c];
-          }
-          sum[6] += s.norm();
+          add(d, cf, ci, -1, side == 0 ? -1.0 : 1.0);
         }
     }
   }
@@ -1312,30 +1383,12 @@ WallForce FluidSolver::wall_force(const std::string& name)
             if (w < 0 || _wall_info[w].name != name)
               continue;
             const Idx cp = shifted(cn, d, -1);
-            const Vec3d uw = body_velocity(w, d, cn);
             for (int side = 0; side < 2; ++side)
             {
               const Idx c = side == 0 ? cp : cn;
               if (blanked(c) || !o.contains(c[0], c[1], c[2]))
                 continue;
-              // S from the wall into this side's fluid
-              const Vec3d s
-                  = (side == 0 ? -1.0 : 1.0) * v3(gr.face(d, i, j, k));
-              const Idx c2 = shifted(c, d, side == 0 ? -1 : 1);
-              const double p1 = local_state(c[0], c[1], c[2])[0];
-              const bool have2 = wall_at(d, side == 0 ? c : c2) < 0
-                                 && c2[d] >= 0 && c2[d] < n[d];
-              const double p2
-                  = have2 ? local_state(c2[0], c2[1], c2[2])[0] : p1;
-              const double pw = 1.5 * p1 - 0.5 * p2;
-              const Eigen::Matrix3d g = wall_gradient(d, cn, c, uw);
-              const Vec3d tv = _nu * (g.transpose() * s + g * s);
-              for (int q = 0; q < 3; ++q)
-              {
-                sum[q] += -_p.density * pw * s[q];
-                sum[3 + q] += _p.density * tv[q];
-              }
-              sum[6] += s.norm();
+              add(d, cn, c, w, side == 0 ? 1.0 : -1.0);
             }
           }
     }

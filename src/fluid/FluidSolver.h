@@ -262,11 +262,14 @@ public:
   /// @note Collective
   void move_grid(const NodeFunction& next);
 
-  /// @brief Force of the fluid on the wall faces named `name` (notes
-  /// Eq. 35): rho (-p S + nu (grad u + grad u^T) S) with S pointing from the
-  /// wall into the fluid, the wall pressure extrapolated linearly from the
-  /// first two cells and grad u from the wall-face differences (second
-  /// order in the wall-normal direction, Eq. 37).
+  /// @brief Force of the fluid on the wall faces named `name`: rho times
+  /// the momentum flux the residual sends through those faces out of the
+  /// fluid, computed by the same code (wall_flux), so the load handed to a
+  /// structure is the momentum the fluid loses (docs/theory.md, "Far field,
+  /// bodies and forces"). Pressure part: the inviscid flux
+  /// p_w S_out + u_w (u_w . S_out + kt_out), the second term zero on a wall
+  /// that moves with its faces; viscous part: -nu (grad u)^T S_out, grad u
+  /// from the wall-face differences. Faces of blanked cells are not wetted.
   /// @note Collective
   WallForce wall_force(const std::string& name);
 
@@ -374,12 +377,42 @@ private:
     return _af[d].empty() ? ac::Vec3d::Zero()
                           : _af[d][_grid->ghosted()(f[0], f[1], f[2])];
   }
-  /// @brief Pressure over density on a wall face from the cell c next to
-  /// it: p_c plus the normal gradient the wall's acceleration a imposes,
-  /// dp/dn = -a.n (the normal momentum balance at a no-slip wall, viscous
-  /// part neglected); p_c itself on a fixed wall.
+  /// @brief Pressure over density on the wall face f of direction d from
+  /// its fluid cell c (p_c) and the next cell away from the wall (p_2, if
+  /// have2): the linear extrapolation 1.5 p_c - 0.5 p_2, second order, for
+  /// fixed and moving walls alike (it carries the normal gradient the wall's
+  /// acceleration and the viscous stress impose). Without a second cell:
+  /// p_c, plus on a moving wall the normal gradient of its acceleration a,
+  /// dp/dn = -a.n (viscous part neglected). docs/theory.md, "Far field,
+  /// bodies and forces".
   double wall_pressure(int d, const Idx3& f, const Idx3& c, double p_c,
-                       bool moving) const;
+                       double p_2, bool have2, bool moving) const;
+  /// dp_w / dp_c of wall_pressure with p_2 lagged
+  static double wall_pressure_weight(bool have2) { return have2 ? 1.5 : 1.0; }
+  /// @brief The cell c2 next to fluid cell c away from its wall face f of
+  /// direction d, if it is fluid on the same side: inside the grid, with no
+  /// wall face between c and c2.
+  bool second_cell(int d, const Idx3& f, const Idx3& c, Idx3& c2) const;
+  /// The flux through a wall face along the face's own S (from cell
+  /// f - e_d to f): the inviscid flux E(p_w, u_w) and the viscous momentum
+  /// flux nu (grad u)^T S it is reduced by.
+  struct WallFlux
+  {
+    ac::State inviscid;
+    ac::Vec3d viscous;
+    ac::State total() const
+    {
+      ac::State t = inviscid;
+      t.tail<3>() -= viscous;
+      return t;
+    }
+  };
+  /// @brief The flux through the wall face f of direction d seen from its
+  /// fluid cell c: a domain wall (body < 0; c is f on the lower, f - e_d on
+  /// the upper side) with its ghost-cell gradient, or the wall `body` inside
+  /// the grid with the quadratic ghost of wall_gradient. The residual and
+  /// wall_force both take the wall's flux from here.
+  WallFlux wall_flux(int d, const Idx3& f, const Idx3& c, int body) const;
   /// Velocity of the wall w of a body on face f of direction d
   ac::Vec3d body_velocity(int w, int d, const Idx3& f) const
   {

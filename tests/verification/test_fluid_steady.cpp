@@ -6,6 +6,7 @@
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <gtest/gtest.h>
@@ -449,4 +450,182 @@ TEST(FluidBodies, BlankedBlockBoundsAChannelExactly)
   EXPECT_LT(e[1], 1e-9);
   EXPECT_NEAR(f.viscous[0], 4 * nu * U / h * L * w, 1e-9);
   EXPECT_NEAR(f.pressure[2], -push, 1e-9);
+}
+
+// The load on the walls is the momentum the residual sends through the wall
+// faces (docs/theory.md, "Far field, bodies and forces"): in a closed box
+// whose every face is a named wall (a sliding lid patch on the top face), with
+// a blanked block standing on the floor and an internal plate, the momentum
+// rows of the residual summed over the fluid cells are the wall fluxes alone
+// (interior faces cancel), so rho times that sum must equal the sum of the
+// reported wall forces, for any state: here a smooth field with pressure and
+// velocity gradients at every wall, on a 3-D perturbed grid. A load that is
+// not the residual's flux fails: the force pressure 1.5 p_1 - 0.5 p_2 against
+// a flux with p_1 misses by 0.16 of the largest load, that and the stress
+// (grad u + grad u^T) S against the flux nu (grad u)^T S and the floor under
+// the block counted as wetted by 1.4; the identity holds to round-off
+// (measured 1e-15 .. 2e-15 on one and two ranks).
+TEST(FluidBodies, WallForceIsTheResidualsWallFlux)
+{
+  BoxGridParameters g;
+  g.cells = {12, 6, 10};
+  g.length = {1.2, 0.6, 1.0};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     perturbed_box_nodes(g, 0.05));
+  FluidParameters p;
+  p.density = 1.3;
+  p.viscosity = 0.02;
+  p.beta = 3.0;
+  const char* names[6] = {"west", "east", "south", "north", "floor", "top"};
+  for (int f = 0; f < 6; ++f)
+  {
+    p.boundary[f].type = BoundaryType::Wall;
+    p.boundary[f].name = names[f];
+  }
+  BoundaryPatch lid;
+  lid.face = 5;
+  lid.range = {{{2, 10}, {1, 5}}}; // x then y
+  lid.condition.type = BoundaryType::Wall;
+  lid.condition.velocity = {1.0, 0.2, 0.0};
+  lid.condition.name = "lid";
+  p.patches.push_back(lid);
+  BlankedBlock b;
+  b.lo = {3, 0, 0};
+  b.hi = {6, 4, 3};
+  b.name = "block";
+  b.velocity = {0.0, 0.1, 0.0};
+  p.blanked.push_back(b);
+  InternalWall w;
+  w.direction = 0;
+  w.index = 9;
+  w.range = {{{1, 5}, {2, 8}}}; // y then z
+  w.velocity = {0.0, 0.0, -0.3};
+  w.name = "plate";
+  p.internal_walls.push_back(w);
+  FluidSolver s(grid, p);
+  s.set(
+      [](const Vec3& x) -> std::array<double, 4>
+      {
+        return {0.7 * std::cos(2.0 * x[0] + x[2]) + 0.4 * x[1] * x[2],
+                std::sin(3.0 * x[2]) + 0.2 * x[1], 0.3 * std::cos(x[0] * x[2]),
+                0.5 * std::sin(2.0 * x[0]) * x[1]};
+      });
+  const std::vector<double>& r = s.residual();
+  const Box& o = grid->owned();
+  double local[3] = {0, 0, 0}, sum[3];
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        for (int c = 0; c < 3; ++c)
+          local[c] += r[4 * o(i, j, k) + 1 + c];
+  MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  Vec3 total{0, 0, 0};
+  double scale = 0.0;
+  for (const char* n : {"west", "east", "south", "north", "floor", "top", "lid",
+                        "block", "plate"})
+  {
+    const WallForce f = s.wall_force(n);
+    EXPECT_GT(f.area, 0.0) << n;
+    for (int c = 0; c < 3; ++c)
+    {
+      total[c] += f.total()[c];
+      scale = std::max({scale, std::abs(f.pressure[c]), std::abs(f.viscous[c])});
+    }
+  }
+  double miss = 0.0;
+  for (int c = 0; c < 3; ++c)
+    miss = std::max(miss, std::abs(total[c] - p.density * sum[c]));
+  std::printf("wall loads against the residual's wall fluxes: sum of forces "
+              "(%.6e, %.6e, %.6e) N, rho sum R (%.6e, %.6e, %.6e) N; miss "
+              "%.2e of the largest load %.3e N\n",
+              total[0], total[1], total[2], p.density * sum[0],
+              p.density * sum[1], p.density * sum[2], miss / scale, scale);
+  EXPECT_LT(miss, 1e-12 * scale);
+}
+
+// Fluid at rest under a uniform body force g: p = rho (p0 + g . x), u = 0.
+// With the wall pressure extrapolated linearly from the first two cells
+// (docs/theory.md, "Far field, bodies and forces") this is an exact discrete
+// steady state on a uniform grid, and every wall carries its exact load:
+// the floor, the lid and the side walls rho p(x_wall) A, a blanked block its
+// buoyancy -rho g V_block, an internal plate (pressure equal on its two
+// sides) nothing. With the first cell's pressure on the wall (dp/dn = 0) the
+// wall cells are out of balance by g h / 2 over their wall faces (residual
+// norms up to 0.7 m/s^2 here, against 2e-15), the block's buoyancy is off by
+// h / H_b (25 %) and the plate carries 5.6e-3 N.
+TEST(FluidBodies, FluidAtRestUnderGravityIsExact)
+{
+  constexpr double gx = 0.3, gz = -2.0, p0 = 1.7, rho = 1.2;
+  const std::int32_t n = 16;
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  g.length = {1.0, 0.1, 1.0};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     box_nodes(g));
+  FluidParameters p;
+  p.density = rho;
+  p.viscosity = 0.01;
+  p.beta = 2.0;
+  const char* names[6] = {"west", "east", "", "", "floor", "lid"};
+  for (int f = 0; f < 6; ++f)
+  {
+    p.boundary[f].type = f / 2 == 1 ? BoundaryType::Symmetry
+                                    : BoundaryType::Wall;
+    p.boundary[f].name = names[f];
+  }
+  BlankedBlock b; // x in [0.25, 0.5], z in [0.25, 0.5]
+  b.lo = {4, 0, 4};
+  b.hi = {8, 1, 8};
+  b.name = "block";
+  p.blanked.push_back(b);
+  InternalWall w; // z = 0.75, x in [0.5, 0.875]
+  w.direction = 2;
+  w.index = 12;
+  w.range = {{{8, 14}, {0, 1}}};
+  w.name = "plate";
+  p.internal_walls.push_back(w);
+  p.source = [](const Vec3&) -> std::array<double, 4> {
+    return {0.0, gx, 0.0, gz};
+  };
+  FluidSolver s(grid, p);
+  auto pk = [](double x, double z) { return p0 + gx * x + gz * z; };
+  s.set(
+      [&](const Vec3& x) -> std::array<double, 4> {
+        return {rho * pk(x[0], x[2]), 0.0, 0.0, 0.0};
+      });
+  const auto norms = s.residual_norms(s.residual());
+  std::printf("fluid at rest under gravity: residual norms %.2e %.2e %.2e "
+              "%.2e\n",
+              norms[0], norms[1], norms[2], norms[3]);
+  for (double r : norms)
+    EXPECT_LT(r, 1e-12);
+  const double span = 0.1, a = 1.0 * span;
+  const double vb = 0.25 * 0.25 * span;
+  struct Load
+  {
+    const char* name;
+    double x, z; // exact force [N]
+  };
+  // int p dA over a wall of the unit square: p linear, so the mean pressure
+  // at the wall's centre times its area; along the outward normal of the
+  // fluid
+  const Load loads[] = {
+      {"floor", 0.0, -rho * pk(0.5, 0.0) * a},
+      {"lid", 0.0, rho * pk(0.5, 1.0) * a},
+      {"west", -rho * pk(0.0, 0.5) * a, 0.0},
+      {"east", rho * pk(1.0, 0.5) * a, 0.0},
+      {"block", -rho * gx * vb, -rho * gz * vb},
+      {"plate", 0.0, 0.0},
+  };
+  for (const Load& l : loads)
+  {
+    const WallForce f = s.wall_force(l.name);
+    std::printf("  %-5s force (%.12f, %.12f) N, exact (%.12f, %.12f)\n",
+                l.name, f.total()[0], f.total()[2], l.x, l.z);
+    EXPECT_NEAR(f.total()[0], l.x, 1e-12) << l.name;
+    EXPECT_NEAR(f.total()[2], l.z, 1e-12) << l.name;
+    EXPECT_EQ(f.viscous[0], 0.0) << l.name;
+  }
 }
