@@ -46,3 +46,12 @@ add_test(NAME regression_film_default_pinned
           ${PROJECT_SOURCE_DIR}/tests/data/pinned_film_default.csv)
 set_tests_properties(regression_film_default_pinned PROPERTIES
   LABELS regression ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The lid-driven cavity at Re 100 on 65 x 65 as shipped: its centre lines.
+add_test(NAME regression_cavity_re100_pinned
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned_run.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/cavity_pinned
+          ${PROJECT_SOURCE_DIR}/tests/data/pinned_cavity_re100.csv)
+set_tests_properties(regression_cavity_re100_pinned PROPERTIES
+  LABELS regression TIMEOUT 300 ENVIRONMENT "${LCEFSI_MPI_ENV}")
