@@ -66,7 +66,8 @@ Newmark::Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p)
       _v(duplicate(mass)), _a(duplicate(mass)), _u_pred(duplicate(mass)),
       _v_pred(duplicate(mass)), _r(duplicate(mass)), _w(duplicate(mass)),
       _u_n(duplicate(mass)), _v_n(duplicate(mass)), _a_n(duplicate(mass)),
-      _f_n(duplicate(mass)), _u_i(duplicate(mass)), _v_i(duplicate(mass)),
+      _f_n(duplicate(mass)), _f_next(duplicate(mass)), _u_i(duplicate(mass)),
+      _v_i(duplicate(mass)),
       _a_i(duplicate(mass)), _f_i(duplicate(mass))
 {
   validate(p);
@@ -135,7 +136,11 @@ void Newmark::initialize(Vec u0, Vec v0, Vec f0)
   petsc::solve_checked(lu.ksp(), rhs, _a.vec(),
                        "Newmark: initial acceleration M a0 = f0 - Q v0 - K u0");
   LCEFSI_PETSC_CHECK(VecCopy(f0, _f_n.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_u.vec(), _u_n.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_v.vec(), _v_n.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_a.vec(), _a_n.vec()));
   _steps = 0;
+  _pending = false;
 }
 
 double Newmark::residual(Vec a, Vec u, Vec v, Vec f, Vec r, double scale)
@@ -160,11 +165,83 @@ double Newmark::residual(Vec a, Vec u, Vec v, Vec f, Vec r, double scale)
 
 int Newmark::step(double dt, Vec f_next)
 {
+  const int it = solve_step(dt, f_next);
+  accept_step();
+  return it;
+}
+
+void Newmark::accept_step()
+{
+  LCEFSI_CHECK(_pending, "Newmark: accept_step() without a solved step");
+  LCEFSI_PETSC_CHECK(VecCopy(_u.vec(), _u_n.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_v.vec(), _v_n.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_a.vec(), _a_n.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_f_next.vec(), _f_n.vec()));
+  ++_steps;
+  _pending = false;
+}
+
+void Newmark::reject_step()
+{
+  LCEFSI_PETSC_CHECK(VecCopy(_u_n.vec(), _u.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_v_n.vec(), _v.vec()));
+  LCEFSI_PETSC_CHECK(VecCopy(_a_n.vec(), _a.vec()));
+  _pending = false;
+}
+
+NewmarkState Newmark::save() const
+{
+  LCEFSI_CHECK(!_pending, "Newmark: save() with a step solved but neither "
+                          "accepted nor rejected");
+  auto local = [](Vec x)
+  {
+    const PetscScalar* p;
+    PetscInt n;
+    LCEFSI_PETSC_CHECK(VecGetLocalSize(x, &n));
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(x, &p));
+    std::vector<double> out(p, p + n);
+    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(x, &p));
+    return out;
+  };
+  return {local(_u_n.vec()), local(_v_n.vec()), local(_a_n.vec()),
+          local(_f_n.vec()), _steps};
+}
+
+void Newmark::restore(const NewmarkState& state)
+{
+  auto set = [](Vec x, const std::vector<double>& values)
+  {
+    PetscInt n;
+    LCEFSI_PETSC_CHECK(VecGetLocalSize(x, &n));
+    LCEFSI_CHECK(static_cast<std::size_t>(n) == values.size(),
+                 "Newmark: restore() of a state with {} local unknowns into "
+                 "one with {}",
+                 values.size(), n);
+    PetscScalar* p;
+    LCEFSI_PETSC_CHECK(VecGetArray(x, &p));
+    std::copy(values.begin(), values.end(), p);
+    LCEFSI_PETSC_CHECK(VecRestoreArray(x, &p));
+  };
+  set(_u_n.vec(), state.u);
+  set(_v_n.vec(), state.v);
+  set(_a_n.vec(), state.a);
+  set(_f_n.vec(), state.f);
+  _steps = state.steps;
+  reject_step(); // the current vectors show the restored level
+}
+
+int Newmark::solve_step(double dt, Vec f_next)
+{
   LCEFSI_CHECK(dt > 0.0, "Newmark: time step {} s must be > 0", dt);
   if (!_solver || dt != _dt)
     factorize(dt);
   const double b = _p.beta * dt * dt, g = _p.gamma * dt;
   Vec u = _u.vec(), v = _v.vec(), a = _a.vec();
+  // every trial starts from the accepted level n
+  LCEFSI_PETSC_CHECK(VecCopy(_u_n.vec(), u));
+  LCEFSI_PETSC_CHECK(VecCopy(_v_n.vec(), v));
+  LCEFSI_PETSC_CHECK(VecCopy(_a_n.vec(), a));
+  LCEFSI_PETSC_CHECK(VecCopy(f_next, _f_next.vec()));
   Vec up = _u_pred.vec(), vp = _v_pred.vec(), r = _r.vec();
   // Predictors: up = u + dt v + dt^2 (1/2 - beta) a, vp = v + dt (1 - gamma) a
   LCEFSI_PETSC_CHECK(VecCopy(u, up));
@@ -177,9 +254,6 @@ int Newmark::step(double dt, Vec f_next)
   double a_n_norm = 0.0, u_n_norm = 0.0, v_n_norm = 0.0, f_n_norm = 0.0;
   if (alpha)
   {
-    LCEFSI_PETSC_CHECK(VecCopy(u, _u_n.vec()));
-    LCEFSI_PETSC_CHECK(VecCopy(v, _v_n.vec()));
-    LCEFSI_PETSC_CHECK(VecCopy(a, _a_n.vec()));
     // f at the balance level, fixed for the step
     LCEFSI_PETSC_CHECK(VecAXPBYPCZ(_f_i.vec(), 1.0 - _p.alpha_f, _p.alpha_f,
                                    0.0, f_next, _f_n.vec()));
@@ -238,9 +312,8 @@ int Newmark::step(double dt, Vec f_next)
     rel = update();
     ++it;
   }
-  ++_steps;
   _last_residual = rel;
-  LCEFSI_PETSC_CHECK(VecCopy(f_next, _f_n.vec()));
+  _pending = true;
   return it;
 }
 

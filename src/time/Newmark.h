@@ -4,6 +4,7 @@
 
 #include <dolfinx/la/petsc.h>
 #include <optional>
+#include <vector>
 #include <petscksp.h>
 
 namespace lcefsi::time
@@ -41,6 +42,14 @@ struct NewmarkParameters
   int max_iterations = 10;
 };
 
+/// The accepted level of a Newmark integrator, one rank's part: u [m],
+/// v [m/s], a [m/s^2], f [N] as local arrays, and the steps taken.
+struct NewmarkState
+{
+  std::vector<double> u, v, a, f;
+  long steps = 0;
+};
+
 /// @brief Check the parameters: classical Newmark within beta in (0, 1/2],
 /// gamma in [1/2, 1]; generalised-alpha within its unconditional-stability
 /// bounds (Chung and Hulbert 1993). Throws lcefsi::Error naming them.
@@ -73,21 +82,40 @@ public:
   /// @note Collective
   void initialize(Vec u0, Vec v0, Vec f0);
 
-  /// @brief Advance one step to the load f_{n+1}.
+  /// @brief Advance one step to the load f_{n+1}: solve_step() and
+  /// accept_step().
   /// @pre initialize() was called
-  /// @post u(), v(), a() hold level n+1
+  /// @post u(), v(), a() hold level n+1, the new accepted level
   /// @throws lcefsi::Divergence naming the step and residual when Newton
   ///         does not converge or the state is not finite
   /// @return Newton iterations used
   int step(double dt, Vec f_next);
 
-  /// @return Displacement u_n
+  /// @brief Solve the step n -> n+1 to the load f_{n+1} from the accepted
+  /// level n, as often as asked (a coupled step is tried until its
+  /// interface converges); the accepted level stays.
+  /// @post u(), v(), a() hold the trial level n+1
+  /// @return Newton iterations used
+  int solve_step(double dt, Vec f_next);
+  /// @brief Keep the last solved trial as the accepted level n+1.
+  void accept_step();
+  /// @brief Drop the last solved trial: u(), v(), a() show level n again.
+  void reject_step();
+  /// @return The accepted level (u, v, a, f and the step count), this
+  /// rank's part, for checkpoints and for retrying a run of steps
+  /// @pre no trial pending (accepted or rejected)
+  NewmarkState save() const;
+  /// @brief Make a saved level the accepted one (and the current one).
+  void restore(const NewmarkState& state);
+
+  /// @return Displacement: the trial level after solve_step(), else the
+  /// accepted one
   Vec u() const { return _u.vec(); }
-  /// @return Velocity v_n
+  /// @return Velocity, as u()
   Vec v() const { return _v.vec(); }
-  /// @return Acceleration a_n
+  /// @return Acceleration, as u()
   Vec a() const { return _a.vec(); }
-  /// @return Steps taken
+  /// @return Steps accepted
   long steps() const { return _steps; }
   /// @return Relative residual at the end of the last step
   double last_residual() const { return _last_residual; }
@@ -100,8 +128,11 @@ private:
   double _norm_m = 0.0, _norm_q = 0.0, _norm_k = 0.0;
   NewmarkParameters _p;
   dolfinx::la::petsc::Vector _u, _v, _a, _u_pred, _v_pred, _r, _w;
-  /// level n and the balance level (generalised-alpha only)
-  dolfinx::la::petsc::Vector _u_n, _v_n, _a_n, _f_n, _u_i, _v_i, _a_i, _f_i;
+  /// the accepted level n and the trial's load; the balance level
+  /// (generalised-alpha only)
+  dolfinx::la::petsc::Vector _u_n, _v_n, _a_n, _f_n, _f_next, _u_i, _v_i,
+      _a_i, _f_i;
+  bool _pending = false;
   std::optional<dolfinx::la::petsc::Matrix> _s;
   std::optional<dolfinx::la::petsc::KrylovSolver> _solver;
   double _dt = 0.0;

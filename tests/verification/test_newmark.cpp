@@ -218,3 +218,66 @@ TEST(Newmark, DampedDecayMatchesModalDampingRatio)
               0.5 * c * modes[0].omega);
   EXPECT_NEAR(zeta / (0.5 * c * modes[0].omega), 1.0, 0.01);
 }
+
+// Transactional steps, as a coupled run tries a step several times before it
+// keeps it: a trial solved again from the accepted level gives exactly the
+// plain step's answer whatever was tried before, reject_step() shows level n
+// again, and restore() of a saved level repeats the steps that followed it
+// exactly. Newmark and generalised-alpha (which also keeps f_n), damped.
+TEST(Newmark, TransactionalStepsRepeatExactly)
+{
+  SplinePlate p(film(2.5e-4), {8, 4});
+  const auto modes = natural_modes(p, 1);
+  const double dt = 0.05 * 2 * std::numbers::pi / modes[0].omega;
+  Vector f(p.create_vector(), false), wrong(p.create_vector(), false),
+      v0(p.create_vector(), false), zero(p.create_vector(), false);
+  p.photo_moment_load({1e-3, 2e-4, 0.0}, f.vec());
+  VecCopy(f.vec(), wrong.vec());
+  VecScale(wrong.vec(), -3.0);
+  auto max_diff = [](Vec a, Vec b)
+  {
+    Vec d;
+    VecDuplicate(a, &d);
+    VecWAXPY(d, -1.0, b, a);
+    PetscReal n;
+    VecNorm(d, NORM_INFINITY, &n);
+    VecDestroy(&d);
+    return static_cast<double>(n);
+  };
+  for (const auto& params : {time::NewmarkParameters{},
+                             time::NewmarkParameters::generalized_alpha(0.5)})
+  {
+    time::Newmark plain(p.mass(), p.damping(), p.stiffness(), params);
+    time::Newmark tried(p.mass(), p.damping(), p.stiffness(), params);
+    plain.initialize(modes[0].shape.vec(), v0.vec(), zero.vec());
+    tried.initialize(modes[0].shape.vec(), v0.vec(), zero.vec());
+    time::NewmarkState at5;
+    std::vector<double> u10_first;
+    for (int n = 1; n <= 10; ++n)
+    {
+      plain.step(dt, f.vec());
+      // a wrong trial, rejected; another wrong one, then the right one
+      tried.solve_step(dt, wrong.vec());
+      tried.reject_step();
+      if (n > 1)
+        EXPECT_EQ(max_diff(tried.u(), plain.u()) > 0.0, true); // level n
+      tried.solve_step(dt, wrong.vec());
+      tried.solve_step(dt, f.vec());
+      tried.accept_step();
+      EXPECT_EQ(max_diff(tried.u(), plain.u()), 0.0) << "step " << n;
+      EXPECT_EQ(max_diff(tried.v(), plain.v()), 0.0) << "step " << n;
+      EXPECT_EQ(max_diff(tried.a(), plain.a()), 0.0) << "step " << n;
+      if (n == 5)
+        at5 = tried.save();
+    }
+    EXPECT_EQ(tried.steps(), 10);
+    Vector u10(p.create_vector(), false);
+    VecCopy(tried.u(), u10.vec());
+    // back to step 5 and the same five steps again
+    tried.restore(at5);
+    EXPECT_EQ(tried.steps(), 5);
+    for (int n = 6; n <= 10; ++n)
+      tried.step(dt, f.vec());
+    EXPECT_EQ(max_diff(tried.u(), u10.vec()), 0.0);
+  }
+}
