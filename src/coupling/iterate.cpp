@@ -1,0 +1,79 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "coupling/iterate.h"
+#include "common/error.h"
+#include "coupling/ConvergenceMeasure.h"
+
+#include <cmath>
+
+namespace lcefsi::coupling
+{
+
+IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+                        Acceleration& acceleration, const CouplingParameters& p,
+                        MPI_Comm comm)
+{
+  validate(p);
+  const ConvergenceMeasure measure(p.rtol, p.atol, comm);
+  IterationResult out;
+  Eigen::VectorXd x = x0;
+  int without_decrease = 0;
+  try
+  {
+    for (int k = 0; k < p.max_iterations; ++k)
+    {
+      Eigen::VectorXd x_tilde = map(x);
+      const ConvergenceStatus s = measure.measure(x, x_tilde);
+      out.iterations = k + 1;
+      out.residuals.push_back(s.residual);
+      // the norm is reduced, so every rank sees the same value and throws
+      // together
+      if (!std::isfinite(s.residual))
+        throw Divergence(
+            fmt::format("coupling iteration {}: the interface residual is {} "
+                        "(not finite)",
+                        k + 1, s.residual));
+      if (k > 0 && s.residual >= out.residuals[k - 1])
+        ++without_decrease;
+      else
+        without_decrease = 0;
+      if (s.converged)
+      {
+        out.converged = true;
+        out.x = std::move(x_tilde);
+        break;
+      }
+      if (without_decrease >= n_iterations_without_decrease)
+        throw Divergence(fmt::format(
+            "coupling iteration {}: the interface residual {:.3e} has not "
+            "decreased for {} iterations in a row (from {:.3e} at iteration "
+            "{}): the coupling iteration diverges; use a smaller relaxation, "
+            "Aitken or IQN-ILS",
+            k + 1, s.residual, without_decrease,
+            out.residuals[k - without_decrease], k + 1 - without_decrease));
+      if (k + 1 == p.max_iterations)
+      {
+        out.x = std::move(x_tilde);
+        break;
+      }
+      x = acceleration.accelerate(x, x_tilde);
+    }
+  }
+  catch (...)
+  {
+    acceleration.end_step(StepOutcome::Unconverged);
+    throw;
+  }
+  acceleration.end_step(out.converged ? StepOutcome::Converged
+                                      : StepOutcome::Unconverged);
+  return out;
+}
+
+IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+                        const CouplingParameters& p, MPI_Comm comm)
+{
+  auto acceleration = make_acceleration(p, comm);
+  return iterate(map, x0, *acceleration, p, comm);
+}
+
+} // namespace lcefsi::coupling

@@ -1,0 +1,66 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "coupling/Acceleration.h"
+#include "coupling/CouplingParameters.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <mpi.h>
+#include <vector>
+
+namespace lcefsi::coupling
+{
+
+/// One fluid solve followed by one structure solve: the interface state x
+/// the fluid is given -> the structure's answer x̃ [unit of x] (C1).
+/// Collective on the interface communicator.
+using InterfaceMap = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
+
+/// The residual must decrease at least once in this many iterations in a
+/// row, else the iteration stops as divergent (C9). Five: a contraction
+/// shows within one or two iterations on an affine map, and Aitken's or
+/// IQN-ILS's transient growth on the maps of tests/unit/test_coupling.cpp
+/// lasts at most two.
+inline constexpr int n_iterations_without_decrease = 5;
+
+/// What one time step's coupling iterations did.
+struct IterationResult
+{
+  /// Map evaluations (coupling iterations), the one that met (C8) included
+  int iterations = 0;
+  /// ||x̃^k - x^k||_2 per iteration [unit of x]
+  std::vector<double> residuals;
+  /// Whether (C8) was met within max_iterations
+  bool converged = false;
+  /// x̃ of the last iteration: the structure's state the step ends in
+  /// [unit of x]
+  Eigen::VectorXd x;
+};
+
+/// @brief Run one time step's coupling iterations x^{k+1} =
+/// acceleration.accelerate(x^k, map(x^k)) from x^0 until (C8) holds or
+/// max_iterations maps were evaluated.
+/// @param[in] map The coupled solvers' fixed-point map
+/// @param[in] x0 Predictor x^0 [unit of x]
+/// @param[in,out] acceleration Kept across steps (Aitken's omega, IQN-ILS's
+///               reused columns)
+/// @param[in] p rtol, atol and max_iterations are used
+/// @param[in] comm Communicator of the interface vector
+/// @post acceleration.end_step() was called, with Converged iff the step
+///       converged (also when it throws)
+/// @throws lcefsi::Divergence naming the iteration and residual when the
+///         residual is not finite or has not decreased for
+///         n_iterations_without_decrease iterations in a row (C9)
+/// @note Collective: every rank takes the same decisions
+IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+                        Acceleration& acceleration, const CouplingParameters& p,
+                        MPI_Comm comm);
+
+/// @brief iterate() with a fresh acceleration made from p: a single step,
+/// nothing carried over.
+IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+                        const CouplingParameters& p, MPI_Comm comm);
+
+} // namespace lcefsi::coupling
