@@ -33,8 +33,9 @@ struct ConvergenceStatus
 /// absolute one is a floor for an interface at rest (x̃ = 0), where the
 /// relative test can never pass. Either one stops: keep atol far below rtol
 /// times the interface amplitude, or it stops a moving interface early
-/// (solids4foam stopped too early on min(relative, absolute) with an atol
-/// at the amplitude's scale). Both results are reported.
+/// (solids4foam's test on min(relative, absolute) stopped too early,
+/// notes/coupling.md). Both results are reported; atol = 0 leaves the
+/// relative test alone in charge.
 ///
 /// @note The communicator is not owned and must outlive the object.
 class ConvergenceMeasure

@@ -27,7 +27,8 @@ namespace lcefsi::coupling
 ///     (CGS2: two reductions per column, orthogonal to round-off), newest
 ///     column first, with the QR1 or QR2 filter dropping nearly dependent
 ///     columns from storage (C7); the newest column is never filtered
-///     (it holds the latest secant information), only a zero one is;
+///     (it holds the latest secant information) unless it is dependent to
+///     round-off;
 ///  4. solve R c = -Q^T r^k (back substitution, the same on every rank) and
 ///     x^{k+1} = x̃^k + W c (C6).
 /// end_step(Converged) keeps the step's columns for reuse;

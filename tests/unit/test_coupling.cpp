@@ -3,9 +3,10 @@
 //
 // [coupling] The coupling accelerations on maps with known answers and on
 // fake participants (a mass-spring structure and an analytic added-mass
-// "fluid"), as preCICE tests its coupling schemes. Every problem is run with
-// its interface vector split over MPI_COMM_WORLD (a block of rows per rank)
-// and whole on MPI_COMM_SELF: the iteration counts must agree.
+// "fluid"), as preCICE tests its coupling schemes. The problems whose
+// iteration counts are asserted run with their interface vector split over
+// MPI_COMM_WORLD (a block of rows per rank) and whole on MPI_COMM_SELF: the
+// counts must agree.
 #include "common/error.h"
 #include "coupling/coupling.h"
 
