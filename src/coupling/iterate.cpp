@@ -9,7 +9,7 @@
 namespace lcefsi::coupling
 {
 
-IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm)
 {
@@ -69,7 +69,7 @@ IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
   return out;
 }
 
-IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         const CouplingParameters& p, MPI_Comm comm)
 {
   auto acceleration = make_acceleration(p, comm);

@@ -16,7 +16,7 @@ namespace lcefsi::coupling
 /// One fluid solve followed by one structure solve: the interface state x
 /// the fluid is given -> the structure's answer x̃ [unit of x] (C1).
 /// Collective on the interface communicator.
-using InterfaceMap = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
+using FixedPointMap = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 
 /// The residual must decrease at least once in this many iterations in a
 /// row, else the iteration stops as divergent (C9). Five: a contraction
@@ -54,13 +54,13 @@ struct IterationResult
 ///         residual is not finite or has not decreased for
 ///         n_iterations_without_decrease iterations in a row (C9)
 /// @note Collective: every rank takes the same decisions
-IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm);
 
 /// @brief iterate() with a fresh acceleration made from p: a single step,
 /// nothing carried over.
-IterationResult iterate(const InterfaceMap& map, const Eigen::VectorXd& x0,
+IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         const CouplingParameters& p, MPI_Comm comm);
 
 } // namespace lcefsi::coupling

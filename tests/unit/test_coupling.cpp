@@ -94,7 +94,7 @@ Eigen::MatrixXd symmetric_with_spectrum(const Eigen::VectorXd& eigenvalues,
 }
 
 /// The affine map x -> A x + b on the rows this rank owns.
-InterfaceMap affine_map(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+FixedPointMap affine_map(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
                         const Split& split)
 {
   return [&a, &b, &split](const Eigen::VectorXd& x)
@@ -344,7 +344,7 @@ TEST(Coupling, IqnIlsReusesOnlyConvergedStepsAndNeverOnThePredictor)
   // to a step's first (predictor) residual.
   const AffineProblem prob;
   const Split s(AffineProblem::n, MPI_COMM_WORLD);
-  const InterfaceMap map = affine_map(prob.a, prob.b, s);
+  const FixedPointMap map = affine_map(prob.a, prob.b, s);
   CouplingParameters p = with(AccelerationKind::IqnIls);
   p.filter = QrFilter::None; // keep every independent column
   p.reuse_steps = 10;
@@ -396,7 +396,7 @@ TEST(Coupling, AitkenStartsAStepFromTheLastOmegaCapped)
     p.rtol = 1e-10;
     Aitken acc(p.aitken_initial_omega, MPI_COMM_SELF);
     const Eigen::VectorXd b = Eigen::VectorXd::Constant(1, 2.0);
-    const InterfaceMap map = [mu, &b](const Eigen::VectorXd& x)
+    const FixedPointMap map = [mu, &b](const Eigen::VectorXd& x)
     { return Eigen::VectorXd(-mu * x + b); };
     ASSERT_TRUE(iterate(map, Eigen::VectorXd::Zero(1), acc, p, MPI_COMM_SELF)
                     .converged);
