@@ -359,7 +359,7 @@ void FluidSolver::update_ghosts()
           {
             // velocity given on the face. Layer 1: quadratic extrapolation
             // through the face value and the first two cells, so the face
-            // shear is second order (notes Eq. 37); layer 2: mirror
+            // shear is second order (docs/theory.md Eq. F13); layer 2: mirror
             const Vec3d uw = boundary_velocity(b, d, f);
             if (layer == 1 && have2)
               ug = (8.0 * uw - 6.0 * um
@@ -452,7 +452,8 @@ ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
 {
   // Q_b = Q_ref + P_out (Q_1 - Q_ref) with P_out the projectors of the
   // waves leaving the domain through the face (eigenvalues > 0 along the
-  // outward normal), evaluated at the interior state (notes Eq. 29)
+  // outward normal), evaluated at the interior state (docs/theory.md
+  // Eq. F24)
   const State qref(b.pressure / _p.density, b.velocity[0], b.velocity[1],
                    b.velocity[2]);
   const ac::Spectrum sp = ac::spectrum(q1, s_out, kt_out, _p.beta);
@@ -468,8 +469,9 @@ Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
                                            std::int32_t j, std::int32_t k) const
 {
   // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u from
-  // the same differences of centres and velocities (notes Eq. 17), exact for
-  // linear fields on any grid; flux nu S . grad u on the momentum rows.
+  // the same differences of centres and velocities (docs/theory.md Eq. F12),
+  // exact for linear fields on any grid; flux nu S . grad u on the momentum
+  // rows.
   const Idx cn = {i, j, k};
   const Idx cp = shifted(cn, d, -1);
   const Grid& gr = *_grid;
@@ -544,9 +546,9 @@ const BoundaryCondition& FluidSolver::bc(int d, int side, const Idx3& c) const
 ac::State FluidSolver::boundary_state(int d, int side, const Idx3& ci,
                                       const Idx3& ci2, const Idx3& cf) const
 {
-  // The state on a boundary face (notes Sec. 6): what the condition gives,
-  // the rest from the interior (linear extrapolation in index space where a
-  // second cell exists).
+  // The state on a boundary face (docs/theory.md, "Boundary faces"): what
+  // the condition gives, the rest from the interior (linear extrapolation in
+  // index space where a second cell exists).
   const BoundaryCondition& b = bc(d, side, ci);
   const State q1 = local_state(ci[0], ci[1], ci[2]);
   const bool have2 = _grid->n_cells()[d] >= 2;
@@ -718,9 +720,9 @@ FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
 
 void FluidSolver::compute_grid_fluxes()
 {
-  // G_f = a0 dV^(n+1/2) - a2 dV^(n-1/2) (notes Eq. 33 with the step's BDF
-  // weights): the cell sum of outward G_f is then the BDF volume rate
-  // a0 V^(n+1) + a1 V^n + a2 V^(n-1), to round-off (Eq. 34)
+  // G_f = a0 dV^(n+1/2) - a2 dV^(n-1/2) (docs/theory.md Eq. F25 with the
+  // step's BDF weights): the cell sum of outward G_f is then the BDF volume
+  // rate a0 V^(n+1) + a1 V^n + a2 V^(n-1), to round-off (Eq. F26)
   // and the face velocities by the same weights on the face centres
   if (!_grid->moving())
     return;
@@ -889,8 +891,9 @@ void FluidSolver::compute_residual()
           if (blanked({i, j, k}))
             for (int c = 0; c < 4; ++c)
               _r[4 * o(i, j, k) + c] = 0.0;
-  // physical-time term on the momentum rows (Eq. 19): a0 V^(n+1) Q +
-  // a1 V^n Q^n + a2 V^(n-1) Q^(n-1), the weights already divided by dt
+  // physical-time term on the momentum rows (docs/theory.md Eq. F22):
+  // a0 V^(n+1) Q + a1 V^n Q^n + a2 V^(n-1) Q^(n-1), the weights already
+  // divided by dt
   if (_bdf[0] != 0.0)
   {
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
@@ -909,7 +912,8 @@ void FluidSolver::compute_residual()
 
 void FluidSolver::compute_pseudo_time_steps()
 {
-  // dtau = CFL V / sum_k [ |S^k| (|mh| + ch) + 2 nu |S^k|^2 / V ]  (Eq. 21)
+  // dtau = CFL V / sum_k [ |S^k| (|mh| + ch) + 2 nu |S^k|^2 / V ]
+  // (docs/theory.md Eq. F18)
   const Grid& gr = *_grid;
   const Box& o = gr.owned();
   for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
@@ -929,7 +933,7 @@ void FluidSolver::compute_pseudo_time_steps()
                           * (v3(gr.face(d, i, j, k))
                              + v3(gr.face(d, up[0], up[1], up[2])));
           const double area = s.norm();
-          // m = U - kt/2 = theta + kt/2 (notes Eq. 5)
+          // m = U - kt/2 = theta + kt/2 (docs/theory.md Eq. F3)
           const double kt
               = 0.25
                 * (grid_flux(d, i, j, k) + grid_flux(d, up[0], up[1], up[2]));
@@ -944,7 +948,8 @@ void FluidSolver::compute_pseudo_time_steps()
 void FluidSolver::sweep(int d, const std::vector<double>& rhs,
                         std::vector<double>& x)
 {
-  // (D + L_d) x = rhs along every d-line of owned cells (Eq. 22-24).
+  // (D + L_d) x = rhs along every d-line of owned cells (docs/theory.md
+  // Eqs. F19-F20).
   const Grid& gr = *_grid;
   const Box& o = gr.owned();
   const auto& n = gr.n_cells();
@@ -1047,7 +1052,8 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
           a[t].setZero();
         }
       }
-      // A periodic line held whole by this rank is cyclic (notes Eq. 25).
+      // A periodic line held whole by this rank is cyclic (docs/theory.md
+      // Eq. F21).
       if (per && len == n[d])
       {
         impl::cyclic_block_thomas(a, b, c, r);
@@ -1682,8 +1688,8 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
   LCEFSI_CHECK(dt > 0.0 && std::isfinite(dt),
                "fluid: time step dt = {} s must be > 0", dt);
   LCEFSI_CHECK(!_qn.empty(), "fluid: advance() before start_unsteady()");
-  // BDF weights over dt (notes Sec. 4): BDF1 on the first step, then
-  // variable-step BDF2 with w = dt_n / dt_(n-1)
+  // BDF weights over dt (docs/theory.md Eq. F23): BDF1 on the first step,
+  // then variable-step BDF2 with w = dt_n / dt_(n-1)
   if (_step == 0)
     _bdf = {1.0 / dt, -1.0 / dt, 0.0};
   else

@@ -18,7 +18,8 @@ namespace lcefsi::fluid
 /// Cell or face index (i, j, k).
 using Idx3 = std::array<std::int32_t, 3>;
 
-/// Boundary condition types of a grid face (notes Sec. 6).
+/// Boundary condition types of a grid face (docs/theory.md, "Boundary
+/// faces").
 enum class BoundaryType
 {
   Wall,          ///< no slip, wall velocity given, dp/dn = 0
@@ -29,7 +30,7 @@ enum class BoundaryType
   Periodic,      ///< set by the grid
   Farfield       ///< characteristic far field: incoming waves from the
                  ///< free stream (velocity, pressure), outgoing from inside
-                 ///< (notes Eq. 29)
+                 ///< (docs/theory.md Eq. F24)
 };
 
 /// A boundary condition on one of the six grid faces.
@@ -194,15 +195,15 @@ struct StepResult
 };
 
 /// @brief Artificial-compressibility finite-volume solver for incompressible
-/// Navier-Stokes on a curvilinear structured grid (paper Eqs. 14-17; notes
-/// Secs. 1-6).
+/// Navier-Stokes on a curvilinear structured grid (paper Eqs. 14-17; the
+/// scheme of docs/theory.md Sec. 3, whose Eqs. F1-F27 are cited here).
 ///
 /// Per pseudo-iteration (steady): (1) ghost exchange and boundary ghosts;
 /// (2) residual R = sum over faces of (upwind AC flux with MUSCL states,
-/// Eq. 10, minus the viscous flux with the full metric tensor, Eq. 17);
-/// (3) local pseudo-time steps from the CFL number (Eq. 21); (4) Beam-Warming
+/// Eq. F7, minus the viscous flux with the full metric tensor, Eq. F12);
+/// (3) local pseudo-time steps from the CFL number (Eq. F18); (4) Beam-Warming
 /// approximate factorisation, three sweeps of 4x4 block-tridiagonal line
-/// solves (Eqs. 22-24) with first-order split Jacobians and the viscous
+/// solves (Eqs. F19-F20) with first-order split Jacobians and the viscous
 /// diagonal in the factors; lines end at physical boundaries (with implicit
 /// closure) and at subdomain boundaries (neighbour correction lagged to 0),
 /// so the converged state does not depend on the decomposition.
@@ -242,7 +243,7 @@ public:
   /// @brief Start physical time stepping at time t0 from the current state.
   void start_unsteady(double t0);
 
-  /// @brief Advance one physical step of size dt (notes Sec. 4): BDF2 on
+  /// @brief Advance one physical step of size dt (Eqs. F22-F23): BDF2 on
   /// the momentum rows (BDF1 on the first step after start_unsteady, and
   /// variable-step BDF2 weights when dt changes), pseudo-time
   /// sub-iterations of the AF-ADI scheme until the residual dropped by
@@ -254,7 +255,7 @@ public:
 
   /// @brief Move the grid to its position at the end of the next step
   /// (before advance()): the step then uses the face sweeps from the last
-  /// committed level (the BDF geometric conservation law, notes Eq. 33),
+  /// committed level (the BDF geometric conservation law, Eqs. F25-F26),
   /// and walls marked `moving` take the velocity of their faces. May be
   /// called again before advance() with a new trial position.
   /// @throws lcefsi::Error naming the step and cell on a non-positive
@@ -421,7 +422,7 @@ private:
   /// Velocity of a boundary wall or inflow on face f of direction d
   ac::Vec3d boundary_velocity(const BoundaryCondition& b, int d,
                               const Idx3& f) const;
-  /// Grid term kt = (xi_t / J)_f = -G_f [m^3/s] of a face (notes Eq. 33)
+  /// Grid term kt = (xi_t / J)_f = -G_f [m^3/s] of a face (Eq. F25)
   double grid_flux(int d, std::int32_t i, std::int32_t j, std::int32_t k) const
   {
     return _kt[d].empty() ? 0.0 : _kt[d][_grid->ghosted()(i, j, k)];
@@ -446,7 +447,7 @@ private:
   std::pair<ac::Vec3d, ac::Vec3d> neighbour(const Idx3& c, int l,
                                             int dir) const;
   /// grad u on a wall face (c_face - 1/2) of direction d from its fluid
-  /// cell c (quadratic ghost, Eq. 37; the wall velocity uniform)
+  /// cell c (quadratic ghost, Eq. F13; the wall velocity uniform)
   Eigen::Matrix3d wall_gradient(int d, const Idx3& c_face, const Idx3& c,
                                 const ac::Vec3d& uw) const;
   /// Far-field face state and its derivative P_out = dQ_b / dQ_1

@@ -32,8 +32,9 @@ Vec3 half_cross(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1)
   return {0.5 * c[0], 0.5 * c[1], 0.5 * c[2]};
 }
 /// Volume of the trilinear hexahedron with nodes x[a + 2 b + 4 c] at the
-/// corner offsets (a, b, c) along (xi, eta, zeta): Eqs. (30)-(31), the same
-/// face vectors as the grid's cells, origin at the first node.
+/// corner offsets (a, b, c) along (xi, eta, zeta): docs/theory.md
+/// Eqs. F14-F15, the same face vectors as the grid's cells, origin at the
+/// first node.
 double hex_volume(const std::array<Vec3, 8>& x)
 {
   auto X = [&](int a, int b, int c) { return sub(x[a + 2 * b + 4 * c], x[0]); };
@@ -240,8 +241,9 @@ void Grid::compute_metrics()
           f(i, j, k);
   };
 
-  // 1. Faces (Eq. 30) wherever their four nodes are local: every face of
-  //    every in-domain cell of the ghosted box, and the upper boundary faces.
+  // 1. Faces (docs/theory.md Eq. F14) wherever their four nodes are local:
+  //    every face of every in-domain cell of the ghosted box, and the upper
+  //    boundary faces.
   for_ghosted(
       [&](std::int32_t i, std::int32_t j, std::int32_t k)
       {
@@ -278,8 +280,8 @@ void Grid::compute_metrics()
         }
       });
 
-  // 2. Volumes (Eq. 31, origin at the cell's first node) and centres of the
-  //    cells whose eight nodes are local.
+  // 2. Volumes (docs/theory.md Eq. F15, origin at the cell's first node) and
+  //    centres of the cells whose eight nodes are local.
   for_ghosted(
       [&](std::int32_t i, std::int32_t j, std::int32_t k)
       {

@@ -53,7 +53,7 @@ struct GridQuality
 };
 
 /// @brief A 3-D structured curvilinear grid of hexahedral cells on PETSc
-/// DMDAs (finite-volume metrics of notes Sec. 7).
+/// DMDAs (finite-volume metrics of docs/theory.md Sec. 3, Eqs. F14-F16).
 ///
 /// Cells (i, j, k), 0 <= i < n_cells[0] etc., hold the solution on a DMDA
 /// with two ghost layers (box stencil): periodic directions wrap, the others
@@ -62,13 +62,13 @@ struct GridQuality
 /// each rank for the nodes its cells and ghosts need, which it keeps (no
 /// node vector is exchanged). move() takes the nodes of the next time
 /// level the same way and keeps the face sweeps for the geometric
-/// conservation law (notes Sec. 7, Eq. 33).
+/// conservation law (docs/theory.md, "Moving grids (ALE)", Eq. F25).
 ///
 /// Metrics, per rank: the area vector S of every face bounding an owned cell
 /// (face i-1/2 of direction 0 is stored at cell index i, oriented along +xi),
-/// computed once from the four face nodes (Eq. 30) so that neighbours share
-/// it and every closed cell surface sums to zero (Eq. 32); cell volumes
-/// (Eq. 31) and centres for owned and ghost cells (ghosts outside the domain
+/// computed once from the four face nodes (Eq. F14) so that neighbours share
+/// it and every closed cell surface sums to zero (Eq. F16); cell volumes
+/// (Eq. F15) and centres for owned and ghost cells (ghosts outside the domain
 /// mirrored across the boundary face; periodic ghosts shifted by the period).
 ///
 /// @note Collective on the communicator for construction.

@@ -7,9 +7,10 @@
 #include <array>
 #include <cmath>
 
-/// Artificial-compressibility kernels (notes Secs. 1-2): the flux of
-/// Eq. (14)-(16) through a face, its eigen-decomposition, the upwind
-/// (Roe-type) face flux and MUSCL reconstruction. Pure inline functions.
+/// Artificial-compressibility kernels (docs/theory.md Sec. 3, Eqs. F1-F11):
+/// the flux of paper Eqs. (14)-(16) through a face, its eigen-decomposition,
+/// the upwind (Roe-type) face flux and MUSCL reconstruction. Pure inline
+/// functions.
 namespace lcefsi::fluid::ac
 {
 
@@ -33,7 +34,7 @@ inline State flux(const State& q, const Vec3d& s, double kt, double beta)
   return e;
 }
 
-/// @brief Flux Jacobian A = dE/dQ = [0, beta S^T; S, U I + u S^T], Eq. (4).
+/// @brief Flux Jacobian A = dE/dQ = [0, beta S^T; S, U I + u S^T], Eq. F2.
 inline Block jacobian(const State& q, const Vec3d& s, double kt, double beta)
 {
   const Vec3d u = q.tail<3>();
@@ -45,7 +46,7 @@ inline Block jacobian(const State& q, const Vec3d& s, double kt, double beta)
   return a;
 }
 
-/// Eigen-structure of A on a face, Eqs. (5)-(8), in normalised variables.
+/// Eigen-structure of A on a face, Eqs. F3-F5, in normalised variables.
 struct Spectrum
 {
   double area;                      ///< |S|
@@ -55,7 +56,7 @@ struct Spectrum
   Block p_plus, p_minus, p_tangent; ///< spectral projectors
 };
 
-/// @brief Spectral projectors of A (notes Eq. 8): tangent-free, valid for
+/// @brief Spectral projectors of A (Eq. F5): tangent-free, valid for
 /// every face orientation. @pre |S| > 0, beta > 0
 inline Spectrum spectrum(const State& q, const Vec3d& s, double kt, double beta)
 {
@@ -90,7 +91,7 @@ inline Spectrum spectrum(const State& q, const Vec3d& s, double kt, double beta)
   return r;
 }
 
-/// @return |A| = |S| (|Uh| P_t + l_+ P_+ - l_- P_-), Eq. (9)
+/// @return |A| = |S| (|Uh| P_t + l_+ P_+ - l_- P_-), Eq. F6
 inline Block abs_jacobian(const Spectrum& sp)
 {
   return sp.area
@@ -98,7 +99,7 @@ inline Block abs_jacobian(const Spectrum& sp)
             - sp.l_minus * sp.p_minus);
 }
 
-/// @brief Split Jacobians A+ and A- of Eq. (9), for the implicit operator.
+/// @brief Split Jacobians A+ and A- of Eq. F6, for the implicit operator.
 inline void split_jacobians(const Spectrum& sp, Block& a_plus, Block& a_minus)
 {
   a_plus = sp.area
@@ -108,8 +109,8 @@ inline void split_jacobians(const Spectrum& sp, Block& a_plus, Block& a_minus)
         * (std::min(sp.u_hat, 0.0) * sp.p_tangent + sp.l_minus * sp.p_minus);
 }
 
-/// @brief Upwind face flux, Eq. (10): (E(QL) + E(QR))/2 - |A(Qm)| (QR - QL)/2
-/// with the exact Roe average Qm = (QL + QR)/2 (Eq. 11).
+/// @brief Upwind face flux, Eq. F7: (E(QL) + E(QR))/2 - |A(Qm)| (QR - QL)/2
+/// with the exact Roe average Qm = (QL + QR)/2 (Eq. F8).
 inline State roe_flux(const State& ql, const State& qr, const Vec3d& s,
                       double kt, double beta)
 {
@@ -119,7 +120,8 @@ inline State roe_flux(const State& ql, const State& qr, const Vec3d& s,
          - 0.5 * (abs_jacobian(sp) * (qr - ql));
 }
 
-/// MUSCL reconstruction choices (notes Sec. 2).
+/// MUSCL reconstruction choices (docs/theory.md, "MUSCL reconstruction"):
+/// Unlimited is its Eq. F9, Minmod Eq. F10 and VanAlbada Eq. F11.
 enum class Reconstruction
 {
   FirstOrder, ///< Q_L = Q_i

@@ -47,8 +47,9 @@ double sum_volume(const Grid& g)
 
 TEST(FluidGrid, ClosedCellsAndExactVolumeOnACurvedGrid)
 {
-  // Eq. (32): the outward face vectors of every cell sum to zero; the cells
-  // of a grid with planar boundary faces fill the box exactly (Eq. 31).
+  // docs/theory.md Eq. F16: the outward face vectors of every cell sum to
+  // zero; the cells of a grid with planar boundary faces fill the box
+  // exactly (Eq. F15).
   const auto p = box({9, 7, 8});
   Grid g(MPI_COMM_WORLD, p.cells, {false, false, false},
          perturbed_box_nodes(p, 0.04, 0.3));
@@ -103,8 +104,9 @@ TEST(FluidGrid, InvertedCellIsNamed)
 
 TEST(FluidAc, ProjectorsRebuildTheJacobian)
 {
-  // A = |S| (Uh P_t + l+ P+ + l- P-) against the analytic Eq. (4); splits
-  // add up to A; A+ has no negative and A- no positive eigenvalue.
+  // A = |S| (Uh P_t + l+ P+ + l- P-) (docs/theory.md Eq. F5) against the
+  // analytic Eq. F2; splits add up to A; A+ has no negative and A- no
+  // positive eigenvalue.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int t = 0; t < 200; ++t)
@@ -169,8 +171,9 @@ TEST(FluidAc, MinmodAtKappaOneIsTheLimitOfTheKappaScheme)
 
 TEST(FluidSolver, UniformFlowIsPreservedOnARandomCurvilinearGrid)
 {
-  // Free-stream preservation: closed cells (Eq. 32) make a uniform flow an
-  // exact steady solution on any fixed grid; residual at round-off.
+  // Free-stream preservation: closed cells (docs/theory.md Eq. F16) make a
+  // uniform flow an exact steady solution on any fixed grid; residual at
+  // round-off.
   const auto p = box({8, 6, 7});
   auto g = std::make_shared<Grid>(MPI_COMM_WORLD, p.cells,
                                   std::array<bool, 3>{false, false, false},

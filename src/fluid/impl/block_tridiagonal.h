@@ -5,7 +5,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
-/// 4 x 4 block-tridiagonal line solves of the AF-ADI sweeps (notes Sec. 5).
+/// 4 x 4 block-tridiagonal line solves of the AF-ADI sweeps (docs/theory.md
+/// Eqs. F19-F21).
 namespace lcefsi::fluid::impl
 {
 
@@ -36,8 +37,8 @@ void block_thomas(const std::vector<Block>& a, std::vector<Block>& b,
 
 /// @brief Periodic (cyclic) block-tridiagonal solve: row 0 couples to
 /// x_{n-1} through a_0 and row n-1 to x_0 through c_{n-1}. Bordered
-/// elimination (notes Eq. 25): x_i = y_i + Z_i x_{n-1} with T y = r and
-/// T Z = -(a_0 e_0 + c_{n-2} e_{n-2}) on the open line 0 .. n-2.
+/// elimination (docs/theory.md Eq. F21): x_i = y_i + Z_i x_{n-1} with
+/// T y = r and T Z = -(a_0 e_0 + c_{n-2} e_{n-2}) on the open line 0 .. n-2.
 /// @pre n >= 2. b and c are overwritten; r holds the solution on return.
 inline void cyclic_block_thomas(const std::vector<Block>& a,
                                 std::vector<Block>& b, std::vector<Block>& c,
