@@ -22,7 +22,7 @@ using Idx3 = std::array<std::int32_t, 3>;
 /// faces").
 enum class BoundaryType
 {
-  Wall,          ///< no slip, wall velocity given, dp/dn = 0
+  Wall,          ///< no slip, wall velocity given, p_w = 1.5 p_1 - 0.5 p_2
   Inflow,        ///< velocity given, pressure extrapolated
   Outflow,       ///< pressure given, velocity extrapolated
   Extrapolation, ///< zero gradient of p and u (simple radiation)

@@ -125,9 +125,9 @@ inline State roe_flux(const State& ql, const State& qr, const Vec3d& s,
 enum class Reconstruction
 {
   FirstOrder, ///< Q_L = Q_i
-  VanAlbada,  ///< van Albada limiter, Eq. (14), differentiable
-  Minmod,     ///< minmod-limited kappa scheme, Eq. (13)
-  Unlimited   ///< the kappa scheme, Eq. (12)
+  VanAlbada,  ///< van Albada limiter (F11), differentiable
+  Minmod,     ///< minmod-limited kappa scheme (F10)
+  Unlimited   ///< the kappa scheme (F9)
 };
 
 inline double minmod(double a, double c)

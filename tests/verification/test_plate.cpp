@@ -146,8 +146,9 @@ TEST(PlateSpline, SquareCantileverConvergenceOrder)
   // Observed order of lambda_1 (self-convergence against N = 64). Cubic
   // splines would give O(h^4) for a smooth solution (see the strip below);
   // the square's clamped-free corners carry corner singularities that cap
-  // it: observed 2.0-2.2 (the FE notes see 1.7 for C0-IP P2 on the same
-  // problem). Assert the observed order minus 0.2.
+  // it: observed 2.0-2.2 (the C0-IP FE plate shows 1.67 for P2 and 2.09
+  // for P3 on the same problem, test_fe_plate.cpp). Assert the observed
+  // order minus 0.2.
   const double l64 = lambdas(square(0.3), {64, 64}, 1)[0];
   test::ConvergenceTable t("square cantilever, lambda_1 - lambda_1(N=64)");
   for (int n : {4, 8, 16})
