@@ -731,11 +731,12 @@ void FluidSolver::compute_grid_fluxes()
   for (int d = 0; d < 3; ++d)
   {
     _kt[d].assign(g.size(), 0.0);
-    // the velocities of the last two steps (zero before the grid moved)
-    _uf_nm1[d] = _uf_n[d].empty() ? std::vector<Vec3d>(g.size(), Vec3d::Zero())
-                                  : _uf_n[d];
-    _uf_n[d]
-        = _uf[d].empty() ? std::vector<Vec3d>(g.size(), Vec3d::Zero()) : _uf[d];
+    // the velocities of the last two accepted steps (zero before the grid
+    // moved; accept_step() shifts them)
+    if (_uf_n[d].empty())
+      _uf_n[d].assign(g.size(), Vec3d::Zero());
+    if (_uf_nm1[d].empty())
+      _uf_nm1[d].assign(g.size(), Vec3d::Zero());
     _uf[d].assign(g.size(), Vec3d::Zero());
     _af[d].assign(g.size(), Vec3d::Zero());
     for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
@@ -1685,9 +1686,61 @@ void FluidSolver::start_unsteady(double t0)
 
 StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
 {
+  const StepResult res = solve_step(dt, p);
+  accept_step();
+  return res;
+}
+
+void FluidSolver::accept_step()
+{
+  LCEFSI_CHECK(_pending, "fluid: accept_step() without a solved step");
+  // shift the time levels, the grid's and the face velocities' history
+  const PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
+  std::swap(_qnm1, _qn);
+  store_time_level(q, _qn);
+  std::swap(_q_level_nm1, _q_level_n);
+  _q_level_n.assign(q, q + _r.size());
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
+  _grid->commit();
+  if (_grid->moving())
+    for (int d = 0; d < 3; ++d)
+    {
+      _uf_nm1[d] = _uf_n[d];
+      _uf_n[d] = _uf[d];
+    }
+  _last_converged = _pending_converged;
+  _time += _pending_dt;
+  _dt_last = _pending_dt;
+  ++_step;
+  _bdf = {0.0, 0.0, 0.0};
+  _pending = false;
+}
+
+void FluidSolver::reject_step()
+{
+  // the state of level n again; the grid keeps its trial position until
+  // the next move_grid()
+  PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+  std::copy(_q_level_n.begin(), _q_level_n.end(), q);
+  LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+  _bdf = {0.0, 0.0, 0.0};
+  _pending = false;
+}
+
+StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
+{
   LCEFSI_CHECK(dt > 0.0 && std::isfinite(dt),
                "fluid: time step dt = {} s must be > 0", dt);
   LCEFSI_CHECK(!_qn.empty(), "fluid: advance() before start_unsteady()");
+  // every trial starts from the accepted level n
+  {
+    PetscScalar* q;
+    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+    std::copy(_q_level_n.begin(), _q_level_n.end(), q);
+    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+  }
   // BDF weights over dt (docs/theory.md Eq. F23): BDF1 on the first step,
   // then variable-step BDF2 with w = dt_n / dt_(n-1)
   if (_step == 0)
@@ -1745,22 +1798,11 @@ StepResult FluidSolver::advance(double dt, const DualTimeParameters& p)
   res.residual_max = run.worst;
   res.residual_drop = run.drop;
   res.worst_cell = worst_cell().first;
-  _last_converged = run.converged;
   fix_pressure_level();
-  // shift the time levels
-  const PetscScalar* q;
-  LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
-  std::swap(_qnm1, _qn);
-  store_time_level(q, _qn);
-  std::swap(_q_level_nm1, _q_level_n);
-  _q_level_n.assign(q, q + _r.size());
-  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
-  _grid->commit();
-  _time += dt;
-  _dt_last = dt;
-  ++_step;
-  _bdf = {0.0, 0.0, 0.0};
-  res.time = _time;
+  _pending = true;
+  _pending_converged = run.converged;
+  _pending_dt = dt;
+  res.time = _time + dt;
   return res;
 }
 

@@ -253,6 +253,19 @@ public:
   /// residual on a non-finite residual
   StepResult advance(double dt, const DualTimeParameters& p);
 
+  /// @brief Solve the step n -> n+1 as advance() does, from the accepted
+  /// level n (its state, time levels and grid-velocity history) as often as
+  /// asked, without keeping it: a coupled step is tried until its interface
+  /// converges. Call move_grid() before each trial on a moving grid.
+  /// @post state() is the trial level n+1
+  StepResult solve_step(double dt, const DualTimeParameters& p);
+  /// @brief Keep the last solved trial: shift the time levels, commit the
+  /// grid and its face-velocity history, advance the time.
+  void accept_step();
+  /// @brief Drop the last solved trial: the state of level n again (the
+  /// grid stays at the trial position until the next move_grid()).
+  void reject_step();
+
   /// @brief Move the grid to its position at the end of the next step
   /// (before advance()): the step then uses the face sweeps from the last
   /// committed level (the BDF geometric conservation law, Eqs. F25-F26),
@@ -486,6 +499,9 @@ private:
   double _time = 0.0, _dt_last = 0.0;
   int _step = 0;
   bool _last_converged = false;
+  // a solved step not yet accepted or rejected
+  bool _pending = false, _pending_converged = false;
+  double _pending_dt = 0.0;
 };
 
 } // namespace lcefsi::fluid

@@ -184,6 +184,67 @@ TEST(FluidGcl, ExtrapolatedStartIsExactOnADeformingGrid)
   EXPECT_LT(fs.velocity, 1e-12);
 }
 
+// Transactional steps, as a coupled run tries a step several times: on the
+// deforming periodic box with a swirling flow, a step solved again from the
+// accepted level (after a rejected trial on a wrong grid position and a
+// first trial on the right one) is exactly the plain advance(), state and
+// time levels and face-velocity history alike, over steps of three sizes
+// with the extrapolated start.
+TEST(FluidGcl, RetriedStepsEqualPlainSteps)
+{
+  const int n = 6;
+  auto flow = [](const Vec3& x) -> std::array<double, 4>
+  {
+    const double s = std::sin(2.0 * std::numbers::pi * x[0]),
+                 c = std::cos(2.0 * std::numbers::pi * x[2]);
+    return {0.1 * s * c, 0.3 + 0.2 * c, -0.1 * s, 0.4 + 0.1 * s * c};
+  };
+  auto make = [&]()
+  {
+    auto grid = std::make_shared<Grid>(
+        MPI_COMM_WORLD, std::array<std::int32_t, 3>{n, n, n},
+        std::array<bool, 3>{true, true, true}, deformed_box(n, 0.0));
+    auto solver = std::make_unique<FluidSolver>(
+        grid, periodic_parameters({0.3, -0.2, 0.5}));
+    solver->set(flow);
+    solver->start_unsteady(0.0);
+    return solver;
+  };
+  auto plain = make();
+  auto tried = make();
+  DualTimeParameters dt;
+  dt.rtol = 1e-4;
+  dt.max_subiterations = 8;
+  dt.extrapolate = true;
+  double t = 0.0;
+  for (int step = 0; step < 6; ++step)
+  {
+    const double h = step % 3 == 0 ? 0.05 : (step % 3 == 1 ? 0.08 : 0.035);
+    t += h;
+    plain->move_grid(deformed_box(n, t));
+    const StepResult a = plain->advance(h, dt);
+    tried->move_grid(deformed_box(n, t + 0.3)); // a wrong trial position
+    tried->solve_step(h, dt);
+    tried->reject_step();
+    tried->move_grid(deformed_box(n, t));
+    tried->solve_step(h, dt);
+    const StepResult b = tried->solve_step(h, dt);
+    tried->accept_step();
+    EXPECT_EQ(a.subiterations, b.subiterations) << "step " << step + 1;
+    EXPECT_EQ(a.time, b.time);
+    const Box& o = plain->grid().owned();
+    double worst = 0.0;
+    for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+      for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+        for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+          worst = std::max(worst, (plain->cell_state(i, j, k)
+                                   - tried->cell_state(i, j, k))
+                                      .cwiseAbs()
+                                      .maxCoeff());
+    EXPECT_EQ(worst, 0.0) << "step " << step + 1;
+  }
+}
+
 // ---------------------------------------------------------------------------
 // A cylinder oscillating in a still viscous fluid against the unsteady Stokes
 // solution (Sader 1998, Eq. 18): the grid follows the cylinder through the
