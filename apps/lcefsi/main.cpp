@@ -18,8 +18,8 @@
 #include <exception>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -99,8 +99,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b)
     for (std::size_t j = 1; j <= b.size(); ++j)
     {
       const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
-                         diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      row[j] = std::min(
+          {row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
       diag = up;
     }
   }
@@ -162,8 +162,7 @@ int cmd_run(const Options& o)
                 ? fmt::format("{:.6g} N/m cos(omega t - {:.4f} rad)",
                               f.motion_force_amplitude, f.motion_force_phase)
                 : std::string("- (run too short for the fit)"),
-            f.grid_quality_worst.min_volume,
-            f.grid_quality_worst.max_skewness,
+            f.grid_quality_worst.min_volume, f.grid_quality_worst.max_skewness,
             f.grid_quality_worst.max_aspect_change);
       print(fmt::format(
           "flow                  {} cells, Re {:.6g}, beta {:.6g} m^2/s^2\n"
@@ -302,9 +301,11 @@ int main(int argc, char** argv)
           best = d;
           near = c;
         }
-      fmt::print(stderr, "error: unknown command '{}'{}; allowed: {} (see "
+      fmt::print(stderr,
+                 "error: unknown command '{}'{}; allowed: {} (see "
                  "lcefsi --help)\n",
-                 a, near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near),
+                 a,
+                 near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near),
                  fmt::join(commands, ", "));
       return 1;
     }

@@ -15,7 +15,8 @@ namespace lcefsi
 /// folder) and tell every rank whether it failed.
 /// @return Empty if `work` succeeded, else the message of the lcefsi::Error
 /// it raised, on every rank (collective: every rank must call it)
-inline std::string run_on_rank0(MPI_Comm comm, const std::function<void()>& work)
+inline std::string run_on_rank0(MPI_Comm comm,
+                                const std::function<void()>& work)
 {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);

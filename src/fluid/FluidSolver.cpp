@@ -380,10 +380,10 @@ void FluidSolver::update_ghosts()
               const bool wall2 = second_cell(d, f, c1, c2);
               const double p1 = q[4 * g(c1[0], c1[1], c1[2])];
               pg = 2.0
-                       * wall_pressure(
-                           d, f, c1, p1,
-                           wall2 ? q[4 * g(c2[0], c2[1], c2[2])] : p1, wall2,
-                           b.moving)
+                       * wall_pressure(d, f, c1, p1,
+                                       wall2 ? q[4 * g(c2[0], c2[1], c2[2])]
+                                             : p1,
+                                       wall2, b.moving)
                    - pm;
             }
             break;
@@ -834,8 +834,8 @@ void FluidSolver::compute_residual()
             // across this face, as at a domain wall)
             const State qp = local_state(cp[0], cp[1], cp[2]);
             const State qn = local_state(cn[0], cn[1], cn[2]);
-            auto behind = [&](const Idx& c, int dir, const State& qc,
-                              const State& qo)
+            auto behind
+                = [&](const Idx& c, int dir, const State& qc, const State& qo)
             {
               const Idx nb = shifted(c, d, dir);
               const Idx wf = dir > 0 ? nb : c;
@@ -1228,8 +1228,7 @@ FluidSolver::sample(const std::vector<Vec3>& points)
               {
                 const Idx q = corner(a, b, c);
                 const Vec3d xc = v3(gr.centre(q[0], q[1], q[2]));
-                const double wa = a ? t[0] : 1 - t[0],
-                             wb = b ? t[1] : 1 - t[1],
+                const double wa = a ? t[0] : 1 - t[0], wb = b ? t[1] : 1 - t[1],
                              wc = c ? t[2] : 1 - t[2];
                 f += wa * wb * wc * xc;
                 jac.col(0) += (a ? 1.0 : -1.0) * wb * wc * xc;
@@ -1260,10 +1259,9 @@ FluidSolver::sample(const std::vector<Vec3>& points)
         {
           const std::int32_t lo_min
               = gr.periodic()[d] ? gb.lo[d] : std::max(gb.lo[d], -1);
-          const std::int32_t lo_max = gr.periodic()[d]
-                                          ? gb.lo[d] + gb.n[d] - 2
-                                          : std::min(gb.lo[d] + gb.n[d] - 2,
-                                                     n[d] - 1);
+          const std::int32_t lo_max
+              = gr.periodic()[d] ? gb.lo[d] + gb.n[d] - 2
+                                 : std::min(gb.lo[d] + gb.n[d] - 2, n[d] - 1);
           if (!converged || !(t[d] >= -slack && t[d] <= 1 + slack))
           {
             const int step = converged ? (t[d] < 0.0 ? -1 : 1) : 0;
@@ -1307,12 +1305,11 @@ FluidSolver::sample(const std::vector<Vec3>& points)
     {
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
       _ql = nullptr;
-      throw Error(locate_failure.empty()
-                      ? fmt::format("probe point ({}, {}, {}) m could not be "
-                                    "located (on rank {})",
-                                    points[pi][0], points[pi][1],
-                                    points[pi][2], best.rank)
-                      : locate_failure);
+      throw Error(locate_failure.empty() ? fmt::format(
+                      "probe point ({}, {}, {}) m could not be "
+                      "located (on rank {})",
+                      points[pi][0], points[pi][1], points[pi][2], best.rank)
+                                         : locate_failure);
     }
     if (!inside)
     {
@@ -1753,8 +1750,8 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   }
   compute_grid_fluxes();
   // first sub-iterate: Q^n, or its velocity extrapolated linearly from the
-  // levels n and n-1 when the last step converged (extrapolating an unconverged step
-  // amplifies its error: the impulsive start of a cylinder diverged).
+  // levels n and n-1 when the last step converged (extrapolating an unconverged
+  // step amplifies its error: the impulsive start of a cylinder diverged).
   // Q^(n-1) is kept as a state, not recovered from V^(n-1) Q^(n-1): the
   // grid's volume now is that of level n+1
   // The step's residual drop is measured from the residual of Q^n at the
@@ -1778,9 +1775,9 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
     // sub-iterations must then damp; on the oscillating wire, extrapolating
     // all of Q took 30 sub-iterations a step, the velocity only 17, none 19
     for (std::size_t id = 0; id < _q_level_n.size(); ++id)
-      q[id] = id % 4 == 0 ? _q_level_n[id]
-                          : _q_level_n[id]
-                                + w * (_q_level_n[id] - _q_level_nm1[id]);
+      q[id] = id % 4 == 0
+                  ? _q_level_n[id]
+                  : _q_level_n[id] + w * (_q_level_n[id] - _q_level_nm1[id]);
     LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
   }
   StepResult res;

@@ -111,10 +111,10 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
     const auto& mo = s.fluid.motion;
     j["moving_wall"] = mo.wall;
     j["force_amplitude_n_per_m"] = r.motion_force_fitted
-                                        ? json(r.motion_force_amplitude)
-                                        : json(nullptr);
-    j["force_phase_rad"] = r.motion_force_fitted ? json(r.motion_force_phase)
-                                                 : json(nullptr);
+                                       ? json(r.motion_force_amplitude)
+                                       : json(nullptr);
+    j["force_phase_rad"]
+        = r.motion_force_fitted ? json(r.motion_force_phase) : json(nullptr);
     j["diameter_m"] = r.body_size;
     j["frequency_hz"] = mo.frequency;
     j["amplitude_m"] = mo.amplitude;
@@ -287,8 +287,8 @@ std::vector<std::string> planned_outputs(const scene::Scene& s)
   if (!(s.effects.fluid && !s.effects.structure))
     // tip.png is drawn by scripts/plot_tip.py from probes.csv
     return {"results.json", "probes.csv", "scene.toml", "tip.png"};
-  std::vector<std::string> f
-      = {"results.json", "scene.toml", "residual.csv", "fluid.xdmf", "fluid.h5"};
+  std::vector<std::string> f = {"results.json", "scene.toml", "residual.csv",
+                                "fluid.xdmf", "fluid.h5"};
   if (s.fluid.mode == scene::FluidMode::Unsteady)
   {
     f.push_back("steps.csv");
@@ -319,7 +319,8 @@ void prepare_output(const std::filesystem::path& dir, const std::string& label,
                             label, name, ec.message()));
   // a folder can exist and still refuse new files
   const fs::path probe
-      = dir / fmt::format(".lcefsi_write_probe_{}", static_cast<long>(getpid()));
+      = dir
+        / fmt::format(".lcefsi_write_probe_{}", static_cast<long>(getpid()));
   {
     std::ofstream out(probe);
     out << "probe\n";

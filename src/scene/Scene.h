@@ -323,10 +323,12 @@ struct FluidSceneParameters
   /// Faces xmin, xmax, ymin, ymax, zmin, zmax: walls, except the span faces
   /// ymin and ymax of the default 2-D grid (one cell along y), symmetry
   std::array<FluidBoundary, 6> boundary{
-      FluidBoundary{}, FluidBoundary{},
+      FluidBoundary{},
+      FluidBoundary{},
       FluidBoundary{FluidBoundaryType::Symmetry, {0.0, 0.0, 0.0}, 0.0, {}},
       FluidBoundary{FluidBoundaryType::Symmetry, {0.0, 0.0, 0.0}, 0.0, {}},
-      FluidBoundary{}, FluidBoundary{}};
+      FluidBoundary{},
+      FluidBoundary{}};
   std::vector<FluidPatch> patches;
   std::vector<FluidBody> bodies;
   FluidMotion motion;

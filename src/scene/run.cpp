@@ -114,24 +114,25 @@ std::unique_ptr<plate::Plate> make_plate(const Scene& s)
             ? fmt::format("{} (generated {} x {} rectangle)", s.file.string(),
                           s.plate.elements[0], s.plate.elements[1])
             : s.plate.mesh.string();
-  const std::string failure = run_on_rank0(
-      comm,
-      [&]
-      {
-        if (!s.plate.mesh.empty())
-          mesh = plate::read_film_mesh(s.plate.mesh);
-        else
-        {
-          plate::FilmShape shape;
-          shape.length = f.length;
-          shape.width = f.width;
-          plate::FilmMeshOptions o;
-          o.divisions = s.plate.elements;
-          o.cell = s.plate.quadrilaterals ? plate::CellShape::Quadrilateral
-                                          : plate::CellShape::Triangle;
-          mesh = plate::generate_film_mesh(shape, o);
-        }
-      });
+  const std::string failure
+      = run_on_rank0(comm,
+                     [&]
+                     {
+                       if (!s.plate.mesh.empty())
+                         mesh = plate::read_film_mesh(s.plate.mesh);
+                       else
+                       {
+                         plate::FilmShape shape;
+                         shape.length = f.length;
+                         shape.width = f.width;
+                         plate::FilmMeshOptions o;
+                         o.divisions = s.plate.elements;
+                         o.cell = s.plate.quadrilaterals
+                                      ? plate::CellShape::Quadrilateral
+                                      : plate::CellShape::Triangle;
+                         mesh = plate::generate_film_mesh(shape, o);
+                       }
+                     });
   if (!failure.empty())
     throw Error(failure);
   return std::make_unique<plate::FePlate>(
@@ -591,9 +592,10 @@ FluidRunResult run_fluid(const Scene& s)
                                    std::lround(t / dt), t),
             res.iterations, res.change, tolerance);
         if (stop)
-          throw Divergence(msg + "; raise mesh_motion.max_iterations or "
-                                 "mesh_motion.tolerance, or set "
-                                 "mesh_motion.on_unconverged = \"warn\"");
+          throw Divergence(msg
+                           + "; raise mesh_motion.max_iterations or "
+                             "mesh_motion.tolerance, or set "
+                             "mesh_motion.on_unconverged = \"warn\"");
         log::warn("{}", msg);
       }
       return f;

@@ -593,8 +593,8 @@ std::vector<KeySpec> make_specs()
                       1, 100000000, "pseudo-iteration limit"));
   k.push_back(int_key("fluid.subiterations", LCEFSI_REF(fluid.subiterations), 1,
                       100000, "unsteady: sub-iteration limit per step"));
-  k.push_back(int_key("fluid.startup_steps", LCEFSI_REF(fluid.startup_steps),
-                      0, 1000000,
+  k.push_back(int_key("fluid.startup_steps", LCEFSI_REF(fluid.startup_steps), 0,
+                      1000000,
                       "unsteady: first steps allowed startup_subiterations "
                       "(an impulsive start's transient)"));
   k.push_back(int_key("fluid.startup_subiterations",
@@ -923,7 +923,8 @@ std::vector<KeySpec> make_specs()
                       "most"));
   k.push_back(enum_key<UnconvergedStep>(
       "mesh_motion.on_unconverged", unconverged_steps,
-      [](Draft& d, UnconvergedStep u) { d.scene.mesh_motion.on_unconverged = u; },
+      [](Draft& d, UnconvergedStep u)
+      { d.scene.mesh_motion.on_unconverged = u; },
       [](const Draft& d) { return d.scene.mesh_motion.on_unconverged; },
       "asmrm: an update short of its tolerance stops the run or warns"));
   k.push_back(int_key("mesh_motion.wall_layers",
@@ -1132,10 +1133,9 @@ std::string unknown_table_message(const std::string& where,
   for (auto& n : tables)
     if (n.find('.') == std::string::npos)
       t += (t.empty() ? "[" : ", [") + n + "]";
-  return fmt::format("{}: unknown table [{}]{}; scene tables are: {}", where,
-                     table,
-                     best.empty() ? "" : fmt::format(" (did you mean [{}]?)", best),
-                     t);
+  return fmt::format(
+      "{}: unknown table [{}]{}; scene tables are: {}", where, table,
+      best.empty() ? "" : fmt::format(" (did you mean [{}]?)", best), t);
 }
 
 /// Parse the value of a --set override: TOML syntax, else a bare string.
@@ -1349,9 +1349,8 @@ void size_checks(const Scene& s, const std::string& where,
   const auto& c = s.fluid.grid.cells;
   const double cells = static_cast<double>(c[0]) * c[1] * c[2];
   // four unknowns a cell in the DMDA vectors, and the nodes of every rank
-  const double fluid_index
-      = std::max(4.0 * cells,
-                 static_cast<double>(c[0] + 1) * (c[1] + 1) * (c[2] + 1));
+  const double fluid_index = std::max(
+      4.0 * cells, static_cast<double>(c[0] + 1) * (c[1] + 1) * (c[2] + 1));
   if (fluid_index > index_limit)
     errors.push_back(fmt::format(
         "{}: key 'fluid.grid.cells' = [{}, {}, {}]: {:.3g} cells need {:.3g} "
@@ -1613,9 +1612,9 @@ void cross_checks(Draft& d, const std::string& where,
         "allowed: at most {:.0e} steps (raise time.dt or lower time.end)",
         where, s.time.end, s.time.dt, steps, max_time_steps));
   // a direction of one cell is a 2-D span: symmetry faces on both sides
-  const bool has_fluid
-      = std::any_of(given.begin(), given.end(),
-                    [](const std::string& k) { return k.rfind("fluid.", 0) == 0; });
+  const bool has_fluid = std::any_of(given.begin(), given.end(),
+                                     [](const std::string& k)
+                                     { return k.rfind("fluid.", 0) == 0; });
   for (int dd = 0; dd < 3; ++dd)
     if (s.fluid.grid.cells[dd] == 1
         && (fb[2 * dd].type != FluidBoundaryType::Symmetry
@@ -1979,13 +1978,14 @@ double film_tip_speed(const Scene& s)
                     / (2.0 * std::numbers::pi * f.length * f.length)
                     * std::sqrt(ei / (f.density * f.thickness));
   const auto& l = s.light;
-  const auto m = photo::resultants(
-                     {f.youngs_modulus, nu},
-                     photo::profile_moments(f.thickness, l.absorption_depth,
-                                            l.surface_strain),
-                     l.polarization_angle)
+  const auto m = photo::resultants({f.youngs_modulus, nu},
+                                   photo::profile_moments(f.thickness,
+                                                          l.absorption_depth,
+                                                          l.surface_strain),
+                                   l.polarization_angle)
                      .moment;
-  const double w = std::abs(m[0] - nu * m[1]) * f.length * f.length / (2.0 * ei);
+  const double w
+      = std::abs(m[0] - nu * m[1]) * f.length * f.length / (2.0 * ei);
   return 2.0 * std::numbers::pi * f1 * w;
 }
 
@@ -2237,8 +2237,9 @@ std::string describe(const Scene& scene)
     else if (scene.time.newmark_beta == 0.25 && scene.time.newmark_gamma == 0.5)
       out += "  time                   Newmark (average acceleration)\n";
     else
-      out += fmt::format("  time                   Newmark, beta {}, gamma {}\n",
-                         scene.time.newmark_beta, scene.time.newmark_gamma);
+      out += fmt::format(
+          "  time                   Newmark, beta {}, gamma {}\n",
+          scene.time.newmark_beta, scene.time.newmark_gamma);
     const long steps
         = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
     out += fmt::format("  steps                  {} of {:.6g} s to {:.6g} s\n",

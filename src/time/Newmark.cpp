@@ -50,10 +50,9 @@ void validate(const NewmarkParameters& p)
     // alpha_m <= alpha_f <= 1/2 and beta >= 1/4 + (alpha_f - alpha_m) / 2,
     // with gamma >= 1/2; rho_inf = 0 gives alpha_m = -1, beta = 1,
     // gamma = 3/2, outside the classical Newmark bounds but stable
-    LCEFSI_CHECK(p.alpha_m >= -1.0 && p.alpha_m <= p.alpha_f
-                     && p.alpha_f <= 0.5 && p.gamma >= 0.5
-                     && p.beta >= 0.25 + 0.5 * (p.alpha_f - p.alpha_m)
-                                      - 1e-14,
+    LCEFSI_CHECK(p.alpha_m >= -1.0 && p.alpha_m <= p.alpha_f && p.alpha_f <= 0.5
+                     && p.gamma >= 0.5
+                     && p.beta >= 0.25 + 0.5 * (p.alpha_f - p.alpha_m) - 1e-14,
                  "generalised-alpha: alpha_m = {}, alpha_f = {}, beta = {}, "
                  "gamma = {}; allowed (unconditional stability): -1 <= "
                  "alpha_m <= alpha_f <= 1/2, gamma >= 1/2, beta >= 1/4 + "
@@ -67,8 +66,7 @@ Newmark::Newmark(Mat mass, Mat damping, Mat stiffness, NewmarkParameters p)
       _v_pred(duplicate(mass)), _r(duplicate(mass)), _w(duplicate(mass)),
       _u_n(duplicate(mass)), _v_n(duplicate(mass)), _a_n(duplicate(mass)),
       _f_n(duplicate(mass)), _f_next(duplicate(mass)), _u_i(duplicate(mass)),
-      _v_i(duplicate(mass)),
-      _a_i(duplicate(mass)), _f_i(duplicate(mass))
+      _v_i(duplicate(mass)), _a_i(duplicate(mass)), _f_i(duplicate(mass))
 {
   validate(p);
   _norm_m = norm(mass);
@@ -287,8 +285,8 @@ int Newmark::solve_step(double dt, Vec f_next)
     const double scale
         = _norm_m * (std::abs(1 - am) * na + std::abs(am) * a_n_norm)
           + _norm_q * ((1 - af) * nv + af * v_n_norm)
-          + _norm_k * ((1 - af) * nu + af * u_n_norm)
-          + (1 - af) * norm(f_next) + af * f_n_norm;
+          + _norm_k * ((1 - af) * nu + af * u_n_norm) + (1 - af) * norm(f_next)
+          + af * f_n_norm;
     return residual(_a_i.vec(), _u_i.vec(), _v_i.vec(), _f_i.vec(), r, scale);
   };
   double rel = update();

@@ -4,8 +4,8 @@
 
 #include <dolfinx/la/petsc.h>
 #include <optional>
-#include <vector>
 #include <petscksp.h>
+#include <vector>
 
 namespace lcefsi::time
 {
@@ -130,8 +130,8 @@ private:
   dolfinx::la::petsc::Vector _u, _v, _a, _u_pred, _v_pred, _r, _w;
   /// the accepted level n and the trial's load; the balance level
   /// (generalised-alpha only)
-  dolfinx::la::petsc::Vector _u_n, _v_n, _a_n, _f_n, _f_next, _u_i, _v_i,
-      _a_i, _f_i;
+  dolfinx::la::petsc::Vector _u_n, _v_n, _a_n, _f_n, _f_next, _u_i, _v_i, _a_i,
+      _f_i;
   bool _pending = false;
   std::optional<dolfinx::la::petsc::Matrix> _s;
   std::optional<dolfinx::la::petsc::KrylovSolver> _solver;

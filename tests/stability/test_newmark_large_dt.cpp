@@ -129,8 +129,7 @@ TEST(StabilityNewmark, GeneralizedAlphaDampsStepsBeyondEveryPeriod)
       continue;
     }
     // the amplitude ratio a step over the last 20 steps
-    const double ratio
-        = std::pow(e[n_steps - 1] / e[n_steps - 21], 1.0 / 40.0);
+    const double ratio = std::pow(e[n_steps - 1] / e[n_steps - 21], 1.0 / 40.0);
     std::printf("  amplitude ratio a step %.5f, / radius %.5f\n", ratio,
                 ratio / radius);
     if (rho == 0.0)
@@ -138,9 +137,9 @@ TEST(StabilityNewmark, GeneralizedAlphaDampsStepsBeyondEveryPeriod)
       // measured 1.3 % below it, with the energy down to 1e-282 of its start
       EXPECT_NEAR(ratio / radius, 1.0, 2e-2);
     else
-      // measured 0.2 % (0.8), 0.34 % (0.5), 0.02-0.17 % (0.3-0.1): near Omega = infinity the
-      // three eigenvalues nearly coincide, so the ratio approaches the
-      // radius slowly, like n^(2/n)
+      // measured 0.2 % (0.8), 0.34 % (0.5), 0.02-0.17 % (0.3-0.1): near Omega =
+      // infinity the three eigenvalues nearly coincide, so the ratio approaches
+      // the radius slowly, like n^(2/n)
       EXPECT_NEAR(ratio / radius, 1.0, 1e-2);
   }
 }

@@ -95,7 +95,7 @@ Eigen::MatrixXd symmetric_with_spectrum(const Eigen::VectorXd& eigenvalues,
 
 /// The affine map x -> A x + b on the rows this rank owns.
 FixedPointMap affine_map(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
-                        const Split& split)
+                         const Split& split)
 {
   return [&a, &b, &split](const Eigen::VectorXd& x)
   {

@@ -160,7 +160,8 @@ TEST(FluidAc, MinmodAtKappaOneIsTheLimitOfTheKappaScheme)
   for (double far : {-2.0, -0.3, 0.0, 0.5, 3.0})
     for (double near : {-1.0, -0.1, 0.0, 0.2, 4.0})
     {
-      const double at_one = increment(Reconstruction::Minmod, far, near, 1.0, 0.0);
+      const double at_one
+          = increment(Reconstruction::Minmod, far, near, 1.0, 0.0);
       const double below
           = increment(Reconstruction::Minmod, far, near, 1.0 - 1e-9, 0.0);
       ASSERT_TRUE(std::isfinite(at_one)) << far << " " << near;

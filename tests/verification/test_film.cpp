@@ -122,8 +122,7 @@ TEST(FilmVacuum, VelocityScaleFromTheFilm)
   const double estimate = scene::film_tip_speed(s);
   std::printf("film tip speed: estimate %.6g m/s, plate %.6g m/s (f_1 %.6g "
               "Hz, static tip %.6g m), ratio %.4f\n",
-              estimate, plate, r.modes_hz[0], r.tip_static_m,
-              estimate / plate);
+              estimate, plate, r.modes_hz[0], r.tip_static_m, estimate / plate);
   EXPECT_NEAR(estimate / plate, 1.0, 0.05);
   // it is what the fluid takes with "auto" (and nothing else moves)
   scene::Scene in_gas = s;

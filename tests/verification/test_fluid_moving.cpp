@@ -237,10 +237,10 @@ TEST(FluidGcl, RetriedStepsEqualPlainSteps)
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
       for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
         for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-          worst = std::max(worst, (plain->cell_state(i, j, k)
-                                   - tried->cell_state(i, j, k))
-                                      .cwiseAbs()
-                                      .maxCoeff());
+          worst = std::max(
+              worst, (plain->cell_state(i, j, k) - tried->cell_state(i, j, k))
+                         .cwiseAbs()
+                         .maxCoeff());
     EXPECT_EQ(worst, 0.0) << "step " << step + 1;
   }
 }
@@ -650,9 +650,9 @@ TEST(FluidOscillatingCylinder, SceneExtrapolatedStart)
                     / "oscillating_cylinder.toml";
   std::array<scene::FluidRunResult, 2> r;
   for (int e = 0; e < 2; ++e)
-    r[e] = scene::run_fluid(scene::load(
-        file, {"time.end=2e-3", e ? "fluid.extrapolate=true"
-                                  : "fluid.extrapolate=false"}));
+    r[e] = scene::run_fluid(
+        scene::load(file, {"time.end=2e-3", e ? "fluid.extrapolate=true"
+                                              : "fluid.extrapolate=false"}));
   const double per_step[2] = {double(r[0].iterations) / r[0].time.size(),
                               double(r[1].iterations) / r[1].time.size()};
   std::printf("oscillating_cylinder, two periods: A %.6e N/m (%.1f "

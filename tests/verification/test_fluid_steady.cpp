@@ -530,7 +530,8 @@ TEST(FluidBodies, WallForceIsTheResidualsWallFlux)
     for (int c = 0; c < 3; ++c)
     {
       total[c] += f.total()[c];
-      scale = std::max({scale, std::abs(f.pressure[c]), std::abs(f.viscous[c])});
+      scale
+          = std::max({scale, std::abs(f.pressure[c]), std::abs(f.viscous[c])});
     }
   }
   double miss = 0.0;
@@ -571,8 +572,8 @@ TEST(FluidBodies, FluidAtRestUnderGravityIsExact)
   const char* names[6] = {"west", "east", "", "", "floor", "lid"};
   for (int f = 0; f < 6; ++f)
   {
-    p.boundary[f].type = f / 2 == 1 ? BoundaryType::Symmetry
-                                    : BoundaryType::Wall;
+    p.boundary[f].type
+        = f / 2 == 1 ? BoundaryType::Symmetry : BoundaryType::Wall;
     p.boundary[f].name = names[f];
   }
   BlankedBlock b; // x in [0.25, 0.5], z in [0.25, 0.5]
@@ -622,8 +623,8 @@ TEST(FluidBodies, FluidAtRestUnderGravityIsExact)
   for (const Load& l : loads)
   {
     const WallForce f = s.wall_force(l.name);
-    std::printf("  %-5s force (%.12f, %.12f) N, exact (%.12f, %.12f)\n",
-                l.name, f.total()[0], f.total()[2], l.x, l.z);
+    std::printf("  %-5s force (%.12f, %.12f) N, exact (%.12f, %.12f)\n", l.name,
+                f.total()[0], f.total()[2], l.x, l.z);
     EXPECT_NEAR(f.total()[0], l.x, 1e-12) << l.name;
     EXPECT_NEAR(f.total()[2], l.z, 1e-12) << l.name;
     EXPECT_EQ(f.viscous[0], 0.0) << l.name;

@@ -3,13 +3,13 @@
 //
 // [time] Newmark (average acceleration) on the spline plate: energy
 // conservation, second order in dt, modal damping decay.
-#include <fmt/format.h>
 #include "../common/ConvergenceTable.h"
 #include "../common/plate_helpers.h"
 #include "common/error.h"
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
 #include "time/Newmark.h"
+#include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -122,8 +122,8 @@ TEST(Newmark, GeneralizedAlphaIsSecondOrderForEveryRhoInfinity)
   const double exact = w1 * std::cos(om1 * t_end);
   for (double rho : {0.0, 0.2, 0.4, 0.6, 0.8, 1.0})
   {
-    test::ConvergenceTable t(fmt::format(
-        "generalised-alpha (rho_inf {}) tip error, relative", rho));
+    test::ConvergenceTable t(
+        fmt::format("generalised-alpha (rho_inf {}) tip error, relative", rho));
     for (int steps : {200, 400, 800, 1600})
     {
       time::Newmark nm(p.mass(), nullptr, p.stiffness(),

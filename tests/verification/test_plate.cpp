@@ -91,7 +91,8 @@ TEST(PlateModes, NegativeEigenvalueIsReported)
   const PlateGeometry g = square(0.3);
   const double omega1 = natural_modes(SplinePlate(g, {8, 8}), 1)[0].omega;
   // K - 0.5 omega1^2 M: positive, its lowest omega is omega1 / sqrt(2)
-  const auto shifted = natural_modes(ShiftedPlate(g, {8, 8}, 0.5 * omega1 * omega1), 2);
+  const auto shifted
+      = natural_modes(ShiftedPlate(g, {8, 8}, 0.5 * omega1 * omega1), 2);
   EXPECT_NEAR(shifted[0].omega, omega1 / std::sqrt(2.0), 1e-8 * omega1);
   // K - 2 omega1^2 M: its lowest eigenvalue is -omega1^2
   try
