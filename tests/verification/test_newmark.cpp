@@ -9,10 +9,10 @@
 #include "plate/SplinePlate.h"
 #include "plate/modes.h"
 #include "time/Newmark.h"
-#include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <numbers>
 
