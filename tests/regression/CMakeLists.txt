@@ -36,22 +36,19 @@ add_test(NAME smoke_every_scene_runs
 set_tests_properties(smoke_every_scene_runs PROPERTIES
   LABELS "smoke;regression" TIMEOUT 600 ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
-# The documented answers, pinned (tests/data/pinned_*.csv say where each
-# value came from and why its tolerance): the default film's modes,
-# resonant amplitude and phase lag.
-add_test(NAME regression_film_default_pinned
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned_run.sh $<TARGET_FILE:lcefsi>
-          ${PROJECT_SOURCE_DIR}/scenes/film_default.toml
-          ${CMAKE_CURRENT_BINARY_DIR}/film_pinned
-          ${PROJECT_SOURCE_DIR}/tests/data/pinned_film_default.csv)
-set_tests_properties(regression_film_default_pinned PROPERTIES
-  LABELS regression ENVIRONMENT "${LCEFSI_MPI_ENV}")
-
-# The lid-driven cavity at Re 100 on 65 x 65 as shipped: its centre lines.
-add_test(NAME regression_cavity_re100_pinned
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned_run.sh $<TARGET_FILE:lcefsi>
-          ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml
-          ${CMAKE_CURRENT_BINARY_DIR}/cavity_pinned
-          ${PROJECT_SOURCE_DIR}/tests/data/pinned_cavity_re100.csv)
-set_tests_properties(regression_cavity_re100_pinned PROPERTIES
-  LABELS regression TIMEOUT 300 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+# The documented answers, pinned (tests/data/pinned_<name>.csv say where each
+# value came from and why its tolerance): a shipped scene run as it is and
+# its outputs compared with the pinned values.
+function(lcefsi_add_pinned name scene)
+  add_test(NAME regression_${name}_pinned
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned_run.sh $<TARGET_FILE:lcefsi>
+            ${PROJECT_SOURCE_DIR}/scenes/${scene}
+            ${CMAKE_CURRENT_BINARY_DIR}/${name}_pinned
+            ${PROJECT_SOURCE_DIR}/tests/data/pinned_${name}.csv)
+  set_tests_properties(regression_${name}_pinned PROPERTIES
+    LABELS regression TIMEOUT 300 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+endfunction()
+# the default film's modes, resonant amplitude and phase lag
+lcefsi_add_pinned(film_default film_default.toml)
+# the lid-driven cavity at Re 100 on 65 x 65: its centre lines
+lcefsi_add_pinned(cavity_re100 cavity_re100.toml)
