@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/rank0.h"
+#include "common/text.h"
 #include "io/output.h"
 #include "scene/Scene.h"
 #include "scene/run.h"
@@ -84,27 +85,6 @@ void test_failure_hook()
       throw lcefsi::Error(fmt::format(
           "test failure raised on rank {} only (LCEFSI_TEST_FAIL_ON_RANK)",
           lcefsi::Runtime::rank()));
-}
-
-/// Levenshtein distance, for the nearest command to a mistyped one.
-std::size_t edit_distance(const std::string& a, const std::string& b)
-{
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-  {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-    {
-      const std::size_t up = row[j];
-      row[j] = std::min(
-          {row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 /// A scene loaded on every rank: its refusal is the same on all.
@@ -296,7 +276,7 @@ int main(int argc, char** argv)
       std::string near;
       std::size_t best = 3; // at most two edits away
       for (const auto& c : commands)
-        if (const std::size_t d = edit_distance(a, c); d < best)
+        if (const std::size_t d = lcefsi::edit_distance(a, c); d < best)
         {
           best = d;
           near = c;

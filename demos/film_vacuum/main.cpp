@@ -38,6 +38,7 @@
 //   damping in vacuum. Files in out/film_vacuum/.
 #include "common/Runtime.h"
 #include "common/error.h"
+#include "common/rank0.h"
 #include "io/output.h"
 #include "scene/Scene.h"
 #include "scene/run.h"
@@ -68,6 +69,12 @@ int main(int argc, char** argv)
       overrides.push_back("time.end=1e-3");
     }
     const auto scene = lcefsi::scene::load(scene_file, overrides);
+    // the output folder before any work: never a user's file overwritten
+    if (const std::string failure = lcefsi::run_on_rank0(
+            MPI_COMM_WORLD,
+            [&] { lcefsi::io::prepare_output(out, "--out", scene); });
+        !failure.empty())
+      throw lcefsi::Error(failure);
     // build_solvers, run
     const auto result = lcefsi::scene::run(scene);
     // write_results

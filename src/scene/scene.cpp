@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "scene/Scene.h"
 #include "common/error.h"
+#include "common/text.h"
 #include "photo/photostrain.h"
 #include "plate/film_mesh.h"
 
@@ -1057,22 +1058,6 @@ const KeySpec* find_spec(const std::string& key)
     if (s.key == key)
       return &s;
   return nullptr;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b)
-{
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-  {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
-                         prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 std::string unknown_key_message(const std::string& where,
