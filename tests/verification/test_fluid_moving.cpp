@@ -642,8 +642,8 @@ TEST(FluidMeshMotion, AsmrmRestoresUniformSpacing)
 
 // The scene over two periods with the extrapolated first sub-iterate
 // (fluid.extrapolate): the same force as without it, within the
-// sub-iteration tolerance (measured 4e-5 relative over four periods), for
-// fewer sub-iterations (measured 17.3 against 18.7 a step).
+// sub-iteration tolerance (measured 7e-5 relative over four periods), for
+// fewer sub-iterations (measured 17.6 against 19.0 a step over four periods).
 TEST(FluidOscillatingCylinder, SceneExtrapolatedStart)
 {
   const auto file = std::filesystem::path(LCEFSI_SOURCE_DIR) / "scenes"
