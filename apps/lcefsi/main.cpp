@@ -7,9 +7,9 @@
 #include "common/log.h"
 #include "common/rank0.h"
 #include "common/text.h"
+#include "driver/run.h"
 #include "io/output.h"
 #include "scene/Scene.h"
-#include "scene/run.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -122,7 +122,7 @@ int cmd_run(const Options& o)
                                         scene.time.dt, scene.time.end)
                           : std::string("steady"),
                       out.string());
-    const auto f = lcefsi::scene::run_fluid(scene);
+    const auto f = lcefsi::driver::run_fluid(scene);
     if (lcefsi::Runtime::rank() == 0)
       lcefsi::io::write_fluid_run(out, scene, f);
     if (f.unsteady)
@@ -183,7 +183,7 @@ int cmd_run(const Options& o)
                     lcefsi::scene::to_string(scene.plate.model),
                     scene.plate.elements[0], scene.plate.elements[1],
                     scene.time.dt, scene.time.end, out.string());
-  const auto r = lcefsi::scene::run(scene);
+  const auto r = lcefsi::driver::run(scene);
   if (lcefsi::Runtime::rank() == 0)
     lcefsi::io::write_run(out, scene, r);
   std::string modes;
@@ -217,7 +217,7 @@ int cmd_modes(const Options& o)
         "rigid walls), so it has no natural frequencies; allowed: a scene "
         "with a [film] table",
         scene.file.string()));
-  const auto hz = lcefsi::scene::film_modes_hz(scene);
+  const auto hz = lcefsi::driver::film_modes_hz(scene);
   if (o.json)
   {
     print(lcefsi::io::modes_json(hz));

@@ -39,9 +39,9 @@
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/rank0.h"
+#include "driver/run.h"
 #include "io/output.h"
 #include "scene/Scene.h"
-#include "scene/run.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -76,7 +76,7 @@ int main(int argc, char** argv)
         !failure.empty())
       throw lcefsi::Error(failure);
     // build_solvers, run
-    const auto result = lcefsi::scene::run(scene);
+    const auto result = lcefsi::driver::run(scene);
     // write_results
     if (lcefsi::Runtime::rank() == 0)
     {

@@ -37,9 +37,9 @@
 //   bench/plate_compare.sh runs all three and draws docs/plate_compare.png.
 #include "common/Runtime.h"
 #include "common/error.h"
+#include "driver/run.h"
 #include "plate/film_mesh.h"
 #include "scene/Scene.h"
-#include "scene/run.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -63,7 +63,7 @@ struct Case
 struct Row
 {
   Case c;
-  lcefsi::scene::RunResult r;
+  lcefsi::driver::RunResult r;
 };
 
 std::string label(const Case& c)
@@ -159,7 +159,7 @@ int main(int argc, char** argv)
         set.push_back(fmt::format("plate.elements=[{},{}]", c.elements[0],
                                   c.elements[1]));
       const auto scene = lcefsi::scene::load(LCEFSI_DEMO_SCENE, set);
-      rows.push_back({c, lcefsi::scene::run(scene)});
+      rows.push_back({c, lcefsi::driver::run(scene)});
       const auto& r = rows.back().r;
       if (lcefsi::Runtime::rank() == 0)
         fmt::print("{:<18} {:>7} unknowns  f1 {:.3f} Hz  static tip {:.5e} m  "

@@ -1326,26 +1326,14 @@ FluidSolver::sample(const std::vector<Vec3>& points)
   return out;
 }
 
-WallForce FluidSolver::wall_force(const std::string& name)
+void FluidSolver::for_each_wall_face(const std::string& name,
+                                     const WallFaceVisitor& visit)
 {
   update_ghosts();
   LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
   const Grid& gr = *_grid;
   const Box& o = gr.owned();
   const auto& n = gr.n_cells();
-  double sum[7] = {0, 0, 0, 0, 0, 0, 0};
-  // the flux of wall face f out of fluid cell c, sign +1 if c lies below
-  // the face (S points out of the fluid), -1 above it
-  auto add = [&](int d, const Idx& f, const Idx& c, int body, double sign)
-  {
-    const WallFlux w = wall_flux(d, f, c, body);
-    for (int q = 0; q < 3; ++q)
-    {
-      sum[q] += sign * _p.density * w.inviscid[1 + q];
-      sum[3 + q] -= sign * _p.density * w.viscous[q];
-    }
-    sum[6] += v3(gr.face(d, f[0], f[1], f[2])).norm();
-  };
   for (int d = 0; d < 3; ++d)
   {
     if (gr.periodic()[d] || _skip[d])
@@ -1368,7 +1356,7 @@ WallForce FluidSolver::wall_force(const std::string& name)
             continue;
           Idx cf = ci;
           cf[d] = side == 0 ? 0 : n[d];
-          add(d, cf, ci, -1, side == 0 ? -1.0 : 1.0);
+          visit(d, cf, wall_flux(d, cf, ci, -1), side == 0 ? -1.0 : 1.0);
         }
     }
   }
@@ -1392,12 +1380,30 @@ WallForce FluidSolver::wall_force(const std::string& name)
               const Idx c = side == 0 ? cp : cn;
               if (blanked(c) || !o.contains(c[0], c[1], c[2]))
                 continue;
-              add(d, cn, c, w, side == 0 ? 1.0 : -1.0);
+              visit(d, cn, wall_flux(d, cn, c, w), side == 0 ? 1.0 : -1.0);
             }
           }
     }
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
   _ql = nullptr;
+}
+
+WallForce FluidSolver::wall_force(const std::string& name)
+{
+  const Grid& gr = *_grid;
+  double sum[7] = {0, 0, 0, 0, 0, 0, 0};
+  // the flux of wall face f out of a fluid cell, sign +1 if the cell lies
+  // below the face (S points out of the fluid), -1 above it
+  for_each_wall_face(name,
+                     [&](int d, const Idx3& f, const WallFlux& w, double sign)
+                     {
+                       for (int q = 0; q < 3; ++q)
+                       {
+                         sum[q] += sign * _p.density * w.inviscid[1 + q];
+                         sum[3 + q] -= sign * _p.density * w.viscous[q];
+                       }
+                       sum[6] += v3(gr.face(d, f[0], f[1], f[2])).norm();
+                     });
   double all[7];
   MPI_Allreduce(sum, all, 7, MPI_DOUBLE, MPI_SUM, gr.comm());
   WallForce f;
@@ -1408,6 +1414,22 @@ WallForce FluidSolver::wall_force(const std::string& name)
   }
   f.area = all[6];
   return f;
+}
+
+std::vector<FaceForce> FluidSolver::wall_face_forces(const std::string& name)
+{
+  std::vector<FaceForce> out;
+  for_each_wall_face(
+      name,
+      [&](int d, const Idx3& f, const WallFlux& w, double sign)
+      {
+        if (out.empty() || out.back().direction != d || out.back().face != f)
+          out.push_back({d, f, {0.0, 0.0, 0.0}});
+        for (int q = 0; q < 3; ++q)
+          out.back().force[q]
+              += sign * _p.density * (w.inviscid[1 + q] - w.viscous[q]);
+      });
+  return out;
 }
 
 std::vector<double> FluidSolver::gather() const

@@ -68,6 +68,17 @@ struct WallForce
   }
 };
 
+/// Force [N] of the fluid on one wall face: the face (f - 1/2) of direction
+/// `direction`, f its index; both fluid sides of a wall inside the grid
+/// summed (a face whose sides lie on two ranks is listed on both, each with
+/// its side's part).
+struct FaceForce
+{
+  int direction = 0;
+  std::array<std::int32_t, 3> face{};
+  Vec3 force{0.0, 0.0, 0.0};
+};
+
 /// A boundary condition on part of a grid face: the cells with transverse
 /// indices lo <= index < hi in the face's two other directions (in the
 /// order d+1, d+2 mod 3). Later patches override earlier ones and the face's
@@ -287,6 +298,12 @@ public:
   /// @note Collective
   WallForce wall_force(const std::string& name);
 
+  /// @brief The force of wall_force() face by face: pressure and viscous
+  /// traction times area, summed over the fluid sides of each face (the
+  /// jump across a zero-thickness wall), for the faces of this rank.
+  /// @note Collective (ghost exchange)
+  std::vector<FaceForce> wall_face_forces(const std::string& name);
+
   /// @return Physical time [s] of the current state
   double time() const { return _time; }
 
@@ -427,6 +444,13 @@ private:
   /// the grid with the quadratic ghost of wall_gradient. The residual and
   /// wall_force both take the wall's flux from here.
   WallFlux wall_flux(int d, const Idx3& f, const Idx3& c, int body) const;
+  using WallFaceVisitor = std::function<void(int d, const Idx3& f,
+                                             const WallFlux& w, double sign)>;
+  /// @brief Visit every fluid side of the wall faces named `name` on this
+  /// rank with its wall_flux and sign (+1 when S of the face points out of
+  /// the fluid)
+  void for_each_wall_face(const std::string& name,
+                          const WallFaceVisitor& visit);
   /// Velocity of the wall w of a body on face f of direction d
   ac::Vec3d body_velocity(int w, int d, const Idx3& f) const
   {

@@ -54,7 +54,7 @@ nlohmann::json scene_json(const scene::Scene& s)
   return {{"file", s.file.string()}, {"keys", keys}};
 }
 
-std::string results_json(const scene::Scene& s, const scene::RunResult& r)
+std::string results_json(const scene::Scene& s, const driver::RunResult& r)
 {
   using nlohmann::json;
   json j;
@@ -83,7 +83,7 @@ std::string results_json(const scene::Scene& s, const scene::RunResult& r)
 }
 
 void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
-                     const scene::FluidRunResult& r)
+                     const driver::FluidRunResult& r)
 {
   using nlohmann::json;
   std::error_code ec;
@@ -264,7 +264,7 @@ std::string modes_json(const std::vector<double>& modes_hz)
 }
 
 void write_run(const std::filesystem::path& dir, const scene::Scene& s,
-               const scene::RunResult& r)
+               const driver::RunResult& r)
 {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "driver/run.h"
 #include "scene/Scene.h"
-#include "scene/run.h"
 
 #include <filesystem>
 #include <string>
@@ -15,17 +15,17 @@ namespace lcefsi::io
 /// @brief Write results.json, probes.csv and scene.toml into dir (created).
 /// @note Call on one rank only.
 void write_run(const std::filesystem::path& dir, const scene::Scene& scene,
-               const scene::RunResult& result);
+               const driver::RunResult& result);
 
 /// @brief Write results.json, residual.csv, line_<name>.csv and scene.toml
 /// of a flow run into dir (created). @note Call on one rank only.
 void write_fluid_run(const std::filesystem::path& dir,
                      const scene::Scene& scene,
-                     const scene::FluidRunResult& result);
+                     const driver::FluidRunResult& result);
 
 /// @return results.json text of a run
 std::string results_json(const scene::Scene& scene,
-                         const scene::RunResult& result);
+                         const driver::RunResult& result);
 
 /// @return {"modes_hz": [...]} text
 std::string modes_json(const std::vector<double>& modes_hz);

@@ -490,11 +490,11 @@ void Asmrm::slide(Nodes& x) const
   }
 }
 
-NodeFunction Asmrm::nodes(const SurfaceMotion& motion,
-                          AsmrmResult* result) const
+NodeFunction Asmrm::nodes(const SurfaceMotion& motion, AsmrmResult* result,
+                          const NodeFunction& start) const
 {
-  // start from the algebraic mover's grid
-  const NodeFunction guess = _algebraic.nodes(motion);
+  // start from the given grid or the algebraic mover's
+  const NodeFunction guess = start ? start : _algebraic.nodes(motion);
   auto x = std::make_shared<Nodes>(_x0.size());
   for (std::int64_t k = 0; k <= _n[2]; ++k)
     for (std::int64_t j = 0; j <= _n[1]; ++j)

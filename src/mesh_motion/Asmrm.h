@@ -73,8 +73,10 @@ public:
 
   /// @brief The grid with the surface displaced by `motion`.
   /// @param[out] result Iterations and final change, if not null
-  NodeFunction nodes(const SurfaceMotion& motion,
-                     AsmrmResult* result = nullptr) const;
+  /// @param[in] start Positions to iterate from (a warm start; the surface
+  /// and its wall layers are placed anew); empty: the algebraic mover's
+  NodeFunction nodes(const SurfaceMotion& motion, AsmrmResult* result = nullptr,
+                     const NodeFunction& start = {}) const;
 
 private:
   using Nodes = std::vector<Vec3>;

@@ -1,1 +1,1 @@
-target_sources(lcefsi_lib PRIVATE AlgebraicMover.cpp Asmrm.cpp)
+target_sources(lcefsi_lib PRIVATE AlgebraicMover.cpp Asmrm.cpp MeshMover.cpp)

@@ -499,6 +499,11 @@ Mat FePlate::evaluation_matrix(std::span<const Point> points) const
   // dof transformations)
   auto u = I.unit->x()->mutable_array();
   const auto map = I.V->dofmap()->index_map;
+  // the clamped dofs' columns stay zero: H w is unchanged for any clamped w,
+  // and H^T F is a load vector with the clamp rows zero, as the others
+  std::vector<std::uint8_t> clamped(u.size(), 0);
+  for (const std::int32_t d : I.bc->dof_indices().first)
+    clamped[d] = 1;
   std::vector<std::int64_t> columns;
   std::vector<PetscScalar> row_values;
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -512,6 +517,8 @@ Mat FePlate::evaluation_matrix(std::span<const Point> points) const
     row_values.assign(dofs.size(), 0.0);
     for (std::size_t j = 0; j < dofs.size(); ++j)
     {
+      if (clamped[dofs[j]])
+        continue;
       u[dofs[j]] = 1.0;
       T value = 0.0;
       I.unit->eval(x, {1, 3}, std::span(&cell[i], 1), std::span(&value, 1),

@@ -61,7 +61,9 @@ public:
   virtual void pressure_load(const std::function<double(Point)>& pressure,
                              Vec f) const = 0;
 
-  /// @brief H: w at the given mid-surface points, w(points) = H w.
+  /// @brief H: w at the given mid-surface points, w(points) = H w. The
+  /// columns of clamped unknowns are zero, so H^T F is a load vector like
+  /// the others (point forces F at the points).
   /// @return A new (n_points x size) matrix; the caller destroys it
   virtual Mat evaluation_matrix(std::span<const Point> points) const = 0;
 

@@ -1,1 +1,1 @@
-target_sources(lcefsi_lib PRIVATE scene.cpp run.cpp)
+target_sources(lcefsi_lib PRIVATE scene.cpp)

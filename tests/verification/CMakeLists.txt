@@ -9,7 +9,8 @@ add_executable(verification_tests
   test_fluid_steady.cpp
   test_fluid_cavity.cpp
   test_fluid_unsteady.cpp
-  test_fluid_moving.cpp)
+  test_fluid_moving.cpp
+  test_interface_map.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(verification_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
@@ -21,6 +22,10 @@ lcefsi_add_test(NAME verification_plate_fe LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateFe.*)
 lcefsi_add_test(NAME verification_plate_fe_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateFe.Decomposed*:PlateFe.EvaluationMatrix*:PlateFe.UniformPhoto*:PlateFe.BadInput* NP 2)
+lcefsi_add_test(NAME verification_interface_map LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Coupling*/InterfaceMap*:CouplingInterfaceMap.*)
+lcefsi_add_test(NAME verification_interface_map_mpi LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Coupling*/InterfaceMap*:CouplingInterfaceMap.* NP 2)
 lcefsi_add_test(NAME verification_newmark LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Newmark.*)
 lcefsi_add_test(NAME verification_film_vacuum LABELS verification

@@ -5,11 +5,11 @@
 // natural frequency, against the steady-state harmonic solution of the same
 // discrete system and against the one-mode estimate.
 #include "../common/petsc_eigen.h"
+#include "driver/run.h"
 #include "photo/photostrain.h"
 #include "plate/Plate.h"
 #include "plate/modes.h"
 #include "scene/Scene.h"
-#include "scene/run.h"
 
 #include <complex>
 #include <gtest/gtest.h>
@@ -39,11 +39,11 @@ end = 0.02
 TEST(FilmVacuum, ResonantDriveMatchesHarmonicSolution)
 {
   const scene::Scene s = scene::load_from_string(film, "film.toml");
-  const scene::RunResult r = scene::run(s);
+  const driver::RunResult r = driver::run(s);
 
   // The same discrete system in the frequency domain:
   // (K - omega^2 M + i omega Q) X = F_h, F_h = amplitude * F_ph.
-  auto plate = scene::make_plate(s);
+  auto plate = driver::make_plate(s);
   const auto modes = plate::natural_modes(*plate, 1);
   const double omega = modes[0].omega;
   ASSERT_NEAR(r.light_frequency_hz, modes[0].frequency, 1e-9);
@@ -116,7 +116,7 @@ TEST(FilmVacuum, VelocityScaleFromTheFilm)
 {
   const scene::Scene s
       = scene::load_from_string(film, "film.toml", {"time.end=1e-4"});
-  const scene::RunResult r = scene::run(s);
+  const driver::RunResult r = driver::run(s);
   const double plate
       = 2.0 * std::numbers::pi * r.modes_hz[0] * std::abs(r.tip_static_m);
   const double estimate = scene::film_tip_speed(s);

@@ -7,13 +7,13 @@
 // variable steps.
 #include "common/error.h"
 #include "common/signal.h"
+#include "driver/run.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "fluid/stokes_cylinder.h"
 #include "mesh_motion/AlgebraicMover.h"
 #include "mesh_motion/Asmrm.h"
 #include "scene/Scene.h"
-#include "scene/run.h"
 
 #include <cmath>
 #include <cstdio>
@@ -415,7 +415,7 @@ TEST(FluidOscillatingCylinder, SceneAgainstStokes)
 {
   const scene::Scene s = scene::load(std::filesystem::path(LCEFSI_SOURCE_DIR)
                                      / "scenes" / "oscillating_cylinder.toml");
-  const scene::FluidRunResult r = scene::run_fluid(s);
+  const driver::FluidRunResult r = driver::run_fluid(s);
   ASSERT_TRUE(r.moving);
   EXPECT_TRUE(r.converged);
   const auto& mo = s.fluid.motion;
@@ -648,9 +648,9 @@ TEST(FluidOscillatingCylinder, SceneExtrapolatedStart)
 {
   const auto file = std::filesystem::path(LCEFSI_SOURCE_DIR) / "scenes"
                     / "oscillating_cylinder.toml";
-  std::array<scene::FluidRunResult, 2> r;
+  std::array<driver::FluidRunResult, 2> r;
   for (int e = 0; e < 2; ++e)
-    r[e] = scene::run_fluid(
+    r[e] = driver::run_fluid(
         scene::load(file, {"time.end=2e-3", e ? "fluid.extrapolate=true"
                                               : "fluid.extrapolate=false"}));
   const double per_step[2] = {double(r[0].iterations) / r[0].time.size(),
@@ -674,7 +674,7 @@ TEST(FluidOscillatingCylinder, SceneWithAsmrm)
       = scene::load(std::filesystem::path(LCEFSI_SOURCE_DIR) / "scenes"
                         / "oscillating_cylinder.toml",
                     {"effects.mesh_motion=\"asmrm\"", "time.end=2e-3"});
-  const scene::FluidRunResult r = scene::run_fluid(s);
+  const driver::FluidRunResult r = driver::run_fluid(s);
   const auto& mo = s.fluid.motion;
   const stokes::StokesForce ref = stokes::stokes_cylinder_force(
       r.density, r.viscosity, r.body_size,

@@ -1,6 +1,6 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
-#include "scene/run.h"
+#include "driver/run.h"
 #include "common/Runtime.h"
 #include "common/Timer.h"
 #include "common/error.h"
@@ -25,8 +25,9 @@
 #include <limits>
 #include <numbers>
 
-namespace lcefsi::scene
+namespace lcefsi::driver
 {
+using namespace lcefsi::scene;
 namespace
 {
 using dolfinx::la::petsc::Vector;
@@ -845,4 +846,4 @@ RunResult run(const Scene& s)
   return r;
 }
 
-} // namespace lcefsi::scene
+} // namespace lcefsi::driver

@@ -20,8 +20,11 @@ namespace lcefsi::fluid
 class Grid;
 }
 
-namespace lcefsi::scene
+/// The run of a scene: the solvers its effects call for, driven over its
+/// time, and the results (src/scene reads and validates scenes only).
+namespace lcefsi::driver
 {
+using scene::Scene;
 
 /// Time series at the tip probe (free-edge midpoint x = length, y = width/2).
 struct Probes
@@ -173,4 +176,4 @@ std::vector<double> film_modes_hz(const Scene& scene);
 /// @note Collective on MPI_COMM_WORLD
 RunResult run(const Scene& scene);
 
-} // namespace lcefsi::scene
+} // namespace lcefsi::driver

@@ -1,0 +1,272 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "coupling/InterfaceMap.h"
+#include "common/error.h"
+#include "common/petsc.h"
+#include "plate/Plate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace lcefsi::coupling
+{
+namespace
+{
+/// Gauss-Legendre points and weights on [0, 1] (weights sum to one), by
+/// Newton's method on the Legendre polynomial P_n
+std::vector<std::array<double, 2>> gauss_legendre(int n)
+{
+  std::vector<std::array<double, 2>> g;
+  for (int i = 1; i <= n; ++i)
+  {
+    double x = std::cos(std::numbers::pi * (i - 0.25) / (n + 0.5));
+    double dp = 0.0;
+    for (int it = 0; it < 100; ++it)
+    {
+      double p0 = 1.0, p1 = x;
+      for (int k = 2; k <= n; ++k)
+      {
+        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (x * p1 - p0) / (x * x - 1.0);
+      const double dx = p1 / dp;
+      x -= dx;
+      if (std::abs(dx) < 1e-16)
+        break;
+    }
+    g.push_back({0.5 * (1.0 - x), 1.0 / ((1.0 - x * x) * dp * dp)});
+  }
+  return g;
+}
+
+/// All entries of a distributed (or sequential) vector on every rank of its
+/// communicator
+Eigen::VectorXd gather_all(Vec v)
+{
+  MPI_Comm comm;
+  LCEFSI_PETSC_CHECK(
+      PetscObjectGetComm(reinterpret_cast<PetscObject>(v), &comm));
+  PetscInt n_local, n;
+  LCEFSI_PETSC_CHECK(VecGetLocalSize(v, &n_local));
+  LCEFSI_PETSC_CHECK(VecGetSize(v, &n));
+  int size;
+  MPI_Comm_size(comm, &size);
+  std::vector<int> counts(size), offsets(size, 0);
+  const int mine = static_cast<int>(n_local);
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int r = 1; r < size; ++r)
+    offsets[r] = offsets[r - 1] + counts[r - 1];
+  Eigen::VectorXd all(n);
+  const PetscScalar* a;
+  LCEFSI_PETSC_CHECK(VecGetArrayRead(v, &a));
+  std::vector<double> local(a, a + n_local);
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(v, &a));
+  MPI_Allgatherv(local.data(), mine, MPI_DOUBLE, all.data(), counts.data(),
+                 offsets.data(), MPI_DOUBLE, comm);
+  return all;
+}
+} // namespace
+
+InterfaceMap::InterfaceMap(const plate::Plate& plate,
+                           const InterfaceSurface& surface,
+                           const fluid::NodeFunction& nodes)
+    : _s(surface)
+{
+  const int d = _s.direction;
+  const int a1 = (d + 1) % 3, a2 = (d + 2) % 3;
+  const auto [length, width] = plate.extent();
+  _width = width;
+  const auto& r = _s.range;
+  for (int t = 0; t < 2; ++t)
+    LCEFSI_CHECK(r[t][0] < r[t][1],
+                 "interface: empty cell range [{}, {}) along grid direction {}",
+                 r[t][0], r[t][1], (d + 1 + t) % 3);
+  LCEFSI_CHECK(!_s.span || r[1][1] - r[1][0] == 1,
+               "interface: a 2-D interface spans one cell along grid direction "
+               "{}, not {}",
+               a2, r[1][1] - r[1][0]);
+  const std::int64_t n1 = r[0][1] - r[0][0], n2 = r[1][1] - r[1][0];
+  _rows = {n1 + 1, _s.span ? 1 : n2 + 1};
+  _n_nodes = _rows[0] * _rows[1];
+  _n_faces = n1 * (_s.span ? 1 : n2);
+
+  auto node = [&](std::int64_t p, std::int64_t q)
+  {
+    std::array<std::int64_t, 3> c{};
+    c[d] = _s.index;
+    c[a1] = p;
+    c[a2] = q;
+    return nodes(c[0], c[1], c[2]);
+  };
+  std::vector<std::array<double, 2>> at_nodes, at_faces;
+  for (std::int64_t q = 0; q < _rows[1]; ++q)
+    for (std::int64_t p = 0; p < _rows[0]; ++p)
+      at_nodes.push_back(film_point(node(r[0][0] + p, r[1][0] + q)));
+  for (std::int64_t q = 0; q < (_s.span ? 1 : n2); ++q)
+    for (std::int64_t p = 0; p < n1; ++p)
+    {
+      // the centroid of the (flat) face: the mean of its corners
+      fluid::Vec3 c{0.0, 0.0, 0.0};
+      for (int e = 0; e < 4; ++e)
+      {
+        const auto x = node(r[0][0] + p + e % 2, r[1][0] + q + e / 2);
+        for (int m = 0; m < 3; ++m)
+          c[m] += 0.25 * x[m];
+      }
+      at_faces.push_back(film_point(c));
+    }
+  for (auto* pts : {&at_nodes, &at_faces})
+    for (std::size_t k = 0; k < pts->size(); ++k)
+    {
+      auto& pt = (*pts)[k];
+      const double tol_x = 1e-9 * length, tol_y = 1e-9 * width;
+      LCEFSI_CHECK(
+          pt[0] >= -tol_x && pt[0] <= length + tol_x
+              && (_s.span || (pt[1] >= -tol_y && pt[1] <= width + tol_y)),
+          "interface: {} {} of the grid lies at ({:.6g}, {:.6g}) m in "
+          "the film's frame, off the film [0, {}] x [0, {}] m",
+          pts == &at_nodes ? "node row" : "face row", k, pt[0], pt[1], length,
+          width);
+      pt[0] = std::clamp(pt[0], 0.0, length);
+      pt[1] = std::clamp(pt[1], 0.0, width);
+    }
+  _hn = build(plate, at_nodes);
+  _hf = build(plate, at_faces);
+  LCEFSI_PETSC_CHECK(MatCreateVecs(_hn, nullptr, &_node_vec));
+  LCEFSI_PETSC_CHECK(MatCreateVecs(_hf, nullptr, &_face_vec));
+}
+
+InterfaceMap::~InterfaceMap()
+{
+  for (Mat* m : {&_hn, &_hf})
+    if (*m)
+      MatDestroy(m);
+  for (Vec* v : {&_node_vec, &_face_vec})
+    if (*v)
+      VecDestroy(v);
+}
+
+std::array<double, 2> InterfaceMap::film_point(const fluid::Vec3& x) const
+{
+  const int d = _s.direction;
+  const int a1 = (d + 1) % 3, a2 = (d + 2) % 3;
+  return {x[a1] - _s.origin[a1], x[a2] - _s.origin[a2]};
+}
+
+Mat InterfaceMap::build(const plate::Plate& plate,
+                        const std::vector<std::array<double, 2>>& at) const
+{
+  if (!_s.span)
+    return plate.evaluation_matrix(at);
+  // the mean over the width: sum_q w_q H(x, y_q)
+  Mat h = nullptr;
+  std::vector<std::array<double, 2>> rule;
+  for (int part = 0; part < width_parts; ++part)
+    for (const auto& [y, weight] : gauss_legendre(2))
+      rule.push_back({(part + y) / width_parts, weight / width_parts});
+  for (const auto& [y, weight] : rule)
+  {
+    std::vector<std::array<double, 2>> pts = at;
+    for (auto& p : pts)
+      p[1] = y * _width;
+    Mat e = plate.evaluation_matrix(pts);
+    if (!h)
+    {
+      h = e;
+      LCEFSI_PETSC_CHECK(MatScale(h, weight));
+      continue;
+    }
+    LCEFSI_PETSC_CHECK(MatAXPY(h, weight, e, DIFFERENT_NONZERO_PATTERN));
+    LCEFSI_PETSC_CHECK(MatDestroy(&e));
+  }
+  return h;
+}
+
+Eigen::VectorXd InterfaceMap::node_displacements(Vec w) const
+{
+  LCEFSI_PETSC_CHECK(MatMult(_hn, w, _node_vec));
+  return gather_all(_node_vec);
+}
+
+Eigen::VectorXd InterfaceMap::face_values(Vec w) const
+{
+  LCEFSI_PETSC_CHECK(MatMult(_hf, w, _face_vec));
+  return gather_all(_face_vec);
+}
+
+Eigen::VectorXd
+InterfaceMap::face_normal_forces(std::span<const fluid::FaceForce> forces,
+                                 MPI_Comm comm) const
+{
+  Eigen::VectorXd local = Eigen::VectorXd::Zero(_n_faces), all(_n_faces);
+  for (const auto& f : forces)
+    if (f.direction == _s.direction)
+      if (const auto row = face_row(f.face); row >= 0)
+        local[row] += f.force[_s.direction];
+  MPI_Allreduce(local.data(), all.data(), static_cast<int>(_n_faces),
+                MPI_DOUBLE, MPI_SUM, comm);
+  return all;
+}
+
+void InterfaceMap::plate_load(const Eigen::VectorXd& face_forces, Vec f) const
+{
+  LCEFSI_CHECK(face_forces.size() == _n_faces,
+               "interface: {} face forces for {} faces", face_forces.size(),
+               _n_faces);
+  PetscInt lo, hi;
+  LCEFSI_PETSC_CHECK(VecGetOwnershipRange(_face_vec, &lo, &hi));
+  PetscScalar* a;
+  LCEFSI_PETSC_CHECK(VecGetArray(_face_vec, &a));
+  for (PetscInt r = lo; r < hi; ++r)
+    a[r - lo] = face_forces[r];
+  LCEFSI_PETSC_CHECK(VecRestoreArray(_face_vec, &a));
+  LCEFSI_PETSC_CHECK(MatMultTranspose(_hf, _face_vec, f));
+}
+
+std::int64_t InterfaceMap::node_row(std::int64_t i, std::int64_t j,
+                                    std::int64_t k) const
+{
+  const std::array<std::int64_t, 3> c = {i, j, k};
+  const int d = _s.direction;
+  const std::int64_t p = c[(d + 1) % 3] - _s.range[0][0];
+  const std::int64_t q = _s.span ? 0 : c[(d + 2) % 3] - _s.range[1][0];
+  LCEFSI_ASSERT(
+      p >= 0 && p < _rows[0] && q >= 0 && q < _rows[1] && c[d] == _s.index,
+      "interface: node ({}, {}, {}) is not on the interface", i, j, k);
+  return p + _rows[0] * q;
+}
+
+std::int64_t InterfaceMap::face_row(const std::array<std::int32_t, 3>& f) const
+{
+  const int d = _s.direction;
+  if (f[d] != _s.index)
+    return -1;
+  const std::int64_t p = f[(d + 1) % 3] - _s.range[0][0];
+  const std::int64_t q = f[(d + 2) % 3] - _s.range[1][0];
+  const std::int64_t n1 = _s.range[0][1] - _s.range[0][0];
+  const std::int64_t n2 = _s.range[1][1] - _s.range[1][0];
+  if (p < 0 || p >= n1 || q < 0 || q >= n2)
+    return -1;
+  return p + n1 * q;
+}
+
+std::function<fluid::Vec3(const fluid::Vec3&, std::int64_t, std::int64_t,
+                          std::int64_t)>
+InterfaceMap::motion(const Eigen::VectorXd& node_displacements) const
+{
+  LCEFSI_CHECK(node_displacements.size() == _n_nodes,
+               "interface: {} node displacements for {} nodes",
+               node_displacements.size(), _n_nodes);
+  return [this, dn = node_displacements](const fluid::Vec3&, std::int64_t i,
+                                         std::int64_t j, std::int64_t k)
+  {
+    fluid::Vec3 u{0.0, 0.0, 0.0};
+    u[_s.direction] = dn[node_row(i, j, k)];
+    return u;
+  };
+}
+
+} // namespace lcefsi::coupling
