@@ -7,6 +7,7 @@
 #include "common/log.h"
 #include "common/rank0.h"
 #include "common/text.h"
+#include "driver/coupled.h"
 #include "driver/run.h"
 #include "io/output.h"
 #include "scene/Scene.h"
@@ -175,6 +176,50 @@ int cmd_run(const Options& o)
             : 0.0,
         out.string(), f.lines.empty() ? "" : ", line_*.csv"));
     return f.converged ? 0 : 2;
+  }
+  if (scene.effects.fluid && scene.effects.structure)
+  {
+    lcefsi::log::info("scene {}: film {} x {} x {} m in a fluid, coupling {}, "
+                      "{} s steps to {} s, output {}",
+                      scene.file.string(), scene.film.length, scene.film.width,
+                      scene.film.thickness,
+                      lcefsi::scene::to_string(scene.effects.coupling),
+                      scene.time.dt, scene.time.end, out.string());
+    const auto c = lcefsi::driver::run_coupled(scene);
+    if (lcefsi::Runtime::rank() == 0)
+      lcefsi::io::write_coupled_run(out, scene, c);
+    const auto& r = c.film;
+    print(fmt::format(
+        "modes [Hz]            {}\n"
+        "tip                   amplitude {:.6g} m, mean {:.6g} m, period {} s "
+        "(window {:.4g}..{:.4g} s)\n"
+        "coupling              {}: {:.2f} iterations a step (max {}), {} "
+        "steps short of the tolerance\n"
+        "fluid                 {} cells, {:.1f} sub-iterations a step, {} "
+        "steps short of the tolerance\n"
+        "energy                fluid work {:.6g} J, photo work {:.6g} J, film "
+        "energy change {:.6g} J\n"
+        "cost                  {} steps, {:.3f} s wall (fluid {:.3f} s, plate "
+        "{:.3f} s, mesh {:.3f} s)\n"
+        "written               {}/results.json, probes.csv, coupling.csv, "
+        "forces.csv\n",
+        fmt::join(r.modes_hz, ", "), r.tip_amplitude_m, r.tip_mean_m,
+        r.period_s ? fmt::format("{:.6g}", *r.period_s) : std::string("-"),
+        r.steady_window_s[0], r.steady_window_s[1],
+        lcefsi::scene::to_string(scene.effects.coupling),
+        c.coupling_iterations_mean, c.coupling_iterations_max,
+        c.coupling_unconverged_steps, c.fluid.cells, c.fluid_subiterations_mean,
+        c.fluid_unconverged_steps, c.fluid_work_j, c.photo_work_j,
+        c.film_energy_change_j, r.steps, r.wall_time_s.at("total"),
+        r.wall_time_s.at("fluid"), r.wall_time_s.at("plate"),
+        r.wall_time_s.at("mesh_motion"), out.string()));
+    if (!c.completed)
+      throw CollectiveError(
+          fmt::format("the run stopped at t = {:.6g} s (completed: false in "
+                      "{}/results.json, the histories so far kept): {}",
+                      r.probes.time.back(), out.string(), c.failure));
+    return c.coupling_unconverged_steps + c.fluid_unconverged_steps == 0 ? 0
+                                                                         : 2;
   }
   lcefsi::log::info("scene {}: film {} x {} x {} m, plate {} {} x {}, "
                     "dt {} s to {} s, output {}",

@@ -9,6 +9,7 @@
 #include "common/rank0.h"
 #include "common/signal.h"
 #include "common/solver.h"
+#include "driver/fluid_setup.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "mesh_motion/AlgebraicMover.h"
@@ -150,8 +151,6 @@ std::vector<double> film_modes_hz(const Scene& scene)
   return hz;
 }
 
-namespace
-{
 /// Append the force of the fluid on every named wall (per unit span in a
 /// 2-D scene) and its drag and lift coefficients to r.walls.
 void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
@@ -193,6 +192,8 @@ void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
   }
 }
 
+namespace
+{
 /// The bodies of a box-grid scene on the grid: corners snapped to the
 /// nearest grid lines (reported in the log).
 void place_bodies(const Scene& s, const fluid::NodeFunction& nodes,
@@ -426,17 +427,10 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
 }
 } // namespace
 
-FluidRunResult run_fluid(const Scene& s)
+FluidSetup fluid_setup(const Scene& s)
 {
-  LCEFSI_CHECK(s.effects.fluid && !s.effects.structure,
-               "{}: run_fluid needs effects.fluid = true and "
-               "effects.structure = false",
-               s.file.string());
-  FluidRunResult r;
-  Timer total, t_grid, t_solve, t_probe;
-  total.start();
+  FluidSetup fs;
   const auto& sg = s.fluid.grid;
-  t_grid.start();
   fluid::BoxGridParameters bp;
   bp.cells = {sg.cells[0], sg.cells[1], sg.cells[2]};
   bp.origin = sg.origin;
@@ -466,13 +460,12 @@ FluidRunResult run_fluid(const Scene& s)
     break;
   }
   }
-  t_grid.stop();
 
   fluid::FluidParameters p;
-  p.density = r.density = fluid_density(s);
-  p.viscosity = r.viscosity = fluid_viscosity(s);
-  p.beta = r.beta = fluid_beta(s);
-  p.velocity_scale = r.velocity_scale = fluid_velocity_scale(s);
+  p.density = fluid_density(s);
+  p.viscosity = fluid_viscosity(s);
+  p.beta = fluid_beta(s);
+  p.velocity_scale = fluid_velocity_scale(s);
   p.cfl = s.fluid.cfl;
   p.rtol = s.fluid.tolerance;
   p.atol = s.fluid.absolute_tolerance;
@@ -514,6 +507,33 @@ FluidRunResult run_fluid(const Scene& s)
     bp.condition.pressure = fp.condition.pressure;
     p.patches.push_back(bp);
   }
+  fs.p = p;
+  fs.nodes = nodes;
+  fs.cells = bp.cells;
+  fs.periodic = periodic;
+  return fs;
+}
+
+FluidRunResult run_fluid(const Scene& s)
+{
+  LCEFSI_CHECK(s.effects.fluid && !s.effects.structure,
+               "{}: run_fluid needs effects.fluid = true and "
+               "effects.structure = false",
+               s.file.string());
+  FluidRunResult r;
+  Timer total, t_grid, t_solve, t_probe;
+  total.start();
+  const auto& sg = s.fluid.grid;
+  t_grid.start();
+  FluidSetup setup = fluid_setup(s);
+  fluid::FluidParameters& p = setup.p;
+  const fluid::NodeFunction& nodes = setup.nodes;
+  const std::array<bool, 3>& periodic = setup.periodic;
+  r.density = p.density;
+  r.viscosity = p.viscosity;
+  r.beta = p.beta;
+  r.velocity_scale = p.velocity_scale;
+  t_grid.stop();
   // A prescribed wall motion: the moving surface, its walls marked moving,
   // and the grid built at its displaced position of t = 0
   std::function<fluid::NodeFunction(double)> nodes_at;
@@ -527,9 +547,9 @@ FluidRunResult run_fluid(const Scene& s)
         const int d = f / 2;
         p.boundary[f].moving = found = true;
         surface.direction = d;
-        surface.index = f % 2 == 0 ? 0 : bp.cells[d];
+        surface.index = f % 2 == 0 ? 0 : setup.cells[d];
         for (int t = 0; t < 2; ++t)
-          surface.range[t] = {0, bp.cells[(d + 1 + t) % 3]};
+          surface.range[t] = {0, setup.cells[(d + 1 + t) % 3]};
       }
     for (auto& w : p.internal_walls)
       if (!found && w.name == mo.wall)
@@ -545,7 +565,7 @@ FluidRunResult run_fluid(const Scene& s)
                  "or plate of the grid",
                  s.file.string(), mo.wall);
     auto mover = std::make_shared<mesh_motion::AlgebraicMover>(
-        nodes, bp.cells, periodic, surface);
+        nodes, setup.cells, periodic, surface);
     std::shared_ptr<mesh_motion::Asmrm> asmrm;
     if (s.effects.mesh_motion == MeshMotion::Asmrm)
     {
@@ -554,7 +574,7 @@ FluidRunResult run_fluid(const Scene& s)
       ap.max_iterations = s.mesh_motion.max_iterations;
       ap.wall_layers = s.mesh_motion.wall_layers;
       ap.slide = s.mesh_motion.slide;
-      asmrm = std::make_shared<mesh_motion::Asmrm>(nodes, bp.cells, periodic,
+      asmrm = std::make_shared<mesh_motion::Asmrm>(nodes, setup.cells, periodic,
                                                    surface, ap);
     }
     const double norm
@@ -604,8 +624,8 @@ FluidRunResult run_fluid(const Scene& s)
     r.moving = true;
   }
   t_grid.start();
-  auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, bp.cells, periodic,
-                                            nodes_at ? nodes_at(0.0) : nodes);
+  auto grid = std::make_shared<fluid::Grid>(
+      MPI_COMM_WORLD, setup.cells, periodic, nodes_at ? nodes_at(0.0) : nodes);
   t_grid.stop();
   r.cells = grid->size();
   r.body_size = sg.type == FluidGridType::OGrid ? 2.0 * sg.radius

@@ -1753,10 +1753,15 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   LCEFSI_CHECK(dt > 0.0 && std::isfinite(dt),
                "fluid: time step dt = {} s must be > 0", dt);
   LCEFSI_CHECK(!_qn.empty(), "fluid: advance() before start_unsteady()");
-  // every trial starts from the accepted level n
+  // every trial starts from the accepted level n (a warm start keeps the
+  // last trial to start from once the reference residual is known)
+  const bool warm = p.warm_start && _pending;
+  std::vector<double> trial;
   {
     PetscScalar* q;
     LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+    if (warm)
+      trial.assign(q, q + _q_level_n.size());
     std::copy(_q_level_n.begin(), _q_level_n.end(), q);
     LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
   }
@@ -1780,7 +1785,21 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   // new level in both cases, so that a better first iterate ends the step
   // sooner instead of asking for a smaller residual.
   double reference = 0.0;
-  if (p.extrapolate && _step > 0 && _last_converged)
+  if (warm)
+  {
+    update_ghosts();
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
+    compute_residual();
+    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+    _ql = nullptr;
+    const auto r0 = residual_norms(_r);
+    reference = *std::max_element(r0.begin(), r0.end());
+    PetscScalar* q;
+    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+    std::copy(trial.begin(), trial.end(), q);
+    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+  }
+  else if (p.extrapolate && _step > 0 && _last_converged)
   {
     update_ghosts();
     LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));

@@ -185,6 +185,11 @@ struct DualTimeParameters
   /// Start the sub-iterations from Q^n + w (Q^n - Q^(n-1)), w = dt_n /
   /// dt_(n-1), instead of Q^n
   bool extrapolate = false;
+  /// A repeated trial of the same step (a coupled step's next iteration):
+  /// start from the last trial's state, not from Q^n; the drop is still
+  /// measured from the residual of Q^n at the new grid position, so every
+  /// trial of the step meets the same residual
+  bool warm_start = false;
 };
 
 /// Outcome of one physical time step.

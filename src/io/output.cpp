@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "io/output.h"
 #include "common/error.h"
+#include "coupling/CouplingParameters.h"
 #include "fluid/stokes_cylinder.h"
 #include "io/xdmf.h"
 
@@ -29,6 +30,56 @@ void write_text(const std::filesystem::path& file, const std::string& text)
   LCEFSI_CHECK(out.good(), "cannot write {}", file.string());
   out << text;
   LCEFSI_CHECK(out.good(), "error while writing {}", file.string());
+}
+
+/// forces.csv: the force history of every named wall
+void write_forces(const std::filesystem::path& dir,
+                  const driver::FluidRunResult& r)
+{
+  auto csv = fmt::output_file((dir / "forces.csv").string());
+  csv.print("time_s");
+  for (const auto& w : r.walls)
+    csv.print(",{0}_fx,{0}_fy,{0}_fz,{0}_cd,{0}_cl", w.name);
+  csv.print("\n");
+  for (std::size_t i = 0; i < r.time.size(); ++i)
+  {
+    csv.print("{:.9e}", r.time[i]);
+    for (const auto& w : r.walls)
+      csv.print(",{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}", w.force[i][0],
+                w.force[i][1], w.force[i][2], w.cd[i], w.cl[i]);
+    csv.print("\n");
+  }
+}
+
+/// probes.csv: the film's tip history
+void write_probes(const std::filesystem::path& dir, const driver::Probes& p)
+{
+  auto csv = fmt::output_file((dir / "probes.csv").string());
+  csv.print("{}\n", probes_header);
+  for (std::size_t i = 0; i < p.time.size(); ++i)
+    csv.print("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", p.time[i],
+              p.tip_displacement[i], p.tip_velocity[i], p.light[i],
+              p.photo_moment_x[i], p.photo_work[i]);
+}
+
+/// The statistics of every named wall over the analysis window
+nlohmann::json walls_json(const driver::FluidRunResult& r)
+{
+  using nlohmann::json;
+  json walls = json::object();
+  for (const auto& w : r.walls)
+  {
+    json o;
+    o["drag_coefficient_mean"] = w.drag_coefficient_mean;
+    o["lift_coefficient_mean"] = w.lift_coefficient_mean;
+    o["lift_coefficient_amplitude"] = w.lift_coefficient_amplitude;
+    o["frequency_hz"] = w.frequency_hz ? json(*w.frequency_hz) : json();
+    o["strouhal"] = w.strouhal ? json(*w.strouhal) : json();
+    o["lift_mean"] = w.lift_mean;
+    o["lift_amplitude"] = w.lift_amplitude;
+    walls[w.name] = o;
+  }
+  return walls;
 }
 } // namespace
 
@@ -229,21 +280,7 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
                   r.subiterations[i], r.step_residual[i],
                   r.step_converged[i] ? 1 : 0);
     if (!r.walls.empty())
-    {
-      auto csv = fmt::output_file((dir / "forces.csv").string());
-      csv.print("time_s");
-      for (const auto& w : r.walls)
-        csv.print(",{0}_fx,{0}_fy,{0}_fz,{0}_cd,{0}_cl", w.name);
-      csv.print("\n");
-      for (std::size_t i = 0; i < r.time.size(); ++i)
-      {
-        csv.print("{:.9e}", r.time[i]);
-        for (const auto& w : r.walls)
-          csv.print(",{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}", w.force[i][0],
-                    w.force[i][1], w.force[i][2], w.cd[i], w.cl[i]);
-        csv.print("\n");
-      }
-    }
+      write_forces(dir, r);
   }
   if (r.grid && !r.field.empty())
     write_xdmf(dir, "fluid", *r.grid, r.field);
@@ -273,17 +310,89 @@ void write_run(const std::filesystem::path& dir, const scene::Scene& s,
   write_text(dir / "results.json", results_json(s, r));
   write_text(dir / "scene.toml", scene::to_toml(s));
 
-  const auto& p = r.probes;
-  auto csv = fmt::output_file((dir / "probes.csv").string());
-  csv.print("{}\n", probes_header);
-  for (std::size_t i = 0; i < p.time.size(); ++i)
-    csv.print("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", p.time[i],
-              p.tip_displacement[i], p.tip_velocity[i], p.light[i],
-              p.photo_moment_x[i], p.photo_work[i]);
+  write_probes(dir, r.probes);
+}
+
+void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
+                       const driver::CoupledRunResult& r)
+{
+  using nlohmann::json;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  LCEFSI_CHECK(!ec, "cannot create output folder {}: {}", dir.string(),
+               ec.message());
+  // the film's keys, then the coupling's and the fluid's
+  json j = json::parse(results_json(s, r.film));
+  const auto& fr = r.fluid;
+  j["completed"] = r.completed;
+  if (!r.completed)
+    j["failure"] = r.failure;
+  j["coupling"] = scene::to_string(s.effects.coupling);
+  j["acceleration"]
+      = s.effects.coupling == scene::Coupling::Strong
+            ? json(coupling::to_string(s.coupling.iteration.acceleration))
+            : json(nullptr);
+  j["coupling_iterations_mean"] = r.coupling_iterations_mean;
+  j["coupling_iterations_max"] = r.coupling_iterations_max;
+  j["coupling_unconverged_steps"] = r.coupling_unconverged_steps;
+  j["fluid_subiterations_mean"] = r.fluid_subiterations_mean;
+  j["fluid_unconverged_steps"] = r.fluid_unconverged_steps;
+  j["interface"] = {{"node_rows", r.interface_nodes},
+                    {"face_rows", r.interface_faces},
+                    {"plate_unknowns", r.film.plate_unknowns}};
+  j["fluid_work_j"] = r.fluid_work_j;
+  j["photo_work_j"] = r.photo_work_j;
+  j["film_energy_change_j"] = r.film_energy_change_j;
+  j["cells"] = fr.cells;
+  j["density_kg_m3"] = fr.density;
+  j["viscosity_pa_s"] = fr.viscosity;
+  j["beta_m2_s2"] = fr.beta;
+  j["velocity_scale_m_s"] = fr.velocity_scale;
+  j["reynolds"] = fr.reynolds;
+  j["reference_length_m"] = fr.reference_length;
+  j["mesh_motion"] = scene::to_string(s.effects.mesh_motion);
+  if (!fr.mesh_iterations.empty())
+  {
+    double sum = 0.0;
+    for (int it : fr.mesh_iterations)
+      sum += it;
+    j["mesh_iterations_mean"] = sum / fr.mesh_iterations.size();
+    j["mesh_iterations_max"] = *std::max_element(fr.mesh_iterations.begin(),
+                                                 fr.mesh_iterations.end());
+    j["mesh_unconverged_updates"] = fr.mesh_unconverged;
+  }
+  const auto& q = fr.grid_quality_worst;
+  j["grid_quality"] = {{"min_volume_m3", q.min_volume},
+                       {"max_skewness", q.max_skewness},
+                       {"max_aspect_ratio_change", q.max_aspect_change}};
+  j["walls"] = walls_json(fr);
+  j["time_s"] = fr.time.empty() ? 0.0 : fr.time.back();
+  write_text(dir / "results.json", j.dump(2) + "\n");
+  write_text(dir / "scene.toml", scene::to_toml(s));
+  write_probes(dir, r.film.probes);
+  if (!fr.walls.empty())
+    write_forces(dir, fr);
+  {
+    auto csv = fmt::output_file((dir / "coupling.csv").string());
+    csv.print("{}\n", coupling_header);
+    for (std::size_t i = 0; i < r.steps.size(); ++i)
+    {
+      const auto& c = r.steps[i];
+      csv.print("{},{:.9e},{},{:.6e},{:.6e},{},{},{},{:.9e},{:.9e}\n", i + 1,
+                c.time, c.iterations, c.residual, c.relative_residual,
+                c.converged ? 1 : 0, c.fluid_subiterations,
+                c.fluid_converged ? 1 : 0, c.fluid_work, c.film_energy);
+    }
+  }
+  if (fr.grid && !fr.field.empty())
+    write_xdmf(dir, "fluid", *fr.grid, fr.field);
 }
 
 std::vector<std::string> planned_outputs(const scene::Scene& s)
 {
+  if (s.effects.fluid && s.effects.structure)
+    return {"results.json", "probes.csv", "scene.toml", "coupling.csv",
+            "forces.csv",   "fluid.xdmf", "fluid.h5",   "tip.png"};
   if (!(s.effects.fluid && !s.effects.structure))
     // tip.png is drawn by scripts/plot_tip.py from probes.csv
     return {"results.json", "probes.csv", "scene.toml", "tip.png"};

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "driver/coupled.h"
 #include "driver/run.h"
 #include "scene/Scene.h"
 
@@ -23,6 +24,18 @@ void write_fluid_run(const std::filesystem::path& dir,
                      const scene::Scene& scene,
                      const driver::FluidRunResult& result);
 
+/// @brief Write results.json, probes.csv, coupling.csv, forces.csv, the
+/// fluid field and scene.toml of a coupled run into dir (created); a run
+/// that stopped early says completed: false and keeps its histories.
+/// @note Call on one rank only.
+void write_coupled_run(const std::filesystem::path& dir,
+                       const scene::Scene& scene,
+                       const driver::CoupledRunResult& result);
+/// Column header of coupling.csv
+inline constexpr const char* coupling_header
+    = "step,time_s,coupling_iterations,residual_m,relative_residual,"
+      "converged,fluid_subiterations,fluid_converged,fluid_work_j,"
+      "film_energy_j";
 /// @return results.json text of a run
 std::string results_json(const scene::Scene& scene,
                          const driver::RunResult& result);

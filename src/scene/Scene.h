@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "coupling/CouplingParameters.h"
 #include "photo/schedule.h"
 
 #include <array>
@@ -334,6 +335,25 @@ struct FluidSceneParameters
   FluidMotion motion;
 };
 
+/// The fluid-structure coupling of a film in a fluid ([coupling]): which
+/// body of the grid the film is, and the partitioned iteration of a step
+/// (docs/theory.md, "Partitioned coupling").
+struct CouplingSceneParameters
+{
+  /// The [[fluid.body]] of type "plate" that is the film ("" = the only
+  /// plate body); its corner at min is the film's clamped corner (0, 0)
+  std::string wall;
+  /// Acceleration, relaxation, tolerances, iteration limit and IQN-ILS's
+  /// columns, reuse and filter
+  coupling::CouplingParameters iteration{};
+  /// The first iterate of a step: the interface displacement extrapolated
+  /// from the last accepted steps at this order (0: the last, 1: linear,
+  /// 2: quadratic)
+  int predictor_order = 1;
+  /// A step whose coupling misses its tolerance within max_iterations
+  UnconvergedStep on_unconverged_step = UnconvergedStep::Stop;
+};
+
 /// A straight sampling line: `points` points from `from` to `to` [m].
 struct LineProbe
 {
@@ -383,6 +403,7 @@ struct Scene
   Effects effects;
   TimeParameters time;
   MeshMotionParameters mesh_motion;
+  CouplingSceneParameters coupling;
   OutputParameters output;
   /// Every key in table order, with its value and where it came from
   std::vector<ResolvedKey> resolved;

@@ -410,6 +410,15 @@ const Choices<Coupling> couplings = {{"strong", Coupling::Strong},
                                      {"one_way", Coupling::OneWay},
                                      {"none", Coupling::None}};
 
+const Choices<coupling::AccelerationKind> accelerations
+    = {{"iqn-ils", coupling::AccelerationKind::IqnIls},
+       {"aitken", coupling::AccelerationKind::Aitken},
+       {"constant", coupling::AccelerationKind::Constant}};
+const Choices<coupling::QrFilter> qr_filters
+    = {{"qr2", coupling::QrFilter::Qr2},
+       {"qr1", coupling::QrFilter::Qr1},
+       {"none", coupling::QrFilter::None}};
+
 const Choices<FluidGridType> grid_types
     = {{"box", FluidGridType::Box},
        {"perturbed_box", FluidGridType::PerturbedBox},
@@ -913,6 +922,69 @@ std::vector<KeySpec> make_specs()
       [](Draft& d, Coupling c) { d.given.coupling = c; },
       [](const Draft& d) { return d.given.coupling.value_or(Coupling::None); },
       "fluid-structure coupling"));
+  // [coupling]
+  k.push_back(
+      name_key("coupling.wall", LCEFSI_REF(coupling.wall),
+               "the plate body of [[fluid.body]] that is the film (\"\" "
+               "= the only plate body)"));
+  k.push_back(enum_key<coupling::AccelerationKind>(
+      "coupling.acceleration", accelerations,
+      [](Draft& d, coupling::AccelerationKind a)
+      { d.scene.coupling.iteration.acceleration = a; },
+      [](const Draft& d) { return d.scene.coupling.iteration.acceleration; },
+      "strong: acceleration of the coupling iterations (Degroote et al. 2009; "
+      "Kuettler and Wall 2008)"));
+  k.push_back(real_key("coupling.relaxation",
+                       LCEFSI_REF(coupling.iteration.initial_relaxation), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 2.0},
+                       "strong: relaxation factor of every iteration "
+                       "(constant) or of a step's first (iqn-ils)"));
+  k.push_back(real_key("coupling.aitken_initial_relaxation",
+                       LCEFSI_REF(coupling.iteration.aitken_initial_omega), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 2.0},
+                       "aitken: the first step's first relaxation factor"));
+  k.push_back(real_key("coupling.tolerance",
+                       LCEFSI_REF(coupling.iteration.rtol), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 1.0},
+                       "strong: a step converges when |x~ - x| <= tolerance "
+                       "|x~| (interface displacements)"));
+  k.push_back(real_key("coupling.absolute_tolerance",
+                       LCEFSI_REF(coupling.iteration.atol), "m",
+                       Bounds{Bounds::Kind::NonNegative, 0.0, 0.0},
+                       "strong: ... or when |x~ - x| <= this (the floor of an "
+                       "interface at rest)"));
+  k.push_back(int_key("coupling.max_iterations",
+                      LCEFSI_REF(coupling.iteration.max_iterations), 1, 10000,
+                      "strong: coupling iterations per time step, at most"));
+  k.push_back(int_key("coupling.max_columns",
+                      LCEFSI_REF(coupling.iteration.max_columns), 1, 10000,
+                      "iqn-ils: secant columns kept, at most"));
+  k.push_back(int_key("coupling.reuse_steps",
+                      LCEFSI_REF(coupling.iteration.reuse_steps), 0, 1000,
+                      "iqn-ils: time steps whose secant columns are reused"));
+  k.push_back(enum_key<coupling::QrFilter>(
+      "coupling.filter", qr_filters,
+      [](Draft& d, coupling::QrFilter f)
+      { d.scene.coupling.iteration.filter = f; },
+      [](const Draft& d) { return d.scene.coupling.iteration.filter; },
+      "iqn-ils: filter of nearly dependent secant columns (preCICE's QR1, "
+      "QR2)"));
+  k.push_back(real_key("coupling.filter_epsilon",
+                       LCEFSI_REF(coupling.iteration.filter_epsilon), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 1.0},
+                       "iqn-ils: the filter's threshold"));
+  k.push_back(int_key("coupling.predictor_order",
+                      LCEFSI_REF(coupling.predictor_order), 0, 2,
+                      "first iterate of a step: the interface displacement "
+                      "extrapolated at this order (0 last, 1 linear, 2 "
+                      "quadratic)"));
+  k.push_back(enum_key<UnconvergedStep>(
+      "coupling.on_unconverged_step", unconverged_steps,
+      [](Draft& d, UnconvergedStep u)
+      { d.scene.coupling.on_unconverged_step = u; },
+      [](const Draft& d) { return d.scene.coupling.on_unconverged_step; },
+      "strong: a step short of its coupling tolerance stops the run or "
+      "warns"));
   // [time]
   k.push_back(real_key("mesh_motion.tolerance",
                        LCEFSI_REF(mesh_motion.tolerance), "", positive,
@@ -1220,13 +1292,6 @@ void resolve_effects(Draft& d, const std::string& where,
         "{}: key 'effects.light' = true needs a film (effects.structure = "
         "true): light acts on the film only",
         where));
-  if (e.fluid && e.structure)
-    errors.push_back(fmt::format(
-        "{}: a fluid together with a flexible film (effects.fluid = true, "
-        "effects.structure = true) is not available in this version of "
-        "lcefsi; allowed: a film in vacuum (no [fluid] table) or a flow "
-        "past rigid walls (effects.structure = false)",
-        where));
   if (!e.structure && !e.fluid)
     errors.push_back(fmt::format(
         "{}: key 'effects.structure' = false with no fluid leaves nothing to "
@@ -1382,6 +1447,72 @@ void size_checks(const Scene& s, const std::string& where,
 }
 
 /// Checks between keys, after every key has been read.
+/// A film in a fluid: a time-dependent flow, the film one plate body of the
+/// grid with the film's size, its normal along z and its clamp at min x.
+void film_in_fluid_checks(const Scene& s, const std::string& where,
+                          std::vector<std::string>& errors)
+{
+  if (s.fluid.mode != FluidMode::Unsteady)
+    errors.push_back(fmt::format(
+        "{}: key 'fluid.mode' = \"steady\" with a flexible film: a coupled "
+        "run steps in time; allowed: \"unsteady\"",
+        where));
+  if (!s.fluid.motion.wall.empty())
+    errors.push_back(fmt::format(
+        "{}: key 'fluid.motion.wall' = \"{}\": a prescribed wall motion and a "
+        "flexible film cannot share the grid's mover; allowed: no "
+        "[fluid.motion] with a film",
+        where, s.fluid.motion.wall));
+  std::vector<const FluidBody*> plates;
+  for (const FluidBody& b : s.fluid.bodies)
+    if (b.type == FluidBodyType::Plate
+        && (s.coupling.wall.empty() || b.name == s.coupling.wall))
+      plates.push_back(&b);
+  if (plates.size() != 1)
+  {
+    std::string names;
+    for (const FluidBody& b : s.fluid.bodies)
+      if (b.type == FluidBodyType::Plate)
+        names += (names.empty() ? "'" : ", '") + b.name + "'";
+    errors.push_back(
+        s.coupling.wall.empty()
+            ? fmt::format("{}: a flexible film in a fluid is a [[fluid.body]] "
+                          "of type \"plate\": found {} plate bodies ({}); "
+                          "allowed: one, or name the film's with coupling.wall",
+                          where, plates.size(), names.empty() ? "none" : names)
+            : fmt::format("{}: key 'coupling.wall' = \"{}\" names no plate "
+                          "body; allowed: {}",
+                          where, s.coupling.wall,
+                          names.empty() ? "none here" : names));
+    return;
+  }
+  const FluidBody& b = *plates.front();
+  const bool two_d = s.fluid.grid.cells[1] == 1;
+  if (b.min[2] != b.max[2])
+    errors.push_back(fmt::format(
+        "{}: key 'fluid.body' (body '{}'): the film's plate must be normal to "
+        "z (min[2] = max[2]), its length along x from its clamp at min[0] "
+        "and its width along y; found min {} m, max {} m",
+        where, b.name, array_text(b.min), array_text(b.max)));
+  const double length = b.max[0] - b.min[0];
+  if (std::abs(length - s.film.length) > 1e-9 * s.film.length)
+    errors.push_back(fmt::format(
+        "{}: key 'film.length' = {} m but the film's plate body '{}' is {} m "
+        "long along x (max[0] - min[0]); allowed: the same length",
+        where, s.film.length, b.name, length));
+  const double width = two_d ? s.fluid.grid.length[1] : b.max[1] - b.min[1];
+  if (std::abs(width - s.film.width) > 1e-9 * s.film.width)
+    errors.push_back(fmt::format(
+        fmt::runtime(
+            two_d
+                ? "{}: key 'film.width' = {} m but a 2-D scene's film spans "
+                  "the "
+                  "grid: fluid.grid.length[1] = {} m; allowed: the same width"
+                : "{}: key 'film.width' = {} m but the film's plate body is {} "
+                  "m wide along y (max[1] - min[1]); allowed: the same width"),
+        where, s.film.width, width));
+}
+
 void cross_checks(Draft& d, const std::string& where,
                   const std::set<std::string>& given,
                   const std::filesystem::path& base,
@@ -1526,6 +1657,8 @@ void cross_checks(Draft& d, const std::string& where,
           "{}: key 'fluid.boundary.{}.name' = \"{}\" names a {} face; only "
           "walls have forces (allowed: type = \"wall\", or no name)",
           where, face_names[f], fb[f].name, to_string(fb[f].type)));
+  if (s.effects.fluid && s.effects.structure)
+    film_in_fluid_checks(s, where, errors);
   if (const FluidMotion& mo = s.fluid.motion; !mo.wall.empty())
   {
     bool found = false;
@@ -2047,6 +2180,103 @@ photo::LightSchedule light_schedule(const Scene& scene, double frequency)
   return s;
 }
 
+/// The coupling lines of `lcefsi check`: scheme, acceleration, tolerances,
+/// interface size and estimated cost.
+std::string describe_coupling(const Scene& scene)
+{
+  const auto& c = scene.coupling;
+  const auto& it = c.iteration;
+  const auto& g = scene.fluid.grid;
+  std::string out;
+  const char* scheme = "";
+  switch (scene.effects.coupling)
+  {
+  case Coupling::Strong:
+    scheme = "strong: block Gauss-Seidel iterations of each step (fluid, "
+             "then film) to the tolerance";
+    break;
+  case Coupling::Weak:
+    scheme = "weak: one exchange a step (staggered, explicit)";
+    break;
+  case Coupling::OneWay:
+    scheme = "one_way: the gas follows the film, the film feels no gas";
+    break;
+  case Coupling::None:
+    scheme = "none";
+    break;
+  }
+  out += fmt::format("  coupling               {}\n", scheme);
+  if (scene.effects.coupling == Coupling::Strong)
+  {
+    std::string acc = to_string(it.acceleration);
+    if (it.acceleration == coupling::AccelerationKind::Constant)
+      acc += fmt::format(", relaxation {}", it.initial_relaxation);
+    else if (it.acceleration == coupling::AccelerationKind::Aitken)
+      acc += fmt::format(", first relaxation {}", it.aitken_initial_omega);
+    else
+      acc += fmt::format(", first relaxation {}, at most {} columns, "
+                         "reuse of {} steps, filter {} ({})",
+                         it.initial_relaxation, it.max_columns, it.reuse_steps,
+                         to_string(it.filter), it.filter_epsilon);
+    out += fmt::format(
+        "                         acceleration {}\n"
+        "                         tolerance |x~ - x| <= {} |x~| or <= {} m, "
+        "at most {} iterations a step ({} when short)\n",
+        acc, it.rtol, it.atol, it.max_iterations,
+        c.on_unconverged_step == UnconvergedStep::Stop ? "stop" : "warn");
+  }
+  static constexpr std::array<const char*, 3> predictors
+      = {"the last step's", "linear extrapolation", "quadratic extrapolation"};
+  out += fmt::format("                         predictor: {} interface "
+                     "displacement\n",
+                     predictors[c.predictor_order]);
+  // the interface on a uniform grid (the body is snapped to grid lines)
+  for (const FluidBody& b : scene.fluid.bodies)
+  {
+    if (b.type != FluidBodyType::Plate || !(c.wall.empty() || b.name == c.wall))
+      continue;
+    const bool two_d = g.cells[1] == 1;
+    const long nx
+        = std::lround((b.max[0] - b.min[0]) * g.cells[0] / g.length[0]);
+    const long ny
+        = two_d ? 1
+                : std::lround((b.max[1] - b.min[1]) * g.cells[1] / g.length[1]);
+    const auto& n = scene.plate.elements;
+    const long unknowns = scene.plate.model == PlateModel::Spline
+                              ? static_cast<long>(n[0] + 1) * (n[1] + 3)
+                              : static_cast<long>(scene.plate.degree * n[0] + 1)
+                                    * (scene.plate.degree * n[1] + 1);
+    out += fmt::format(
+        "  interface              the film is plate body '{}': {} {} and {} "
+        "faces{}, {} plate unknowns{}\n",
+        b.name, two_d ? nx + 1 : (nx + 1) * (ny + 1),
+        two_d ? "stations along its length (2-D: width means)" : "nodes",
+        nx * ny,
+        g.clustering == std::array<double, 3>{0.0, 0.0, 0.0}
+            ? ""
+            : " (uniform-grid estimate)",
+        unknowns,
+        scene.plate.model == PlateModel::Fe && !scene.plate.mesh.empty()
+            ? " (rectangle estimate)"
+            : "");
+    break;
+  }
+  // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
+  const double us = g.cells[1] == 1 ? 1.8 : 2.3;
+  const double cells
+      = static_cast<double>(g.cells[0]) * g.cells[1] * g.cells[2];
+  const long steps
+      = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
+  const int iterations = scene.effects.coupling == Coupling::Strong ? 5 : 1;
+  out += fmt::format(
+      "  estimated cost         {:.3g} s: {} steps x {} coupling iterations "
+      "(an assumed mean) x {} fluid sub-iterations at most x {:.3g} ms a "
+      "sub-iteration\n",
+      1e-6 * us * cells * steps * iterations * scene.fluid.subiterations, steps,
+      iterations, scene.fluid.subiterations, 1e-3 * us * cells);
+  return out;
+}
+
 std::string describe(const Scene& scene)
 {
   std::string out = fmt::format("scene {}\n", scene.file.string());
@@ -2194,6 +2424,8 @@ std::string describe(const Scene& scene)
                          1e-6 * us * cells * steps * scene.fluid.subiterations);
     }
   }
+  if (e.fluid && e.structure)
+    out += describe_coupling(scene);
   if (e.structure)
   {
     const auto& n = scene.plate.elements;

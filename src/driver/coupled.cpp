@@ -1,0 +1,564 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "driver/coupled.h"
+#include "common/Timer.h"
+#include "common/error.h"
+#include "common/log.h"
+#include "common/petsc.h"
+#include "common/signal.h"
+#include "coupling/InterfaceMap.h"
+#include "coupling/interface_vector.h"
+#include "coupling/iterate.h"
+#include "driver/fluid_setup.h"
+#include "fluid/FluidSolver.h"
+#include "mesh_motion/MeshMover.h"
+#include "photo/photostrain.h"
+#include "plate/Plate.h"
+#include "plate/modes.h"
+#include "time/Newmark.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <numbers>
+
+namespace lcefsi::driver
+{
+using namespace lcefsi::scene;
+
+namespace
+{
+using dolfinx::la::petsc::Vector;
+
+Vector wrap(Vec v)
+{
+  return Vector(v, false);
+}
+
+double dot(Vec a, Vec b)
+{
+  PetscScalar s;
+  LCEFSI_PETSC_CHECK(VecDot(a, b, &s));
+  return s;
+}
+
+/// x^T A y
+double form(Mat a, Vec x, Vec y, Vec work)
+{
+  LCEFSI_PETSC_CHECK(MatMult(a, y, work));
+  return dot(x, work);
+}
+
+/// The extrapolated interface displacement of the next step from the last
+/// accepted ones (newest first), at order p or less when fewer are known:
+/// 0: d_n; 1: 2 d_n - d_(n-1); 2: 3 d_n - 3 d_(n-1) + d_(n-2)
+Eigen::VectorXd predict(const std::deque<Eigen::VectorXd>& d, int p)
+{
+  const int order = std::min<int>(p, static_cast<int>(d.size()) - 1);
+  switch (order)
+  {
+  case 1:
+    return 2.0 * d[0] - d[1];
+  case 2:
+    return 3.0 * d[0] - 3.0 * d[1] + d[2];
+  default:
+    return d[0];
+  }
+}
+
+/// The film's plate body among the scene's fluid bodies, as snapped
+const fluid::InternalWall& film_wall(const Scene& s,
+                                     const fluid::FluidParameters& p)
+{
+  for (const auto& w : p.internal_walls)
+    for (const FluidBody& b : s.fluid.bodies)
+      if (b.type == FluidBodyType::Plate && b.name == w.name
+          && (s.coupling.wall.empty() || b.name == s.coupling.wall))
+        return w;
+  throw Error(fmt::format("{}: no plate body is the film", s.file.string()));
+}
+} // namespace
+
+CoupledRunResult run_coupled(const Scene& s)
+{
+  LCEFSI_CHECK(s.effects.fluid && s.effects.structure
+                   && s.effects.coupling != Coupling::None,
+               "{}: run_coupled needs a fluid, a flexible film and a "
+               "coupling",
+               s.file.string());
+  CoupledRunResult res;
+  RunResult& film = res.film;
+  FluidRunResult& fr = res.fluid;
+  Timer total, t_setup, t_fluid, t_plate, t_mesh;
+  total.start();
+  t_setup.start();
+
+  // the fluid, its film wall moving with the grid
+  FluidSetup setup = fluid_setup(s);
+  fluid::FluidParameters& p = setup.p;
+  for (auto& w : p.internal_walls)
+    if (w.name == film_wall(s, p).name)
+      w.moving = true;
+  const fluid::InternalWall wall = film_wall(s, p);
+  fr.unsteady = fr.moving = true;
+  fr.density = p.density;
+  fr.viscosity = p.viscosity;
+  fr.beta = p.beta;
+  fr.velocity_scale = p.velocity_scale;
+  fr.reference_length = fluid_reference_length(s);
+  fr.reynolds
+      = fr.velocity_scale * fr.reference_length * fr.density / fr.viscosity;
+
+  // the film
+  auto plate = make_plate(s);
+  film.plate_unknowns = plate->size();
+  const auto tips = plate->tip_points();
+  const plate::Point tip = tips[tips.size() / 2];
+
+  // where the film lies on the grid: its clamp corner is the wall's first
+  // node, as snapped
+  coupling::InterfaceSurface surface;
+  surface.direction = wall.direction;
+  surface.index = wall.index;
+  surface.range = wall.range;
+  surface.span = setup.cells[1] == 1;
+  {
+    std::array<std::int64_t, 3> c{};
+    c[wall.direction] = wall.index;
+    c[(wall.direction + 1) % 3] = wall.range[0][0];
+    c[(wall.direction + 2) % 3] = wall.range[1][0];
+    surface.origin = setup.nodes(c[0], c[1], c[2]);
+    // the snapped wall must be the film's length (and width in 3-D)
+    std::array<std::int64_t, 3> e = c;
+    e[(wall.direction + 1) % 3] = wall.range[0][1];
+    e[(wall.direction + 2) % 3] = wall.range[1][1];
+    const auto x0 = surface.origin, x1 = setup.nodes(e[0], e[1], e[2]);
+    const auto [length, width] = plate->extent();
+    const int a1 = (wall.direction + 1) % 3, a2 = (wall.direction + 2) % 3;
+    LCEFSI_CHECK(std::abs(x1[a1] - x0[a1] - length) <= 1e-6 * length
+                     && (surface.span
+                         || std::abs(x1[a2] - x0[a2] - width) <= 1e-6 * width),
+                 "{}: the film's plate body '{}' lies on the grid lines from "
+                 "({:.6g}, {:.6g}) m to ({:.6g}, {:.6g}) m, not on the film's "
+                 "{} m x {} m (film.length, film.width); allowed: a body on "
+                 "grid lines (refine fluid.grid.cells or move the body)",
+                 s.file.string(), wall.name, x0[a1], x0[a2], x1[a1], x1[a2],
+                 length, width);
+  }
+  const coupling::InterfaceMap map(*plate, surface, setup.nodes);
+  res.interface_nodes = map.nodes();
+  res.interface_faces = map.faces();
+
+  // the mover of the film's grid surface
+  mesh_motion::MovingSurface ms;
+  ms.direction = wall.direction;
+  ms.index = wall.index;
+  for (int t = 0; t < 2; ++t)
+    ms.range[t] = {wall.range[t][0], wall.range[t][1]};
+  std::unique_ptr<mesh_motion::MeshMover> mover;
+  if (s.effects.mesh_motion == MeshMotion::Asmrm)
+  {
+    mesh_motion::AsmrmParameters ap;
+    ap.tolerance = s.mesh_motion.tolerance;
+    ap.max_iterations = s.mesh_motion.max_iterations;
+    ap.wall_layers = s.mesh_motion.wall_layers;
+    ap.slide = s.mesh_motion.slide;
+    mover = mesh_motion::make_asmrm_mover(setup.nodes, setup.cells,
+                                          setup.periodic, ms, ap);
+  }
+  else
+    mover = mesh_motion::make_algebraic_mover(setup.nodes, setup.cells,
+                                              setup.periodic, ms);
+
+  auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, setup.cells,
+                                            setup.periodic, setup.nodes);
+  fr.cells = grid->size();
+  fr.grid_quality_worst = grid->quality();
+  fluid::FluidSolver solver(grid, p);
+  log::info("coupled: {} x {} x {} cells, Re {:.6g}, film '{}' on {} node "
+            "and {} face rows, {} plate unknowns, coupling {}",
+            setup.cells[0], setup.cells[1], setup.cells[2], fr.reynolds,
+            wall.name, map.nodes(), map.faces(), plate->size(),
+            to_string(s.effects.coupling));
+
+  // the light's photo-moment load and the film's modes
+  Vector f_photo = wrap(plate->create_vector());
+  const auto& fl = s.film;
+  const auto moment
+      = photo::resultants({fl.youngs_modulus, fl.poisson_ratio},
+                          photo::profile_moments(fl.thickness,
+                                                 s.light.absorption_depth,
+                                                 s.light.surface_strain),
+                          s.light.polarization_angle)
+            .moment;
+  if (s.effects.light)
+    plate->photo_moment_load(moment, f_photo.vec());
+  const auto modes = plate::natural_modes(*plate, s.plate.modes);
+  for (const auto& m : modes)
+    film.modes_hz.push_back(m.frequency);
+  film.damping_ratio_mode1 = s.effects.structural_damping
+                                 ? 0.5 * s.film.damping * modes[0].omega
+                                 : 0.0;
+  film.light_frequency_hz = s.light.frequency.value_or(modes[0].frequency);
+  const photo::LightSchedule light = light_schedule(s, film.light_frequency_hz);
+  auto light_at
+      = [&](double t) { return s.effects.light ? light.value(t) : 0.0; };
+
+  // the film's integrator, from rest under the light of t = 0
+  time::NewmarkParameters np;
+  np.beta = s.time.newmark_beta;
+  np.gamma = s.time.newmark_gamma;
+  if (s.time.scheme == TimeScheme::GeneralizedAlpha)
+    np = time::NewmarkParameters::generalized_alpha(s.time.rho_infinity);
+  time::Newmark integrator(plate->mass(), plate->damping(), plate->stiffness(),
+                           np);
+  Vector u0 = wrap(plate->create_vector()), v0 = wrap(plate->create_vector());
+  Vector f = wrap(plate->create_vector()),
+         f_fluid = wrap(plate->create_vector());
+  Vector f_fluid_prev = wrap(plate->create_vector());
+  Vector u_prev = wrap(plate->create_vector()),
+         work = wrap(plate->create_vector());
+  LCEFSI_PETSC_CHECK(VecCopy(f_photo.vec(), f.vec()));
+  LCEFSI_PETSC_CHECK(VecScale(f.vec(), light_at(0.0)));
+  integrator.initialize(u0.vec(), v0.vec(), f.vec());
+
+  const std::array<plate::Point, 1> probe = {tip};
+  dolfinx::la::petsc::Matrix h_tip(plate->evaluation_matrix(probe), false);
+  Vec w_tip;
+  LCEFSI_PETSC_CHECK(MatCreateVecs(h_tip.mat(), nullptr, &w_tip));
+  Vector w_tip_owner(w_tip, false);
+  auto at_tip = [&](Vec w)
+  {
+    LCEFSI_PETSC_CHECK(MatMult(h_tip.mat(), w, w_tip));
+    PetscScalar value;
+    LCEFSI_PETSC_CHECK(VecSum(w_tip, &value));
+    return static_cast<double>(value);
+  };
+  auto energy = [&]
+  {
+    return 0.5 * form(plate->mass(), integrator.v(), integrator.v(), work.vec())
+           + 0.5
+                 * form(plate->stiffness(), integrator.u(), integrator.u(),
+                        work.vec());
+  };
+  const double energy0 = energy();
+  Probes& pr = film.probes;
+  double photo_work = 0.0, fluid_work = 0.0;
+  auto record = [&](double t)
+  {
+    pr.time.push_back(t);
+    pr.tip_displacement.push_back(at_tip(integrator.u()));
+    pr.tip_velocity.push_back(at_tip(integrator.v()));
+    pr.light.push_back(light_at(t));
+    pr.photo_moment_x.push_back(light_at(t) * moment[0]);
+    pr.photo_work.push_back(photo_work);
+  };
+  record(0.0);
+  t_setup.stop();
+
+  // one coupling iteration: the grid to the interface displacement x, the
+  // fluid's step on it, its face loads to the film, the film's step: the
+  // film's interface displacement x~ (C1)
+  const double dt = s.time.dt;
+  const long n_steps
+      = static_cast<long>(std::ceil(s.time.end / dt - 1e-9 /* round-off */));
+  fluid::DualTimeParameters dp;
+  dp.rtol = s.fluid.subiteration_tolerance;
+  dp.atol = s.fluid.absolute_tolerance;
+  dp.extrapolate = s.fluid.extrapolate;
+  long n = 1; // the step being solved
+  int evaluations = 0, subiterations = 0;
+  fluid::StepResult last_fluid;
+  double t_next = 0.0;
+  auto move_and_solve_fluid = [&](const Eigen::VectorXd& x)
+  {
+    t_mesh.start();
+    mesh_motion::MoveResult mr;
+    const fluid::NodeFunction nodes = mover->move(map.motion(x), &mr);
+    if (mover->name() == "asmrm")
+    {
+      fr.mesh_iterations.push_back(mr.iterations);
+      if (!mr.converged)
+      {
+        ++fr.mesh_unconverged;
+        const std::string msg = fmt::format(
+            "mesh motion at time step {} (t = {:.6g} s), coupling iteration "
+            "{}: ASMRM did not converge in {} iterations, last node update "
+            "{:.3e} of the local spacing (mesh_motion.tolerance {:.1e})",
+            n, t_next, evaluations + 1, mr.iterations, mr.change,
+            s.mesh_motion.tolerance);
+        if (s.mesh_motion.on_unconverged == UnconvergedStep::Stop)
+          throw Divergence(msg
+                           + "; raise mesh_motion.max_iterations or "
+                             "mesh_motion.tolerance, or set "
+                             "mesh_motion.on_unconverged = \"warn\"");
+        log::warn("{}", msg);
+      }
+    }
+    solver.move_grid(nodes);
+    t_mesh.stop();
+    t_fluid.start();
+    dp.warm_start = evaluations > 0;
+    last_fluid = solver.solve_step(dt, dp);
+    t_fluid.stop();
+    ++evaluations;
+    subiterations += last_fluid.subiterations;
+  };
+  auto fluid_load = [&]
+  {
+    const auto faces = solver.wall_face_forces(wall.name);
+    map.plate_load(map.face_normal_forces(faces, MPI_COMM_WORLD),
+                   f_fluid.vec());
+  };
+  auto solve_plate = [&](bool with_fluid)
+  {
+    t_plate.start();
+    LCEFSI_PETSC_CHECK(VecCopy(f_photo.vec(), f.vec()));
+    LCEFSI_PETSC_CHECK(VecScale(f.vec(), light_at(t_next)));
+    if (with_fluid)
+      LCEFSI_PETSC_CHECK(VecAXPY(f.vec(), 1.0, f_fluid.vec()));
+    const int it = integrator.solve_step(dt, f.vec());
+    film.newton_iterations_max = std::max(film.newton_iterations_max, it);
+    film.newton_residual_max
+        = std::max(film.newton_residual_max, integrator.last_residual());
+    t_plate.stop();
+    return map.node_displacements(integrator.u());
+  };
+  const coupling::FixedPointMap fluid_then_film = [&](const Eigen::VectorXd& x)
+  {
+    move_and_solve_fluid(x);
+    fluid_load();
+    return solve_plate(true);
+  };
+
+  std::unique_ptr<coupling::Acceleration> acceleration;
+  if (s.effects.coupling == Coupling::Strong)
+    acceleration
+        = coupling::make_acceleration(s.coupling.iteration, MPI_COMM_SELF);
+  std::deque<Eigen::VectorXd> history = {Eigen::VectorXd::Zero(map.nodes())};
+  auto last_report = std::chrono::steady_clock::now();
+  solver.start_unsteady(0.0);
+  try
+  {
+    for (; n <= n_steps; ++n)
+    {
+      t_next = n * dt;
+      evaluations = subiterations = 0;
+      dp.max_subiterations
+          = n <= s.fluid.startup_steps
+                ? std::max(s.fluid.subiterations, s.fluid.startup_subiterations)
+                : s.fluid.subiterations;
+      LCEFSI_PETSC_CHECK(VecCopy(integrator.u(), u_prev.vec()));
+      LCEFSI_PETSC_CHECK(VecCopy(f_fluid.vec(), f_fluid_prev.vec()));
+      const double photo_before = dot(f_photo.vec(), integrator.u());
+      CouplingStep cs;
+      cs.time = t_next;
+      Eigen::VectorXd x;
+      const Eigen::VectorXd x0 = predict(history, s.coupling.predictor_order);
+      switch (s.effects.coupling)
+      {
+      case Coupling::OneWay:
+      {
+        // the film alone, then the gas it moves
+        x = solve_plate(false);
+        move_and_solve_fluid(x);
+        fluid_load(); // reported, not applied
+        cs.iterations = 1;
+        break;
+      }
+      case Coupling::Weak:
+      {
+        x = fluid_then_film(x0);
+        cs.iterations = 1;
+        cs.residual = coupling::norm(x - x0, MPI_COMM_SELF);
+        break;
+      }
+      case Coupling::Strong:
+      default:
+      {
+        coupling::IterationResult it;
+        try
+        {
+          it = coupling::iterate(fluid_then_film, x0, *acceleration,
+                                 s.coupling.iteration, MPI_COMM_SELF);
+        }
+        catch (const Divergence& e)
+        {
+          throw Divergence(fmt::format("coupling: time step {} (t = {:.6g} "
+                                       "s): {}",
+                                       n, t_next, e.what()));
+        }
+        x = it.x;
+        cs.iterations = it.iterations;
+        cs.residual = it.residuals.back();
+        cs.converged = it.converged;
+        break;
+      }
+      }
+      const double xn = coupling::norm(x, MPI_COMM_SELF);
+      cs.relative_residual = xn > 0.0 ? cs.residual / xn : 0.0;
+      cs.fluid_subiterations = subiterations;
+      cs.fluid_converged = last_fluid.converged;
+      if (!cs.converged)
+      {
+        ++res.coupling_unconverged_steps;
+        const std::string msg = fmt::format(
+            "coupling: time step {} (t = {:.6g} s) missed its tolerance after "
+            "{} iterations: residual {:.3e} m, {:.3e} of |x~| (coupling."
+            "tolerance {:.1e}, absolute {:.1e} m)",
+            n, t_next, cs.iterations, cs.residual, cs.relative_residual,
+            s.coupling.iteration.rtol, s.coupling.iteration.atol);
+        if (s.coupling.on_unconverged_step == UnconvergedStep::Stop)
+          throw Divergence(msg
+                           + "; raise coupling.max_iterations or "
+                             "coupling.tolerance, or set "
+                             "coupling.on_unconverged_step = \"warn\"");
+        log::warn("{}", msg);
+      }
+      if (!last_fluid.converged)
+      {
+        ++res.fluid_unconverged_steps;
+        const std::string msg = fmt::format(
+            "fluid: time step {} (t = {:.6g} s) missed its tolerance after {} "
+            "sub-iterations (last coupling iteration): residual {:.3e} m/s^2, "
+            "drop {:.2e} of {:.1e} asked, worst cell ({}, {}, {})",
+            n, t_next, last_fluid.subiterations, last_fluid.residual_max,
+            last_fluid.residual_drop, dp.rtol, last_fluid.worst_cell[0],
+            last_fluid.worst_cell[1], last_fluid.worst_cell[2]);
+        if (s.fluid.on_unconverged_step == UnconvergedStep::Stop)
+          throw Divergence(msg
+                           + "; raise fluid.subiterations (or, in the "
+                             "first fluid.startup_steps steps, "
+                             "fluid.startup_subiterations) or "
+                             "fluid.subiteration_tolerance, or set "
+                             "fluid.on_unconverged_step = \"warn\"");
+        log::warn("{}", msg);
+      }
+      // keep the step
+      solver.accept_step();
+      integrator.accept_step();
+      history.push_front(x);
+      if (history.size() > 3)
+        history.pop_back();
+      // work of the loads on the film over the step (trapezoid in time):
+      // Newmark's average acceleration makes the energy change equal it
+      LCEFSI_PETSC_CHECK(VecAYPX(u_prev.vec(), -1.0, integrator.u()));
+      if (s.effects.coupling != Coupling::OneWay)
+        fluid_work += 0.5
+                      * (dot(f_fluid_prev.vec(), u_prev.vec())
+                         + dot(f_fluid.vec(), u_prev.vec()));
+      const double photo_after = dot(f_photo.vec(), integrator.u());
+      photo_work += 0.5 * (light_at(t_next - dt) + light_at(t_next))
+                    * (photo_after - photo_before);
+      cs.fluid_work = fluid_work;
+      cs.film_energy = energy();
+      res.steps.push_back(cs);
+      record(t_next);
+      fr.time.push_back(t_next);
+      fr.subiterations.push_back(subiterations);
+      fr.step_residual.push_back(last_fluid.residual_max);
+      fr.step_converged.push_back(last_fluid.converged);
+      fr.iterations += subiterations;
+      fr.residual = last_fluid.residual;
+      record_wall_forces(s, solver, fr);
+      const fluid::GridQuality q = solver.grid().quality();
+      auto& w = fr.grid_quality_worst;
+      w.min_volume = std::min(w.min_volume, q.min_volume);
+      w.max_skewness = std::max(w.max_skewness, q.max_skewness);
+      w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
+      if (std::chrono::steady_clock::now() - last_report
+          > std::chrono::seconds(5))
+      {
+        last_report = std::chrono::steady_clock::now();
+        log::info("coupled: step {} of {}, t = {:.6g} s, {} coupling "
+                  "iterations (residual {:.2e}), {} fluid sub-iterations, tip "
+                  "{:.4e} m",
+                  n, n_steps, t_next, cs.iterations, cs.relative_residual,
+                  subiterations, pr.tip_displacement.back());
+      }
+    }
+  }
+  catch (const Divergence& e)
+  {
+    // keep the histories so far; the caller writes them and says
+    // completed: false
+    res.completed = false;
+    res.failure = e.what();
+    log::error("{}", e.what());
+  }
+  film.steps = static_cast<long>(res.steps.size());
+  fr.converged = res.fluid_unconverged_steps == 0;
+  res.fluid_work_j = fluid_work;
+  res.photo_work_j = photo_work;
+  res.film_energy_change_j
+      = res.steps.empty() ? 0.0 : res.steps.back().film_energy - energy0;
+
+  // statistics over the second half of the run
+  if (!res.steps.empty())
+  {
+    double sum_it = 0.0, sum_sub = 0.0;
+    for (const auto& c : res.steps)
+    {
+      sum_it += c.iterations;
+      sum_sub += c.fluid_subiterations;
+      res.coupling_iterations_max
+          = std::max(res.coupling_iterations_max, c.iterations);
+    }
+    res.coupling_iterations_mean = sum_it / res.steps.size();
+    res.fluid_subiterations_mean = sum_sub / res.steps.size();
+    const double t1 = pr.time.back(), t0 = 0.5 * t1;
+    film.steady_window_s = {t0, t1};
+    fr.analysis_window_s = {t0, t1};
+    const auto [lo, hi] = signal::range(pr.time, pr.tip_displacement, t0, t1);
+    film.tip_half_swing_m = film.tip_amplitude_m = 0.5 * (hi - lo);
+    film.tip_mean_m = 0.5 * (hi + lo);
+    if (hi > lo)
+      film.period_s = signal::crossing_period(pr.time, pr.tip_displacement,
+                                              film.tip_mean_m, t0, t1);
+    if (!film.period_s)
+      film.not_computed["period_s"] = fmt::format(
+          "the tip crosses its mean upwards fewer than twice in the window "
+          "[{:.4g}, {:.4g}] s",
+          t0, t1);
+    for (auto& wl : fr.walls)
+    {
+      double sd = 0.0, sl = 0.0;
+      int m = 0;
+      for (std::size_t i = 0; i < fr.time.size(); ++i)
+        if (fr.time[i] >= t0)
+        {
+          sd += wl.cd[i];
+          sl += wl.cl[i];
+          ++m;
+        }
+      wl.drag_coefficient_mean = m ? sd / m : 0.0;
+      wl.lift_coefficient_mean = m ? sl / m : 0.0;
+      const auto [l0, l1] = signal::range(fr.time, wl.cl, t0, t1);
+      wl.lift_coefficient_amplitude = 0.5 * (l1 - l0);
+      wl.lift_mean = wl.lift_coefficient_mean * wl.q_ref;
+      wl.lift_amplitude = wl.lift_coefficient_amplitude * wl.q_ref;
+      if (wl.lift_coefficient_amplitude > 1e-6)
+        if (const auto per = signal::crossing_period(
+                fr.time, wl.cl, wl.lift_coefficient_mean, t0, t1))
+        {
+          wl.frequency_hz = 1.0 / *per;
+          wl.strouhal
+              = *wl.frequency_hz * fr.reference_length / fr.velocity_scale;
+        }
+    }
+  }
+  for (const char* k : {"phase_lag_rad", "photo_work_per_cycle_j"})
+    film.not_computed[k] = "not computed for a film in a fluid in this version";
+  fr.grid = grid;
+  fr.field = solver.gather();
+  total.stop();
+  film.wall_time_s = {{"setup", t_setup.seconds()},
+                      {"fluid", t_fluid.seconds()},
+                      {"plate", t_plate.seconds()},
+                      {"mesh_motion", t_mesh.seconds()},
+                      {"total", total.seconds()}};
+  fr.wall_time_s = film.wall_time_s;
+  return res;
+}
+
+} // namespace lcefsi::driver

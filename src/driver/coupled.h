@@ -1,0 +1,71 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "driver/run.h"
+
+#include <string>
+#include <vector>
+
+namespace lcefsi::driver
+{
+
+/// One time step of a coupled run.
+struct CouplingStep
+{
+  /// Time at the end of the step [s]
+  double time = 0.0;
+  /// Coupling iterations (fluid-then-film solves) of the step
+  int iterations = 0;
+  /// ||x~ - x||_2 of the last iteration [m] (interface displacements)
+  double residual = 0.0;
+  /// ... over ||x~||_2 [-] (0 for an interface at rest)
+  double relative_residual = 0.0;
+  bool converged = true;
+  /// Fluid pseudo-time sub-iterations of all the step's iterations, and
+  /// whether the last fluid solve met its tolerance
+  int fluid_subiterations = 0;
+  bool fluid_converged = true;
+  /// Work done by the fluid on the film up to the end of the step [J]
+  double fluid_work = 0.0;
+  /// The film's energy (kinetic + strain) at the end of the step [J]
+  double film_energy = 0.0;
+};
+
+/// Outcome of a coupled run: a film in a fluid.
+struct CoupledRunResult
+{
+  /// The film: modes, tip probes and their statistics over the window
+  RunResult film;
+  /// The fluid: cells, force history of every named wall, grid quality,
+  /// mesh-mover iterations
+  FluidRunResult fluid;
+  std::vector<CouplingStep> steps;
+  /// Over the steps taken
+  double coupling_iterations_mean = 0.0;
+  int coupling_iterations_max = 0;
+  double fluid_subiterations_mean = 0.0;
+  long coupling_unconverged_steps = 0, fluid_unconverged_steps = 0;
+  /// The interface: node rows and face rows (stations in 2-D)
+  std::int64_t interface_nodes = 0, interface_faces = 0;
+  /// Work of the fluid and of the light on the film over the run [J], and
+  /// the film's energy change; with Newmark's average acceleration and no
+  /// structural damping the change is their sum to round-off
+  double fluid_work_j = 0.0, photo_work_j = 0.0, film_energy_change_j = 0.0;
+  /// false when the run stopped early (diverged, or a step short of a
+  /// tolerance with on_unconverged_step = "stop"); `failure` says why. The
+  /// histories up to the failure are kept
+  bool completed = true;
+  std::string failure;
+};
+
+/// @brief Run a film in a fluid: the scene's coupling (strong, weak or
+/// one_way) of the plate, the fluid and the mesh mover through the
+/// interface map, step by step (docs/theory.md, "Partitioned coupling").
+/// A numerical failure ends the run with completed = false and the
+/// histories so far.
+/// @throws lcefsi::Error on a scene the fluid grid cannot hold
+/// @note Collective on MPI_COMM_WORLD
+CoupledRunResult run_coupled(const Scene& scene);
+
+} // namespace lcefsi::driver
