@@ -1255,6 +1255,9 @@ void leaves(const toml::table& t, const std::string& prefix,
   }
 }
 
+void film_in_fluid_checks(const Scene& s, const std::string& where,
+                          std::vector<std::string>& errors);
+
 /// Derive the effects from the given switches and the scene; report
 /// contradictions.
 void resolve_effects(Draft& d, const std::string& where,
@@ -1347,6 +1350,8 @@ void resolve_effects(Draft& d, const std::string& where,
         "{}: key 'effects.coupling' = \"none\" with a fluid and a flexible "
         "structure; allowed: \"strong\", \"weak\", \"one_way\"",
         where));
+  if (fsi)
+    film_in_fluid_checks(s, where, errors);
 }
 
 /// The largest step count a scene may ask for: beyond it a run would take
@@ -1657,8 +1662,6 @@ void cross_checks(Draft& d, const std::string& where,
           "{}: key 'fluid.boundary.{}.name' = \"{}\" names a {} face; only "
           "walls have forces (allowed: type = \"wall\", or no name)",
           where, face_names[f], fb[f].name, to_string(fb[f].type)));
-  if (s.effects.fluid && s.effects.structure)
-    film_in_fluid_checks(s, where, errors);
   if (const FluidMotion& mo = s.fluid.motion; !mo.wall.empty())
   {
     bool found = false;

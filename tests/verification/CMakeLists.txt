@@ -10,7 +10,8 @@ add_executable(verification_tests
   test_fluid_cavity.cpp
   test_fluid_unsteady.cpp
   test_fluid_moving.cpp
-  test_interface_map.cpp)
+  test_interface_map.cpp
+  test_coupled_run.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
 target_compile_definitions(verification_tests PRIVATE
   LCEFSI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
@@ -26,6 +27,8 @@ lcefsi_add_test(NAME verification_interface_map LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Coupling*/InterfaceMap*:CouplingInterfaceMap.*)
 lcefsi_add_test(NAME verification_interface_map_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Coupling*/InterfaceMap*:CouplingInterfaceMap.* NP 2)
+lcefsi_add_test(NAME verification_coupled_run LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRun.*)
 lcefsi_add_test(NAME verification_newmark LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Newmark.*)
 lcefsi_add_test(NAME verification_film_vacuum LABELS verification

@@ -1,0 +1,192 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [coupling] The coupled run of a film in a fluid: one-way coupling is the
+// film in vacuum exactly (the gas feels the film, not the reverse), the
+// film's energy changes by the work the gas and the light do on it (to
+// round-off, Newmark's average acceleration), and a strongly coupled step
+// meets its tolerance in few iterations.
+#include "driver/coupled.h"
+#include "driver/run.h"
+#include "scene/Scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace lcefsi;
+
+namespace
+{
+// The lit 5 mm film of film_default.toml, 25 steps, in a small 2-D box of
+// air (its width the span).
+const std::string lit_film = R"(
+[film]
+length = 5.0e-3
+width = 1.0e-3
+thickness = 50.0e-6
+[plate]
+elements = [8, 4]
+[light]
+schedule = "sine"
+frequency = "resonance"
+[time]
+dt = 2.0e-5
+end = 5.0e-4
+)";
+
+const std::string air_box = R"(
+[effects]
+coupling = "one_way"
+mesh_motion = "algebraic"
+[fluid]
+mode = "unsteady"
+velocity_scale = 1.0
+reference_length = 0.005
+cfl = 10.0
+subiterations = 60
+on_unconverged_step = "warn"
+[fluid.grid]
+type = "box"
+cells = [20, 1, 20]
+origin = [0.0, 0.0, -0.005]
+length = [0.01, 0.001, 0.01]
+[[fluid.body]]
+name = "film"
+type = "plate"
+min = [0.0, 0.0, 0.0]
+max = [0.005, 0.001, 0.0]
+[fluid.boundary.xmin]
+type = "wall"
+[fluid.boundary.xmax]
+type = "farfield"
+[fluid.boundary.zmin]
+type = "farfield"
+[fluid.boundary.zmax]
+type = "farfield"
+)";
+
+// Wall's flap on the shipped grid of 2.5 mm cells, 6 steps of 5 ms from the
+// impulsive start (on 5 mm cells the AF-ADI stalls at a drop of 1e-2 next
+// to the inlet).
+const std::string flap = R"(
+[film]
+length = 0.04
+width = 0.01
+thickness = 6.0e-4
+density = 100.0
+youngs_modulus = 2.5e5
+poisson_ratio = 0.35
+damping = 0.0
+[plate]
+elements = [8, 2]
+[light]
+schedule = "off"
+[effects]
+coupling = "strong"
+mesh_motion = "algebraic"
+[coupling]
+tolerance = 1e-6
+absolute_tolerance = 1e-12
+[fluid]
+mode = "unsteady"
+density = 1.18
+viscosity = 1.82e-5
+velocity_scale = 0.513
+beta = 2.6
+cfl = 20.0
+subiterations = 60
+subiteration_tolerance = 1e-3
+on_unconverged_step = "warn"
+initial_velocity = [0.513, 0.0, 0.05]
+[fluid.grid]
+type = "box"
+cells = [78, 1, 48]
+length = [0.195, 0.01, 0.12]
+[[fluid.body]]
+name = "square"
+type = "block"
+min = [0.05, 0.0, 0.055]
+max = [0.06, 0.01, 0.065]
+[[fluid.body]]
+name = "flap"
+type = "plate"
+min = [0.06, 0.0, 0.06]
+max = [0.10, 0.01, 0.06]
+[fluid.boundary.xmin]
+type = "inflow"
+velocity = [0.513, 0.0, 0.0]
+[fluid.boundary.xmax]
+type = "outflow"
+[fluid.boundary.zmin]
+type = "symmetry"
+[fluid.boundary.zmax]
+type = "symmetry"
+[time]
+dt = 5.0e-3
+end = 0.03
+)";
+} // namespace
+
+// One-way coupling: the film feels no gas, so its tip history is the film
+// in vacuum's, the same arithmetic step by step (to round-off), while the
+// gas moves with it.
+TEST(CoupledRun, OneWayFilmIsTheFilmInVacuum)
+{
+  const auto vacuum
+      = driver::run(scene::load_from_string(lit_film, "film.toml"));
+  const auto coupled = driver::run_coupled(
+      scene::load_from_string(lit_film + air_box, "film_air.toml"));
+  ASSERT_TRUE(coupled.completed) << coupled.failure;
+  const auto& a = vacuum.probes.tip_displacement;
+  const auto& b = coupled.film.probes.tip_displacement;
+  ASSERT_EQ(a.size(), b.size());
+  double peak = 0.0;
+  for (double w : a)
+    peak = std::max(peak, std::abs(w));
+  ASSERT_GT(peak, 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(a[i], b[i], 1e-12 * peak) << "step " << i;
+  // the gas was moved: a load on the film it did not receive
+  EXPECT_EQ(coupled.fluid_work_j, 0.0);
+  ASSERT_FALSE(coupled.fluid.walls.empty());
+  double lift = 0.0;
+  for (const auto& f : coupled.fluid.walls.front().force)
+    lift = std::max(lift, std::abs(f[2]));
+  EXPECT_GT(lift, 0.0);
+}
+
+// The flap driven by the flow: every step converges to its tolerance in a
+// handful of iterations, and the film's energy changes by exactly the work
+// of the loads applied to it, (f_n + f_(n+1)) / 2 . (u_(n+1) - u_n) summed
+// (average acceleration conserves the discrete energy of a free undamped
+// plate: the balance holds to round-off, 1e-9 relative here).
+TEST(CoupledRun, FlapEnergyIsTheFluidsWork)
+{
+  const auto r = driver::run_coupled(scene::load_from_string(flap, "flap.toml"));
+  ASSERT_TRUE(r.completed) << r.failure;
+  ASSERT_EQ(r.steps.size(), 6u);
+  EXPECT_EQ(r.coupling_unconverged_steps, 0);
+  EXPECT_LE(r.coupling_iterations_max, 12);
+  EXPECT_GT(std::abs(r.fluid_work_j), 0.0);
+  EXPECT_NEAR(r.film_energy_change_j, r.fluid_work_j + r.photo_work_j,
+              1e-9 * std::abs(r.fluid_work_j));
+  for (const auto& c : r.steps)
+    EXPECT_TRUE(c.converged) << "t = " << c.time;
+}
+
+// A plate body shorter than the film is refused before any work, naming it.
+TEST(CoupledRun, FilmLongerThanItsBodyIsRefused)
+{
+  try
+  {
+    scene::load_from_string(flap, "flap.toml", {"film.length=0.05"});
+    FAIL() << "accepted a film longer than its body";
+  }
+  catch (const std::exception& e)
+  {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("film.length"), std::string::npos) << m;
+    EXPECT_NE(m.find("flap"), std::string::npos) << m;
+  }
+}
