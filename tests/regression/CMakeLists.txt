@@ -18,6 +18,21 @@ set_tests_properties(regression_film_fe_mpi_same_answer PROPERTIES
   LABELS "regression;mpi" PROCESSORS 2
   ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-7")
 
+# Wall's flap, coupled, on 2 ranks: the film's tip and the fluid's work on
+# it as on 1 rank, to the tolerances the steps are solved to. The ADI lines
+# cut at the subdomain boundary change the fluid's iterates, not its
+# converged answer: at a fluid drop of 1e-3 the two runs differ by 0.2-1.4 %,
+# at 1e-6 by 3e-5; 1e-5 (3 steps) is asked here, compared at 1e-3.
+add_test(NAME regression_flap_mpi_same_answer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_answer.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/wall_flap.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/flap_mpi --set time.end=0.015
+          --set fluid.subiteration_tolerance=1e-5 --set coupling.tolerance=1e-7
+          --set fluid.startup_subiterations=1000)
+set_tests_properties(regression_flap_mpi_same_answer PROPERTIES
+  LABELS "regression;mpi" PROCESSORS 2
+  ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-3;LCEFSI_KEYS=modes_hz tip_amplitude_m tip_mean_m fluid_work_j")
+
 # The converged cavity on 2 ranks equals the 1-rank result: residual drop
 # 1e-12 so that both are converged far below the 1e-8 asked here.
 add_test(NAME regression_cavity_mpi_same_answer
