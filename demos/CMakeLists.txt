@@ -1,9 +1,14 @@
 # One executable per geometry; each runs with no arguments and is smoke-tested.
+# The scene is <name>/<name>.toml beside the source, or SCENE <file>.
 function(lcefsi_add_demo name)
+  cmake_parse_arguments(DEMO "" "SCENE" "" ${ARGN})
+  if(NOT DEMO_SCENE)
+    set(DEMO_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.toml)
+  endif()
   add_executable(demo_${name} ${name}/main.cpp)
   target_link_libraries(demo_${name} PRIVATE lcefsi::lcefsi CLI11::CLI11)
   target_compile_definitions(demo_${name} PRIVATE
-    LCEFSI_DEMO_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/${name}/${name}.toml")
+    LCEFSI_DEMO_SCENE="${DEMO_SCENE}")
   if(BUILD_TESTING)
     add_test(NAME demo_${name}_smoke
       COMMAND demo_${name} --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_${name})
@@ -13,6 +18,8 @@ function(lcefsi_add_demo name)
 endfunction()
 
 lcefsi_add_demo(film_vacuum)
+# Wall's elastic flap: the shipped scene itself (scenes/wall_flap.toml)
+lcefsi_add_demo(wall_flap SCENE ${PROJECT_SOURCE_DIR}/scenes/wall_flap.toml)
 
 # Spline against FE plate: one executable per film outline, one source.
 foreach(geometry film square tapered)

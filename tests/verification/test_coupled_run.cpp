@@ -163,7 +163,8 @@ TEST(CoupledRun, OneWayFilmIsTheFilmInVacuum)
 // plate: the balance holds to round-off, 1e-9 relative here).
 TEST(CoupledRun, FlapEnergyIsTheFluidsWork)
 {
-  const auto r = driver::run_coupled(scene::load_from_string(flap, "flap.toml"));
+  const auto r
+      = driver::run_coupled(scene::load_from_string(flap, "flap.toml"));
   ASSERT_TRUE(r.completed) << r.failure;
   ASSERT_EQ(r.steps.size(), 6u);
   EXPECT_EQ(r.coupling_unconverged_steps, 0);
