@@ -11,7 +11,8 @@ namespace lcefsi::coupling
 
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
-                        MPI_Comm comm)
+                        MPI_Comm comm,
+                        const std::function<bool()>& inner_converged)
 {
   validate(p);
   const ConvergenceMeasure measure(p.rtol, p.atol, comm);
@@ -33,11 +34,11 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
             fmt::format("coupling iteration {}: the interface residual is {} "
                         "(not finite)",
                         k + 1, s.residual));
-      if (k > 0 && s.residual >= out.residuals[k - 1])
+      if (k > 0 && s.residual >= out.residuals[k - 1] && !s.converged)
         ++without_decrease;
       else
         without_decrease = 0;
-      if (s.converged)
+      if (s.converged && (!inner_converged || inner_converged()))
       {
         out.converged = true;
         out.x = std::move(x_tilde);

@@ -54,9 +54,14 @@ struct IterationResult
 ///         residual is not finite or has not decreased for
 ///         n_iterations_without_decrease iterations in a row (C9)
 /// @note Collective: every rank takes the same decisions
+/// @param[in] inner_converged If given, a step also needs it to return true
+///            after the map's last evaluation: the interleaved loop, whose
+///            map runs only some of the fluid's sub-iterations, ends a step
+///            when the fluid has converged as well as the interface
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
-                        MPI_Comm comm);
+                        MPI_Comm comm,
+                        const std::function<bool()>& inner_converged = {});
 
 /// @brief iterate() with a fresh acceleration made from p: a single step,
 /// nothing carried over.

@@ -267,6 +267,8 @@ CoupledRunResult run_coupled(const Scene& s)
   dp.atol = s.fluid.absolute_tolerance;
   dp.extrapolate = s.fluid.extrapolate;
   long n = 1; // the step being solved
+  const bool interleaved
+      = s.effects.coupling == Coupling::Strong && s.coupling.interleaved;
   int evaluations = 0, subiterations = 0;
   fluid::StepResult last_fluid;
   double t_next = 0.0;
@@ -299,7 +301,10 @@ CoupledRunResult run_coupled(const Scene& s)
     t_mesh.stop();
     t_fluid.start();
     dp.warm_start = evaluations > 0;
-    last_fluid = solver.solve_step(dt, dp);
+    fluid::DualTimeParameters dq = dp;
+    if (interleaved)
+      dq.max_subiterations = s.coupling.interleaved_subiterations;
+    last_fluid = solver.solve_step(dt, dq);
     t_fluid.stop();
     ++evaluations;
     subiterations += last_fluid.subiterations;
@@ -379,8 +384,21 @@ CoupledRunResult run_coupled(const Scene& s)
         coupling::IterationResult it;
         try
         {
-          it = coupling::iterate(fluid_then_film, x0, *acceleration,
-                                 s.coupling.iteration, MPI_COMM_SELF);
+          if (!interleaved)
+            it = coupling::iterate(fluid_then_film, x0, *acceleration,
+                                   s.coupling.iteration, MPI_COMM_SELF);
+          else
+          {
+            // the fluid's sub-iteration budget of the step bounds the
+            // iterations too
+            coupling::CouplingParameters cp = s.coupling.iteration;
+            const int chunk = s.coupling.interleaved_subiterations;
+            cp.max_iterations = std::max(
+                cp.max_iterations, (dp.max_subiterations + chunk - 1) / chunk);
+            it = coupling::iterate(fluid_then_film, x0, *acceleration, cp,
+                                   MPI_COMM_SELF,
+                                   [&] { return last_fluid.converged; });
+          }
         }
         catch (const Divergence& e)
         {

@@ -352,6 +352,13 @@ struct CouplingSceneParameters
   int predictor_order = 1;
   /// A step whose coupling misses its tolerance within max_iterations
   UnconvergedStep on_unconverged_step = UnconvergedStep::Stop;
+  /// Nested: every coupling iteration solves the fluid's step to its
+  /// sub-iteration tolerance. Interleaved (the seed's single loop): every
+  /// coupling iteration runs `interleaved_subiterations` fluid
+  /// sub-iterations, warm-started, and a step ends when both the interface
+  /// and the fluid meet their tolerances
+  bool interleaved = false;
+  int interleaved_subiterations = 5;
 };
 
 /// A straight sampling line: `points` points from `from` to `to` [m].

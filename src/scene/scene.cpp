@@ -419,6 +419,8 @@ const Choices<coupling::QrFilter> qr_filters
        {"qr1", coupling::QrFilter::Qr1},
        {"none", coupling::QrFilter::None}};
 
+const Choices<bool> loops = {{"nested", false}, {"interleaved", true}};
+
 const Choices<FluidGridType> grid_types
     = {{"box", FluidGridType::Box},
        {"perturbed_box", FluidGridType::PerturbedBox},
@@ -973,6 +975,17 @@ std::vector<KeySpec> make_specs()
                        LCEFSI_REF(coupling.iteration.filter_epsilon), "",
                        Bounds{Bounds::Kind::Open, 0.0, 1.0},
                        "iqn-ils: the filter's threshold"));
+  k.push_back(enum_key<bool>(
+      "coupling.loop", loops,
+      [](Draft& d, bool interleaved) { d.scene.coupling.interleaved = interleaved; },
+      [](const Draft& d) { return d.scene.coupling.interleaved; },
+      "strong: nested (each coupling iteration solves the fluid's step) or "
+      "interleaved (a few fluid sub-iterations per coupling iteration, the "
+      "seed's single loop)"));
+  k.push_back(int_key("coupling.interleaved_subiterations",
+                      LCEFSI_REF(coupling.interleaved_subiterations), 1, 100000,
+                      "interleaved: fluid sub-iterations per coupling "
+                      "iteration"));
   k.push_back(int_key("coupling.predictor_order",
                       LCEFSI_REF(coupling.predictor_order), 0, 2,
                       "first iterate of a step: the interface displacement "
@@ -2227,6 +2240,14 @@ std::string describe_coupling(const Scene& scene)
         "at most {} iterations a step ({} when short)\n",
         acc, it.rtol, it.atol, it.max_iterations,
         c.on_unconverged_step == UnconvergedStep::Stop ? "stop" : "warn");
+    out += c.interleaved
+               ? fmt::format("                         loop: interleaved, {} "
+                             "fluid sub-iterations per coupling iteration "
+                             "until fluid and interface both converge\n",
+                             c.interleaved_subiterations)
+               : std::string("                         loop: nested, every "
+                             "coupling iteration solves the fluid's step to "
+                             "its tolerance\n");
   }
   static constexpr std::array<const char*, 3> predictors
       = {"the last step's", "linear extrapolation", "quadratic extrapolation"};

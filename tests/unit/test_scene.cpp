@@ -189,8 +189,10 @@ TEST(Scene, EffectsFollowTheScene)
 
   auto e = error_of(film, {"light.schedule=off", "effects.light=true"});
   EXPECT_NE(e.find("effects.light"), std::string::npos) << e;
+  // a film in a fluid needs a time-dependent flow and a plate body for it
   e = error_of(film, {"effects.fluid=true"});
-  EXPECT_NE(e.find("effects.fluid"), std::string::npos) << e;
+  EXPECT_NE(e.find("fluid.mode"), std::string::npos) << e;
+  EXPECT_NE(e.find("type \"plate\""), std::string::npos) << e;
   e = error_of(film, {"effects.coupling=strong"});
   EXPECT_NE(e.find("effects.coupling"), std::string::npos) << e;
 }
