@@ -191,3 +191,36 @@ TEST(CoupledRun, FilmLongerThanItsBodyIsRefused)
     EXPECT_NE(m.find("flap"), std::string::npos) << m;
   }
 }
+
+// Added mass: a flap ten times lighter (10 kg/m^3, a mass ratio of about 6)
+// makes plain block Gauss-Seidel (constant relaxation 1) diverge at once,
+// whatever the step (Causin, Gerbeau and Nobile 2005); the run stops at that
+// step with the diagnosis, keeps finite histories up to it and says
+// completed = false. IQN-ILS converges on the same flap.
+TEST(CoupledRun, LightFlapDivergesUnderGaussSeidelNotUnderIqnIls)
+{
+  const std::vector<std::string> light
+      = {"film.density=10", "time.end=0.015", "coupling.max_iterations=60"};
+  auto gs = light;
+  gs.push_back("coupling.acceleration=\"constant\"");
+  gs.push_back("coupling.relaxation=1.0");
+  const auto r = driver::run_coupled(scene::load_from_string(flap, "flap.toml", gs));
+  EXPECT_FALSE(r.completed);
+  EXPECT_NE(r.failure.find("diverges"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("time step 1"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.steps.empty());
+  for (double w : r.film.probes.tip_displacement)
+    EXPECT_TRUE(std::isfinite(w));
+
+  const auto q = driver::run_coupled(scene::load_from_string(flap, "flap.toml", light));
+  EXPECT_TRUE(q.completed) << q.failure;
+  EXPECT_EQ(q.coupling_unconverged_steps, 0);
+
+  // the threshold: at 50 kg/m^3 Gauss-Seidel converges (9 iterations a step
+  // on the shipped flap), at 30 it diverges (README, "Wall's flap")
+  auto heavier = gs;
+  heavier.front() = "film.density=50";
+  const auto h
+      = driver::run_coupled(scene::load_from_string(flap, "flap.toml", heavier));
+  EXPECT_TRUE(h.completed) << h.failure;
+}
