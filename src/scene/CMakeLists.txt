@@ -1,1 +1,1 @@
-target_sources(lcefsi_lib PRIVATE scene.cpp)
+target_sources(lcefsi_lib PRIVATE scene.cpp keys.cpp checks.cpp describe.cpp)

@@ -1,0 +1,329 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+// `lcefsi check`: the resolved scene, the effects and the solvers they call
+// for, with their estimated cost.
+#include "photo/photostrain.h"
+#include "scene/keys.h"
+
+#include <numbers>
+
+namespace lcefsi::scene
+{
+using namespace detail;
+namespace
+{
+/// The coupling lines of `lcefsi check`: scheme, acceleration, tolerances,
+/// interface size and estimated cost.
+std::string describe_coupling(const Scene& scene)
+{
+  const auto& c = scene.coupling;
+  const auto& it = c.iteration;
+  const auto& g = scene.fluid.grid;
+  std::string out;
+  const char* scheme = "";
+  switch (scene.effects.coupling)
+  {
+  case Coupling::Strong:
+    scheme = "strong: block Gauss-Seidel iterations of each step (fluid, "
+             "then film) to the tolerance";
+    break;
+  case Coupling::Weak:
+    scheme = "weak: one exchange a step (staggered, explicit)";
+    break;
+  case Coupling::OneWay:
+    scheme = "one_way: the gas follows the film, the film feels no gas";
+    break;
+  case Coupling::None:
+    scheme = "none";
+    break;
+  }
+  out += fmt::format("  coupling               {}\n", scheme);
+  if (scene.effects.coupling == Coupling::Strong)
+  {
+    std::string acc = to_string(it.acceleration);
+    if (it.acceleration == coupling::AccelerationKind::Constant)
+      acc += fmt::format(", relaxation {}", it.initial_relaxation);
+    else if (it.acceleration == coupling::AccelerationKind::Aitken)
+      acc += fmt::format(", first relaxation {}", it.aitken_initial_omega);
+    else
+      acc += fmt::format(", first relaxation {}, at most {} columns, "
+                         "reuse of {} steps, filter {} ({})",
+                         it.initial_relaxation, it.max_columns, it.reuse_steps,
+                         to_string(it.filter), it.filter_epsilon);
+    out += fmt::format(
+        "                         acceleration {}\n"
+        "                         tolerance |x~ - x| <= {} |x~| or <= {} m, "
+        "at most {} iterations a step ({} when short)\n",
+        acc, it.rtol, it.atol, it.max_iterations,
+        c.on_unconverged_step == UnconvergedStep::Stop ? "stop" : "warn");
+    out += c.interleaved
+               ? fmt::format("                         loop: interleaved, {} "
+                             "fluid sub-iterations per coupling iteration "
+                             "until fluid and interface both converge\n",
+                             c.interleaved_subiterations)
+               : std::string("                         loop: nested, every "
+                             "coupling iteration solves the fluid's step to "
+                             "its tolerance\n");
+  }
+  static constexpr std::array<const char*, 3> predictors
+      = {"the last step's", "linear extrapolation", "quadratic extrapolation"};
+  out += fmt::format("                         predictor: {} interface "
+                     "displacement\n",
+                     predictors[c.predictor_order]);
+  // the interface on a uniform grid (the body is snapped to grid lines)
+  for (const FluidBody& b : scene.fluid.bodies)
+  {
+    if (b.type != FluidBodyType::Plate || !(c.wall.empty() || b.name == c.wall))
+      continue;
+    const bool two_d = g.cells[1] == 1;
+    const long nx
+        = std::lround((b.max[0] - b.min[0]) * g.cells[0] / g.length[0]);
+    const long ny
+        = two_d ? 1
+                : std::lround((b.max[1] - b.min[1]) * g.cells[1] / g.length[1]);
+    const auto& n = scene.plate.elements;
+    const long unknowns = scene.plate.model == PlateModel::Spline
+                              ? static_cast<long>(n[0] + 1) * (n[1] + 3)
+                              : static_cast<long>(scene.plate.degree * n[0] + 1)
+                                    * (scene.plate.degree * n[1] + 1);
+    out += fmt::format(
+        "  interface              the film is plate body '{}': {} {} and {} "
+        "faces{}, {} plate unknowns{}\n",
+        b.name, two_d ? nx + 1 : (nx + 1) * (ny + 1),
+        two_d ? "stations along its length (2-D: width means)" : "nodes",
+        nx * ny,
+        g.clustering == std::array<double, 3>{0.0, 0.0, 0.0}
+            ? ""
+            : " (uniform-grid estimate)",
+        unknowns,
+        scene.plate.model == PlateModel::Fe && !scene.plate.mesh.empty()
+            ? " (rectangle estimate)"
+            : "");
+    break;
+  }
+  // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
+  const double us = g.cells[1] == 1 ? 1.8 : 2.3;
+  const double cells
+      = static_cast<double>(g.cells[0]) * g.cells[1] * g.cells[2];
+  const long steps
+      = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
+  const int iterations = scene.effects.coupling == Coupling::Strong ? 5 : 1;
+  out += fmt::format(
+      "  estimated cost         {:.3g} s: {} steps x {} coupling iterations "
+      "(an assumed mean) x {} fluid sub-iterations at most x {:.3g} ms a "
+      "sub-iteration\n",
+      1e-6 * us * cells * steps * iterations * scene.fluid.subiterations, steps,
+      iterations, scene.fluid.subiterations, 1e-3 * us * cells);
+  return out;
+}
+
+} // namespace
+
+std::string describe(const Scene& scene)
+{
+  std::string out = fmt::format("scene {}\n", scene.file.string());
+  // Only the tables that the scene's effects use (simulate what is called
+  // for); the others are listed by name.
+  const Effects& fx = scene.effects;
+  auto used = [&](const std::string& t)
+  {
+    if (t == "time")
+      return fx.structure
+             || (fx.fluid && scene.fluid.mode == FluidMode::Unsteady);
+    if (t == "film" || t == "plate" || t == "light")
+      return fx.structure;
+    if (t == "fluid" || t == "gas")
+      return fx.fluid;
+    return true;
+  };
+  std::set<std::string> unused;
+  std::string table;
+  for (const ResolvedKey& k : scene.resolved)
+  {
+    const std::string t = k.key.substr(0, k.key.find('.'));
+    if (!used(t) && k.source == Source::Default)
+    {
+      unused.insert(t);
+      continue;
+    }
+    if (t != table)
+    {
+      out += fmt::format("[{}]\n", t);
+      table = t;
+    }
+    out += fmt::format("  {:<22} = {:<14} {:<9} {:<8} {}\n",
+                       k.key.substr(t.size() + 1), k.value, k.unit,
+                       to_string(k.source), k.doc);
+  }
+
+  if (!unused.empty())
+  {
+    std::string names;
+    for (auto& t : unused)
+      names += (names.empty() ? "[" : ", [") + t + "]";
+    out += fmt::format("not used by this scene (defaults not shown): {}\n",
+                       names);
+  }
+  const Effects& e = scene.effects;
+  auto on = [](bool b) { return b ? "on" : "off"; };
+  out += "effects\n";
+  out += fmt::format("  light                  {}\n", on(e.light));
+  out += fmt::format("  fluid                  {}{}\n", on(e.fluid),
+                     e.fluid ? "" : " (a structural run in vacuum)");
+  out += fmt::format("  structure              {}\n", on(e.structure));
+  out += fmt::format("  rarefaction            {}\n", on(e.rarefaction));
+  out += fmt::format("  structural_damping     {}\n", on(e.structural_damping));
+  out += fmt::format("  mesh_motion            {}\n", to_string(e.mesh_motion));
+  out += fmt::format("  coupling               {}\n", to_string(e.coupling));
+
+  // Derived film quantities.
+  const FilmParameters& f = scene.film;
+  if (e.structure)
+  {
+    const double nu = f.poisson_ratio;
+    const double D = f.youngs_modulus * std::pow(f.thickness, 3)
+                     / (12.0 * (1.0 - nu * nu));
+    out += "derived\n";
+    out += fmt::format("  flexural rigidity D    = {:.6g} N m\n", D);
+    out += fmt::format("  areal density rho h    = {:.6g} kg/m^2\n",
+                       f.density * f.thickness);
+    if (e.light)
+    {
+      const LightParameters& l = scene.light;
+      const auto b = photo::dunn_bilayer(f.thickness, l.absorption_depth,
+                                         l.surface_strain);
+      const auto m = photo::resultants(
+          {f.youngs_modulus, nu},
+          photo::profile_moments(f.thickness, l.absorption_depth,
+                                 l.surface_strain),
+          l.polarization_angle);
+      out += fmt::format("  bilayer eps_pl, h1     = {:.6g}, {:.6g} m\n",
+                         b.strain, b.h1);
+      out += fmt::format("  photo-moment M_ph      = ({:.6g}, {:.6g}, {:.6g}) "
+                         "N at full light\n",
+                         m.moment[0], m.moment[1], m.moment[2]);
+    }
+    if (f.thickness > 0.1 * std::min(f.length, f.width))
+      out += fmt::format("  note: h / min(length, width) = {:.3g} > 0.1; the "
+                         "Kirchhoff plate model assumes a thin film\n",
+                         f.thickness / std::min(f.length, f.width));
+  }
+
+  out += "solvers\n";
+  if (e.fluid)
+  {
+    const auto& g = scene.fluid.grid;
+    const double u = fluid_velocity_scale(scene);
+    const double l = fluid_reference_length(scene);
+    const GasState gs = gas_state(scene);
+    out += fmt::format(
+        "  gas                    rho_e {:.6g} kg/m^3 (ideal gas{}), mu_e "
+        "{:.6g} Pa s, Kn {:.4g} (Delta {:.4g} m), rarefaction {}\n",
+        gs.density,
+        scene.fluid.density ? ", not used: fluid.density given" : "",
+        gs.viscosity, gs.knudsen, gs.length,
+        scene.effects.rarefaction ? "on" : "off");
+    out += fmt::format(
+        "  fluid                  artificial-compressibility finite volumes, "
+        "{} x {} x {} cells ({}), AF-ADI\n"
+        "                         rho {:.6g} kg/m^3, mu {:.6g} Pa s, Re "
+        "{:.6g}, "
+        "beta {:.6g} m^2/s^2, CFL {}\n"
+        "                         velocity scale {:.6g} m/s ({})\n",
+        g.cells[0], g.cells[1], g.cells[2],
+        g.cells[1] == 1 ? "2-D, span y" : "3-D", fluid_density(scene),
+        fluid_viscosity(scene),
+        u * l * fluid_density(scene) / fluid_viscosity(scene),
+        fluid_beta(scene), scene.fluid.cfl, u, velocity_scale_source(scene));
+    if (const FluidMotion& mo = scene.fluid.motion; !mo.wall.empty())
+    {
+      const double rho = fluid_density(scene), mu = fluid_viscosity(scene);
+      const double omega = 2.0 * std::numbers::pi * mo.frequency;
+      out += fmt::format(
+          "  wall motion            '{}' displaced by {:.6g} m cos(2 pi "
+          "{:.6g} Hz t) along ({:.3g}, {:.3g}, {:.3g}); grid moved by the {} "
+          "mover; oscillatory Re rho omega L^2 / (4 mu) = {:.6g}\n",
+          mo.wall, mo.amplitude, mo.frequency, mo.direction[0], mo.direction[1],
+          mo.direction[2], to_string(scene.effects.mesh_motion),
+          rho * omega * l * l / (4.0 * mu));
+    }
+    // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
+    const double us = g.cells[1] == 1 ? 1.8 : 2.3;
+    const double cells
+        = static_cast<double>(g.cells[0]) * g.cells[1] * g.cells[2];
+    out += fmt::format("  estimated cost         {:.3g} s per 1000 "
+                       "pseudo-iterations ({} us per cell-iteration)\n",
+                       1e-3 * us * cells, us);
+    if (scene.fluid.mode == FluidMode::Unsteady)
+    {
+      const long steps
+          = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
+      out += fmt::format("  time                   dual time stepping (BDF2), "
+                         "{} steps of {:.6g} s to {:.6g} s, at most {} "
+                         "sub-iterations each: at most {:.3g} s\n",
+                         steps, scene.time.dt, scene.time.end,
+                         scene.fluid.subiterations,
+                         1e-6 * us * cells * steps * scene.fluid.subiterations);
+    }
+  }
+  if (e.fluid && e.structure)
+    out += describe_coupling(scene);
+  if (e.structure)
+  {
+    const auto& n = scene.plate.elements;
+    if (scene.plate.model == PlateModel::Spline)
+      out += fmt::format("  plate                  cubic B-spline, {} x {} "
+                         "intervals, {} unknowns\n",
+                         n[0], n[1], (n[0] + 1) * (n[1] + 3));
+    else if (!scene.plate.mesh.empty())
+      out += fmt::format(
+          "  plate                  finite elements of degree {} "
+          "(C0 interior penalty) on {}\n",
+          scene.plate.degree, scene.plate.mesh.string());
+    else
+    {
+      // a structured rectangle: (k n_x + 1)(k n_y + 1) Lagrange nodes
+      const int k = scene.plate.degree;
+      out += fmt::format("  plate                  finite elements {}{} (C0 "
+                         "interior penalty), {} x {} rectangle, {} unknowns\n",
+                         scene.plate.quadrilaterals ? "Q" : "P", k, n[0], n[1],
+                         (k * n[0] + 1) * (k * n[1] + 1));
+    }
+    if (scene.time.scheme == TimeScheme::GeneralizedAlpha)
+      out += fmt::format("  time                   generalised-alpha (Chung "
+                         "and Hulbert), rho_infinity {}\n",
+                         scene.time.rho_infinity);
+    else if (scene.time.newmark_beta == 0.25 && scene.time.newmark_gamma == 0.5)
+      out += "  time                   Newmark (average acceleration)\n";
+    else
+      out += fmt::format(
+          "  time                   Newmark, beta {}, gamma {}\n",
+          scene.time.newmark_beta, scene.time.newmark_gamma);
+    const long steps
+        = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
+    out += fmt::format("  steps                  {} of {:.6g} s to {:.6g} s\n",
+                       steps, scene.time.dt, scene.time.end);
+    if (scene.plate.model == PlateModel::Spline)
+    {
+      // Newmark step time measured by bench/bench_plate (one core):
+      // 0.031, 0.12, 0.80, 6.3 ms at 99, 323, 1155, 4355 unknowns;
+      // interpolated log-log.
+      constexpr std::array<double, 4> bn = {99, 323, 1155, 4355};
+      constexpr std::array<double, 4> bt
+          = {0.031e-3, 0.123e-3, 0.80e-3, 6.31e-3};
+      const double un = static_cast<double>(n[0] + 1) * (n[1] + 3);
+      int m = 0;
+      while (m < 2 && un > bn[m + 1])
+        ++m;
+      const double slope
+          = std::log(bt[m + 1] / bt[m]) / std::log(bn[m + 1] / bn[m]);
+      const double t_step = bt[m] * std::pow(un / bn[m], slope);
+      out += fmt::format("  estimated cost         {:.3g} s of time stepping "
+                         "(bench_plate timings)\n",
+                         steps * t_step);
+    }
+  }
+  return out;
+}
+
+} // namespace lcefsi::scene
