@@ -19,12 +19,23 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
   IterationResult out;
   Eigen::VectorXd x = x0;
   int without_decrease = 0;
+  // interleaved: whether the inner solve had converged by the last map
+  bool inner = !inner_converged;
   try
   {
     for (int k = 0; k < p.max_iterations; ++k)
     {
       Eigen::VectorXd x_tilde = map(x);
       const ConvergenceStatus s = measure.measure(x, x_tilde);
+      if (!inner && inner_converged())
+      {
+        // the secant pairs so far came from a map still moving with the
+        // inner solve: drop them (the pairs of earlier steps stay) and
+        // start the acceleration again, with its first relaxation
+        inner = true;
+        acceleration.end_step(StepOutcome::Unconverged);
+        without_decrease = 0;
+      }
       out.iterations = k + 1;
       out.residuals.push_back(s.residual);
       // the norm is reduced, so every rank sees the same value and throws
@@ -34,11 +45,11 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
             fmt::format("coupling iteration {}: the interface residual is {} "
                         "(not finite)",
                         k + 1, s.residual));
-      if (k > 0 && s.residual >= out.residuals[k - 1] && !s.converged)
+      if (k > 0 && s.residual >= out.residuals[k - 1] && !s.converged && inner)
         ++without_decrease;
       else
         without_decrease = 0;
-      if (s.converged && (!inner_converged || inner_converged()))
+      if (s.converged && inner)
       {
         out.converged = true;
         out.x = std::move(x_tilde);
@@ -48,8 +59,10 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
         throw Divergence(fmt::format(
             "coupling iteration {}: the interface residual {:.3e} has not "
             "decreased for {} iterations in a row (from {:.3e} at iteration "
-            "{}): the coupling iteration diverges; use a smaller relaxation, "
-            "Aitken or IQN-ILS",
+            "{}): the coupling iteration diverges, or stalls at the noise "
+            "of inexact solves; use a smaller relaxation, Aitken or "
+            "IQN-ILS, or a coupling tolerance the fluid's sub-iteration "
+            "tolerance can reach",
             k + 1, s.residual, without_decrease,
             out.residuals[k - without_decrease], k + 1 - without_decrease));
       if (k + 1 == p.max_iterations)

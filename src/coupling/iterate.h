@@ -57,7 +57,10 @@ struct IterationResult
 /// @param[in] inner_converged If given, a step also needs it to return true
 ///            after the map's last evaluation: the interleaved loop, whose
 ///            map runs only some of the fluid's sub-iterations, ends a step
-///            when the fluid has converged as well as the interface
+///            when the fluid has converged as well as the interface. The
+///            secant pairs gathered before the inner solve first converged
+///            are dropped then (the acceleration restarts), and (C9) counts
+///            only from there
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm,

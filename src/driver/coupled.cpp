@@ -389,12 +389,11 @@ CoupledRunResult run_coupled(const Scene& s)
                                    s.coupling.iteration, MPI_COMM_SELF);
           else
           {
-            // the fluid's sub-iteration budget of the step bounds the
-            // iterations too
+            // the fluid's sub-iteration budget of the step over the chunk,
+            // and then the coupling's own limit
             coupling::CouplingParameters cp = s.coupling.iteration;
             const int chunk = s.coupling.interleaved_subiterations;
-            cp.max_iterations = std::max(
-                cp.max_iterations, (dp.max_subiterations + chunk - 1) / chunk);
+            cp.max_iterations += (dp.max_subiterations + chunk - 1) / chunk;
             it = coupling::iterate(fluid_then_film, x0, *acceleration, cp,
                                    MPI_COMM_SELF,
                                    [&] { return last_fluid.converged; });
@@ -410,6 +409,14 @@ CoupledRunResult run_coupled(const Scene& s)
         cs.iterations = it.iterations;
         cs.residual = it.residuals.back();
         cs.converged = it.converged;
+        // interleaved: an interface that met (C8) while the fluid used up its
+        // budget is the fluid's miss (its own on_unconverged_step decides)
+        if (interleaved && !it.converged && !last_fluid.converged)
+        {
+          const double xt = coupling::norm(it.x, MPI_COMM_SELF);
+          cs.converged = cs.residual <= s.coupling.iteration.rtol * xt
+                         || cs.residual <= s.coupling.iteration.atol;
+        }
         break;
       }
       }

@@ -357,8 +357,10 @@ struct CouplingSceneParameters
   /// coupling iteration runs `interleaved_subiterations` fluid
   /// sub-iterations, warm-started, and a step ends when both the interface
   /// and the fluid meet their tolerances
-  bool interleaved = false;
-  int interleaved_subiterations = 5;
+  /// (Interleaved, 10: on Wall's flap 68 fluid sub-iterations a step
+  /// against 107 nested, the tip amplitude within 1 %; bench/flap_coupling.sh)
+  bool interleaved = true;
+  int interleaved_subiterations = 10;
 };
 
 /// A straight sampling line: `points` points from `from` to `to` [m].
