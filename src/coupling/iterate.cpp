@@ -27,14 +27,15 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
     {
       Eigen::VectorXd x_tilde = map(x);
       const ConvergenceStatus s = measure.measure(x, x_tilde);
+      bool restarted = false;
       if (!inner && inner_converged())
       {
+        restarted = true;
         // the secant pairs so far came from a map still moving with the
         // inner solve: drop them (the pairs of earlier steps stay) and
         // start the acceleration again, with its first relaxation
         inner = true;
         acceleration.end_step(StepOutcome::Unconverged);
-        without_decrease = 0;
       }
       out.iterations = k + 1;
       out.residuals.push_back(s.residual);
@@ -45,7 +46,8 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
             fmt::format("coupling iteration {}: the interface residual is {} "
                         "(not finite)",
                         k + 1, s.residual));
-      if (k > 0 && s.residual >= out.residuals[k - 1] && !s.converged && inner)
+      if (k > 0 && !restarted && s.residual >= out.residuals[k - 1]
+          && !s.converged)
         ++without_decrease;
       else
         without_decrease = 0;

@@ -59,8 +59,8 @@ struct IterationResult
 ///            map runs only some of the fluid's sub-iterations, ends a step
 ///            when the fluid has converged as well as the interface. The
 ///            secant pairs gathered before the inner solve first converged
-///            are dropped then (the acceleration restarts), and (C9) counts
-///            only from there
+///            are dropped then (the acceleration restarts), and (C9)
+///            counts afresh from there
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm,

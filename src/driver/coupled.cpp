@@ -510,6 +510,10 @@ CoupledRunResult run_coupled(const Scene& s)
     res.completed = false;
     res.failure = e.what();
     log::error("{}", e.what());
+    // back to the last accepted step: its fields are finite, the failed
+    // trial's need not be
+    solver.reject_step();
+    integrator.reject_step();
   }
   film.steps = static_cast<long>(res.steps.size());
   fr.converged = res.fluid_unconverged_steps == 0;
