@@ -5,6 +5,7 @@
 #include "coupling/ConvergenceMeasure.h"
 
 #include <cmath>
+#include <limits>
 
 namespace lcefsi::coupling
 {
@@ -19,6 +20,7 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
   IterationResult out;
   Eigen::VectorXd x = x0;
   int without_decrease = 0;
+  double smallest = std::numeric_limits<double>::infinity();
   // interleaved: whether the inner solve had converged by the last map
   bool inner = !inner_converged;
   try
@@ -46,7 +48,18 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
             fmt::format("coupling iteration {}: the interface residual is {} "
                         "(not finite)",
                         k + 1, s.residual));
-      if (k > 0 && !restarted && s.residual >= out.residuals[k - 1]
+      // before the inner solve converged the map still moves: no count of
+      // iterations without decrease, only a growth by phase1_growth over
+      // the step's smallest residual
+      smallest = std::min(smallest, s.residual);
+      if (!inner && s.residual > phase1_growth * smallest)
+        throw Divergence(fmt::format(
+            "coupling iteration {}: the interface residual {:.3e} grew to "
+            "{:.0f} times its smallest {:.3e} of the step while the fluid "
+            "was converging: the coupling iteration diverges; use a smaller "
+            "relaxation, Aitken or IQN-ILS",
+            k + 1, s.residual, s.residual / smallest, smallest));
+      if (inner && k > 0 && !restarted && s.residual >= out.residuals[k - 1]
           && !s.converged)
         ++without_decrease;
       else

@@ -13,6 +13,13 @@
 namespace lcefsi::coupling
 {
 
+/// Interleaved loop: before the inner solve converges, a residual this many
+/// times the step's smallest is divergence (C9 counts only after it: the
+/// map still moves with the inner solve, and IQN-ILS's residual may rise for
+/// a few iterations, 9 times on the flap at a fluid drop of 1e-5; Gauss-Seidel
+/// on a flap ten times too light grows 6 times an iteration)
+inline constexpr double phase1_growth = 100.0;
+
 /// One fluid solve followed by one structure solve: the interface state x
 /// the fluid is given -> the structure's answer x̃ [unit of x] (C1).
 /// Collective on the interface communicator.
@@ -60,7 +67,7 @@ struct IterationResult
 ///            when the fluid has converged as well as the interface. The
 ///            secant pairs gathered before the inner solve first converged
 ///            are dropped then (the acceleration restarts), and (C9)
-///            counts afresh from there
+///            counts from there; before, phase1_growth guards
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm,

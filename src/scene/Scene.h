@@ -357,9 +357,12 @@ struct CouplingSceneParameters
   /// coupling iteration runs `interleaved_subiterations` fluid
   /// sub-iterations, warm-started, and a step ends when both the interface
   /// and the fluid meet their tolerances
-  /// (Interleaved, 10: on Wall's flap 68 fluid sub-iterations a step
-  /// against 107 nested, the tip amplitude within 1 %; bench/flap_coupling.sh)
-  bool interleaved = true;
+  /// Nested is the default: interleaved is cheaper on Wall's flap at the
+  /// shipped tolerances (68 against 107 fluid sub-iterations a step, the tip
+  /// amplitude within 1 %, bench/flap_coupling.sh), but a diverging coupling
+  /// can blow the fluid up before the interface residual shows it, and IQN-ILS
+  /// fed by a fluid still converging can stall at tight tolerances (README)
+  bool interleaved = false;
   int interleaved_subiterations = 10;
 };
 

@@ -173,6 +173,19 @@ TEST(CoupledRun, FlapEnergyIsTheFluidsWork)
               1e-9 * std::abs(r.fluid_work_j));
   for (const auto& c : r.steps)
     EXPECT_TRUE(c.converged) << "t = " << c.time;
+
+  // the interleaved loop: the same balance, and the same flap to the
+  // fluid's tolerance: at its drop of 1e-3 two solves of the same steps
+  // differ by up to 1.4 % (1 rank against 2, README), here by 1.1 %
+  const auto i = driver::run_coupled(scene::load_from_string(
+      flap, "flap.toml", {"coupling.loop=\"interleaved\""}));
+  ASSERT_TRUE(i.completed) << i.failure;
+  EXPECT_EQ(i.coupling_unconverged_steps, 0);
+  EXPECT_NEAR(i.film_energy_change_j, i.fluid_work_j,
+              1e-9 * std::abs(i.fluid_work_j));
+  EXPECT_NEAR(i.film.tip_amplitude_m, r.film.tip_amplitude_m,
+              2e-2 * r.film.tip_amplitude_m);
+  EXPECT_LT(i.fluid_subiterations_mean, r.fluid_subiterations_mean);
 }
 
 // A plate body shorter than the film is refused before any work, naming it.
