@@ -385,14 +385,43 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
     }
   }
   if (fr.grid && !fr.field.empty())
+  {
     write_xdmf(dir, "fluid", *fr.grid, fr.field);
+    // a 2-D scene's plane at the last step, for plots without HDF5: the
+    // grid's nodes (j = 0) and the cells' p, u1, u3
+    const auto& g = *fr.grid;
+    const auto& n = g.n_cells();
+    if (n[1] == 1)
+    {
+      auto nodes = fmt::output_file((dir / "plane_nodes.csv").string());
+      nodes.print("i,k,x_m,z_m\n");
+      for (std::int32_t k = 0; k <= n[2]; ++k)
+        for (std::int32_t i = 0; i <= n[0]; ++i)
+        {
+          const auto x = g.node(i, 0, k);
+          nodes.print("{},{},{:.9e},{:.9e}\n", i, k, x[0], x[2]);
+        }
+      auto cells = fmt::output_file((dir / "plane_cells.csv").string());
+      cells.print("i,k,p_pa,u1_m_s,u3_m_s\n");
+      for (std::int32_t k = 0; k < n[2]; ++k)
+        for (std::int32_t i = 0; i < n[0]; ++i)
+        {
+          const std::size_t c = 4 * (static_cast<std::size_t>(i) + n[0] * k);
+          cells.print("{},{},{:.9e},{:.9e},{:.9e}\n", i, k, fr.field[c],
+                      fr.field[c + 1], fr.field[c + 3]);
+        }
+    }
+  }
 }
 
 std::vector<std::string> planned_outputs(const scene::Scene& s)
 {
   if (s.effects.fluid && s.effects.structure)
-    return {"results.json", "probes.csv", "scene.toml", "coupling.csv",
-            "forces.csv",   "fluid.xdmf", "fluid.h5",   "tip.png"};
+    // tip.png and flap.png are drawn by scripts/plot_tip.py and
+    // scripts/plot_flap.py
+    return {"results.json",    "probes.csv", "scene.toml", "coupling.csv",
+            "forces.csv",      "fluid.xdmf", "fluid.h5",   "plane_nodes.csv",
+            "plane_cells.csv", "tip.png",    "flap.png"};
   if (!(s.effects.fluid && !s.effects.structure))
     // tip.png is drawn by scripts/plot_tip.py from probes.csv
     return {"results.json", "probes.csv", "scene.toml", "tip.png"};
