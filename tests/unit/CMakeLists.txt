@@ -115,6 +115,14 @@ add_test(NAME cli_output_folder
 set_tests_properties(cli_output_folder PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# A coupled run that diverges keeps its histories and says completed: false.
+add_test(NAME cli_coupled_failure_keeps_histories
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/coupled_failure.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/wall_flap.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/coupled_failure)
+set_tests_properties(cli_coupled_failure_keeps_histories PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # An error raised on one rank only ends both ranks (no hang): the test hook
 # LCEFSI_TEST_FAIL_ON_RANK raises it on rank 1 after the set-up.
 add_test(NAME cli_error_on_one_rank_ends_all
