@@ -10,7 +10,8 @@ lcefsi=${1:-build/lcefsi}; end=${2:-1.0}; shift $(( $# > 2 ? 2 : $# ))
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 variants=(
-  "iqn-ils nested|--set coupling.acceleration=\"iqn-ils\""
+  "iqn-ils nested, first relaxation 0.1|--set coupling.acceleration=\"iqn-ils\" --set coupling.relaxation=0.1"
+  "iqn-ils nested, first relaxation 0.5|--set coupling.acceleration=\"iqn-ils\" --set coupling.relaxation=0.5"
   "aitken nested|--set coupling.acceleration=\"aitken\""
   "constant 0.5 nested|--set coupling.acceleration=\"constant\" --set coupling.relaxation=0.5"
   "iqn-ils interleaved 10|--set coupling.acceleration=\"iqn-ils\" --set coupling.loop=\"interleaved\" --set coupling.interleaved_subiterations=10 --set coupling.max_iterations=100"
