@@ -3,7 +3,8 @@
 # each acceleration (constant, Aitken, IQN-ILS) in the nested loop, and the
 # interleaved loop, over the same run. Prints a markdown table: coupling
 # iterations and fluid sub-iterations a step, wall time, and the tip's
-# amplitude and mean (second half of the run).
+# amplitude and mean (second half of the run). On the 2.5 mm grid with dt
+# 5 ms (the shipped 1.25 mm grid costs 8 times as much); more --set after.
 # Usage: bench/flap_coupling.sh [LCEFSI] [END_TIME_S] [--set ...]
 set -euo pipefail
 lcefsi=${1:-build/lcefsi}; end=${2:-1.0}; shift $(( $# > 2 ? 2 : $# ))
@@ -23,7 +24,7 @@ i=0
 for v in "${variants[@]}"; do
   name=${v%%|*}; args=${v#*|}; i=$((i + 1))
   # shellcheck disable=SC2086
-  eval "\"$lcefsi\" run \"$src/scenes/wall_flap.toml\" --out \"$work/$i\" --set time.end=$end --set coupling.on_unconverged_step=\\\"warn\\\" $args $*" \
+  eval "\"$lcefsi\" run \"$src/scenes/wall_flap.toml\" --out \"$work/$i\" --set time.end=$end --set \"fluid.grid.cells=[78,1,48]\" --set time.dt=5e-3 --set coupling.on_unconverged_step=\\\"warn\\\" $args $*" \
     >"$work/$i.log" 2>&1 || [[ $? == 2 ]] || { echo "| $name | failed: $(tail -1 "$work/$i.log") |"; continue; }
   /usr/bin/python3 - "$work/$i/results.json" "$name" <<'PY'
 import json, sys

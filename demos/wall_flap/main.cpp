@@ -25,20 +25,21 @@
 //
 // ## Parameters (scenes/wall_flap.toml, SI units)
 //
-//   fluid.grid.cells [78, 1, 48] (2.5 mm cells), time.dt 5e-3 s, time.end
-//   1 s; coupling.acceleration "iqn-ils", coupling.tolerance 1e-4.
+//   fluid.grid.cells [156, 1, 96] (1.25 mm cells), time.dt 2.5e-3 s,
+//   time.end 3 s (about 72 minutes on one core); coupling.acceleration
+//   "iqn-ils", coupling.tolerance 1e-4.
 //
 // ## Sample runs
 //
 //   build/demos/demo_wall_flap                      # the scene as shipped
 //   build/demos/demo_wall_flap --set time.end=6     # long enough to saturate
-//   build/demos/demo_wall_flap --smoke              # 5 steps
+//   build/demos/demo_wall_flap --smoke              # 5 steps on 2.5 mm cells
 //
 // ## Expected output
 //
 //   The published band (seed Table 1): period 0.31-0.36 s, tip amplitude
-//   1.10-1.34 cm. What this grid gives, and why, is in the README's
-//   "Wall's flap" section; the demo prints its numbers against the band.
+//   1.10-1.34 cm. The shipped run: the tip swings -1.04 / +1.20 cm over
+//   2.5-3 s, still growing, period 0.298 s (README, "Wall's flap").
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/rank0.h"
@@ -59,7 +60,7 @@ int main(int argc, char** argv)
   app.add_option("scene", scene_file, "Scene file")->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "Override a scene key (repeatable)");
   app.add_option("--out", out, "Output folder");
-  app.add_flag("--smoke", smoke, "A short run (5 steps)");
+  app.add_flag("--smoke", smoke, "A short run (5 steps on 2.5 mm cells)");
   CLI11_PARSE(app, argc, argv);
 
   lcefsi::Runtime runtime(argc, argv);
@@ -67,7 +68,9 @@ int main(int argc, char** argv)
   {
     // read_config
     if (smoke)
-      overrides.push_back("time.end=0.025");
+      for (const char* o :
+           {"fluid.grid.cells=[78,1,48]", "time.dt=5e-3", "time.end=0.025"})
+        overrides.push_back(o);
     const auto scene = lcefsi::scene::load(scene_file, overrides);
     // the output folder before any work: never a user's file overwritten
     if (const std::string failure = lcefsi::run_on_rank0(
