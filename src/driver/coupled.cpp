@@ -9,7 +9,7 @@
 #include "coupling/InterfaceMap.h"
 #include "coupling/interface_vector.h"
 #include "coupling/iterate.h"
-#include "driver/fluid_setup.h"
+#include "driver/shared.h"
 #include "fluid/FluidSolver.h"
 #include "mesh_motion/MeshMover.h"
 #include "photo/photostrain.h"
@@ -29,18 +29,6 @@ using namespace lcefsi::scene;
 namespace
 {
 using dolfinx::la::petsc::Vector;
-
-Vector wrap(Vec v)
-{
-  return Vector(v, false);
-}
-
-double dot(Vec a, Vec b)
-{
-  PetscScalar s;
-  LCEFSI_PETSC_CHECK(VecDot(a, b, &s));
-  return s;
-}
 
 /// x^T A y
 double form(Mat a, Vec x, Vec y, Vec work)
@@ -155,20 +143,8 @@ CoupledRunResult run_coupled(const Scene& s)
   ms.index = wall.index;
   for (int t = 0; t < 2; ++t)
     ms.range[t] = {wall.range[t][0], wall.range[t][1]};
-  std::unique_ptr<mesh_motion::MeshMover> mover;
-  if (s.effects.mesh_motion == MeshMotion::Asmrm)
-  {
-    mesh_motion::AsmrmParameters ap;
-    ap.tolerance = s.mesh_motion.tolerance;
-    ap.max_iterations = s.mesh_motion.max_iterations;
-    ap.wall_layers = s.mesh_motion.wall_layers;
-    ap.slide = s.mesh_motion.slide;
-    mover = mesh_motion::make_asmrm_mover(setup.nodes, setup.cells,
-                                          setup.periodic, ms, ap);
-  }
-  else
-    mover = mesh_motion::make_algebraic_mover(setup.nodes, setup.cells,
-                                              setup.periodic, ms);
+  const std::unique_ptr<mesh_motion::MeshMover> mover
+      = make_mover(s, setup, ms);
 
   auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, setup.cells,
                                             setup.periodic, setup.nodes);
@@ -183,14 +159,7 @@ CoupledRunResult run_coupled(const Scene& s)
 
   // the light's photo-moment load and the film's modes
   Vector f_photo = wrap(plate->create_vector());
-  const auto& fl = s.film;
-  const auto moment
-      = photo::resultants({fl.youngs_modulus, fl.poisson_ratio},
-                          photo::profile_moments(fl.thickness,
-                                                 s.light.absorption_depth,
-                                                 s.light.surface_strain),
-                          s.light.polarization_angle)
-            .moment;
+  const auto moment = full_light_moment(s);
   if (s.effects.light)
     plate->photo_moment_load(moment, f_photo.vec());
   const auto modes = plate::natural_modes(*plate, s.plate.modes);
@@ -205,13 +174,8 @@ CoupledRunResult run_coupled(const Scene& s)
       = [&](double t) { return s.effects.light ? light.value(t) : 0.0; };
 
   // the film's integrator, from rest under the light of t = 0
-  time::NewmarkParameters np;
-  np.beta = s.time.newmark_beta;
-  np.gamma = s.time.newmark_gamma;
-  if (s.time.scheme == TimeScheme::GeneralizedAlpha)
-    np = time::NewmarkParameters::generalized_alpha(s.time.rho_infinity);
   time::Newmark integrator(plate->mass(), plate->damping(), plate->stiffness(),
-                           np);
+                           newmark_parameters(s));
   Vector u0 = wrap(plate->create_vector()), v0 = wrap(plate->create_vector());
   Vector f = wrap(plate->create_vector()),
          f_fluid = wrap(plate->create_vector());
@@ -222,18 +186,7 @@ CoupledRunResult run_coupled(const Scene& s)
   LCEFSI_PETSC_CHECK(VecScale(f.vec(), light_at(0.0)));
   integrator.initialize(u0.vec(), v0.vec(), f.vec());
 
-  const std::array<plate::Point, 1> probe = {tip};
-  dolfinx::la::petsc::Matrix h_tip(plate->evaluation_matrix(probe), false);
-  Vec w_tip;
-  LCEFSI_PETSC_CHECK(MatCreateVecs(h_tip.mat(), nullptr, &w_tip));
-  Vector w_tip_owner(w_tip, false);
-  auto at_tip = [&](Vec w)
-  {
-    LCEFSI_PETSC_CHECK(MatMult(h_tip.mat(), w, w_tip));
-    PetscScalar value;
-    LCEFSI_PETSC_CHECK(VecSum(w_tip, &value));
-    return static_cast<double>(value);
-  };
+  const PointProbe at_tip(*plate, tip);
   auto energy = [&]
   {
     return 0.5 * form(plate->mass(), integrator.v(), integrator.v(), work.vec())
@@ -549,32 +502,7 @@ CoupledRunResult run_coupled(const Scene& s)
           "the tip crosses its mean upwards fewer than twice in the window "
           "[{:.4g}, {:.4g}] s",
           t0, t1);
-    for (auto& wl : fr.walls)
-    {
-      double sd = 0.0, sl = 0.0;
-      int m = 0;
-      for (std::size_t i = 0; i < fr.time.size(); ++i)
-        if (fr.time[i] >= t0)
-        {
-          sd += wl.cd[i];
-          sl += wl.cl[i];
-          ++m;
-        }
-      wl.drag_coefficient_mean = m ? sd / m : 0.0;
-      wl.lift_coefficient_mean = m ? sl / m : 0.0;
-      const auto [l0, l1] = signal::range(fr.time, wl.cl, t0, t1);
-      wl.lift_coefficient_amplitude = 0.5 * (l1 - l0);
-      wl.lift_mean = wl.lift_coefficient_mean * wl.q_ref;
-      wl.lift_amplitude = wl.lift_coefficient_amplitude * wl.q_ref;
-      if (wl.lift_coefficient_amplitude > 1e-6)
-        if (const auto per = signal::crossing_period(
-                fr.time, wl.cl, wl.lift_coefficient_mean, t0, t1))
-        {
-          wl.frequency_hz = 1.0 / *per;
-          wl.strouhal
-              = *wl.frequency_hz * fr.reference_length / fr.velocity_scale;
-        }
-    }
+    wall_statistics(fr, t0, t1);
   }
   for (const char* k : {"phase_lag_rad", "photo_work_per_cycle_j"})
     film.not_computed[k] = "not computed for a film in a fluid in this version";

@@ -9,11 +9,9 @@
 #include "common/rank0.h"
 #include "common/signal.h"
 #include "common/solver.h"
-#include "driver/fluid_setup.h"
+#include "driver/shared.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
-#include "mesh_motion/AlgebraicMover.h"
-#include "mesh_motion/Asmrm.h"
 #include "photo/photostrain.h"
 #include "plate/FePlate.h"
 #include "plate/SplinePlate.h"
@@ -29,15 +27,6 @@
 namespace lcefsi::driver
 {
 using namespace lcefsi::scene;
-namespace
-{
-using dolfinx::la::petsc::Vector;
-
-Vector wrap(Vec v)
-{
-  return Vector(v, false);
-}
-
 double dot(Vec a, Vec b)
 {
   PetscScalar s;
@@ -45,7 +34,6 @@ double dot(Vec a, Vec b)
   return s;
 }
 
-/// Photo-moment resultant of the scene's film under full light [N].
 std::array<double, 3> full_light_moment(const Scene& s)
 {
   const auto& f = s.film;
@@ -56,6 +44,57 @@ std::array<double, 3> full_light_moment(const Scene& s)
                            l.polarization_angle)
       .moment;
 }
+
+std::unique_ptr<mesh_motion::MeshMover>
+make_mover(const Scene& s, const FluidSetup& setup,
+           const mesh_motion::MovingSurface& surface)
+{
+  if (s.effects.mesh_motion != MeshMotion::Asmrm)
+    return mesh_motion::make_algebraic_mover(setup.nodes, setup.cells,
+                                             setup.periodic, surface);
+  mesh_motion::AsmrmParameters ap;
+  ap.tolerance = s.mesh_motion.tolerance;
+  ap.max_iterations = s.mesh_motion.max_iterations;
+  ap.wall_layers = s.mesh_motion.wall_layers;
+  ap.slide = s.mesh_motion.slide;
+  return mesh_motion::make_asmrm_mover(setup.nodes, setup.cells, setup.periodic,
+                                       surface, ap);
+}
+
+time::NewmarkParameters newmark_parameters(const Scene& s)
+{
+  if (s.time.scheme == TimeScheme::GeneralizedAlpha)
+    return time::NewmarkParameters::generalized_alpha(s.time.rho_infinity);
+  time::NewmarkParameters np;
+  np.beta = s.time.newmark_beta;
+  np.gamma = s.time.newmark_gamma;
+  return np;
+}
+
+PointProbe::PointProbe(const plate::Plate& plate, plate::Point point)
+    : _h(plate.evaluation_matrix(std::array<plate::Point, 1>{point}), false),
+      _value(
+          [this]
+          {
+            Vec v;
+            LCEFSI_PETSC_CHECK(MatCreateVecs(_h.mat(), nullptr, &v));
+            return v;
+          }(),
+          false)
+{
+}
+
+double PointProbe::operator()(Vec w) const
+{
+  LCEFSI_PETSC_CHECK(MatMult(_h.mat(), w, _value.vec()));
+  PetscScalar value;
+  LCEFSI_PETSC_CHECK(VecSum(_value.vec(), &value)); // on every rank
+  return static_cast<double>(value);
+}
+
+namespace
+{
+using dolfinx::la::petsc::Vector;
 
 /// Static tip deflection under the load f: K u = f.
 double static_tip(const plate::Plate& p, Vec f, plate::Point tip)
@@ -189,6 +228,40 @@ void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
     w.q_ref = q_ref;
     w.cd.push_back(ft[0] / q_ref);
     w.cl.push_back(ft[2] / q_ref);
+  }
+}
+
+void wall_statistics(FluidRunResult& r, double t0, double t1)
+{
+  for (auto& w : r.walls)
+  {
+    double sd = 0.0, sl = 0.0;
+    int m = 0;
+    for (std::size_t i = 0; i < r.time.size(); ++i)
+      if (r.time[i] >= t0)
+      {
+        sd += w.cd[i];
+        sl += w.cl[i];
+        ++m;
+      }
+    w.drag_coefficient_mean = m > 0 ? sd / m : 0.0;
+    w.lift_coefficient_mean = m > 0 ? sl / m : 0.0;
+    const auto [lo, hi] = signal::range(r.time, w.cl, t0, t1);
+    w.lift_coefficient_amplitude = 0.5 * (hi - lo);
+    // the same in force units
+    w.lift_mean = w.lift_coefficient_mean * w.q_ref;
+    w.lift_amplitude = w.lift_coefficient_amplitude * w.q_ref;
+    // a lift swing below 1e-6 of the dynamic pressure is no oscillation
+    if (w.lift_coefficient_amplitude > 1e-6)
+    {
+      const auto period = signal::crossing_period(
+          r.time, w.cl, w.lift_coefficient_mean, t0, t1);
+      if (period)
+      {
+        w.frequency_hz = 1.0 / *period;
+        w.strouhal = *w.frequency_hz * r.reference_length / r.velocity_scale;
+      }
+    }
   }
 }
 
@@ -394,36 +467,7 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
       r.not_computed["force_phase_rad"] = why;
     }
   }
-  for (auto& w : r.walls)
-  {
-    double sd = 0.0, sl = 0.0;
-    int m = 0;
-    for (std::size_t i = 0; i < r.time.size(); ++i)
-      if (r.time[i] >= t0)
-      {
-        sd += w.cd[i];
-        sl += w.cl[i];
-        ++m;
-      }
-    w.drag_coefficient_mean = sd / m;
-    w.lift_coefficient_mean = sl / m;
-    const auto [lo, hi] = signal::range(r.time, w.cl, t0, t1);
-    w.lift_coefficient_amplitude = 0.5 * (hi - lo);
-    // the same in force units
-    w.lift_mean = w.lift_coefficient_mean * w.q_ref;
-    w.lift_amplitude = w.lift_coefficient_amplitude * w.q_ref;
-    // a lift swing below 1e-6 of the dynamic pressure is no oscillation
-    if (w.lift_coefficient_amplitude > 1e-6)
-    {
-      const auto period = signal::crossing_period(
-          r.time, w.cl, w.lift_coefficient_mean, t0, t1);
-      if (period)
-      {
-        w.frequency_hz = 1.0 / *period;
-        w.strouhal = *w.frequency_hz * r.reference_length / r.velocity_scale;
-      }
-    }
-  }
+  wall_statistics(r, t0, t1);
 }
 } // namespace
 
@@ -564,19 +608,8 @@ FluidRunResult run_fluid(const Scene& s)
                  "{}: fluid.motion.wall = \"{}\" names no wall face "
                  "or plate of the grid",
                  s.file.string(), mo.wall);
-    auto mover = std::make_shared<mesh_motion::AlgebraicMover>(
-        nodes, setup.cells, periodic, surface);
-    std::shared_ptr<mesh_motion::Asmrm> asmrm;
-    if (s.effects.mesh_motion == MeshMotion::Asmrm)
-    {
-      mesh_motion::AsmrmParameters ap;
-      ap.tolerance = s.mesh_motion.tolerance;
-      ap.max_iterations = s.mesh_motion.max_iterations;
-      ap.wall_layers = s.mesh_motion.wall_layers;
-      ap.slide = s.mesh_motion.slide;
-      asmrm = std::make_shared<mesh_motion::Asmrm>(nodes, setup.cells, periodic,
-                                                   surface, ap);
-    }
+    std::shared_ptr<mesh_motion::MeshMover> mover
+        = make_mover(s, setup, surface);
     const double norm
         = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
     const fluid::Vec3 e = {mo.direction[0] / norm, mo.direction[1] / norm,
@@ -588,7 +621,7 @@ FluidRunResult run_fluid(const Scene& s)
     const double dt = s.time.dt;
     const bool stop = s.mesh_motion.on_unconverged == UnconvergedStep::Stop;
     const double tolerance = s.mesh_motion.tolerance;
-    nodes_at = [mover, asmrm, e, omega, x, rr, dt, stop, tolerance](double t)
+    nodes_at = [mover, e, omega, x, rr, dt, stop, tolerance](double t)
     {
       const double a = x * std::cos(omega * t);
       const mesh_motion::SurfaceMotion m
@@ -596,10 +629,10 @@ FluidRunResult run_fluid(const Scene& s)
       {
         return fluid::Vec3{a * e[0], a * e[1], a * e[2]};
       };
-      if (!asmrm)
-        return mover->nodes(m);
-      mesh_motion::AsmrmResult res;
-      fluid::NodeFunction f = asmrm->nodes(m, &res);
+      mesh_motion::MoveResult res;
+      fluid::NodeFunction f = mover->move(m, &res);
+      if (mover->name() != "asmrm")
+        return f;
       rr->mesh_iterations.push_back(res.iterations);
       if (!res.converged)
       {
@@ -732,13 +765,8 @@ RunResult run(const Scene& s)
 
   // Newmark from rest.
   t_time.start();
-  time::NewmarkParameters np;
-  np.beta = s.time.newmark_beta;
-  np.gamma = s.time.newmark_gamma;
-  if (s.time.scheme == TimeScheme::GeneralizedAlpha)
-    np = time::NewmarkParameters::generalized_alpha(s.time.rho_infinity);
   time::Newmark integrator(plate->mass(), plate->damping(), plate->stiffness(),
-                           np);
+                           newmark_parameters(s));
   Vector u0 = wrap(plate->create_vector()), v0 = wrap(plate->create_vector());
   Vector f = wrap(plate->create_vector());
   const double dt = s.time.dt;
@@ -752,19 +780,7 @@ RunResult run(const Scene& s)
   load_at(0.0);
   integrator.initialize(u0.vec(), v0.vec(), f.vec());
 
-  // the tip probe as a 1-row evaluation matrix, built once: w(tip) = H w
-  const std::array<plate::Point, 1> probe = {tip};
-  dolfinx::la::petsc::Matrix h_tip(plate->evaluation_matrix(probe), false);
-  Vec w_tip;
-  LCEFSI_PETSC_CHECK(MatCreateVecs(h_tip.mat(), nullptr, &w_tip));
-  Vector w_tip_owner(w_tip, false);
-  auto at_tip = [&](Vec w)
-  {
-    LCEFSI_PETSC_CHECK(MatMult(h_tip.mat(), w, w_tip));
-    PetscScalar value;
-    LCEFSI_PETSC_CHECK(VecSum(w_tip, &value)); // on every rank
-    return static_cast<double>(value);
-  };
+  const PointProbe at_tip(*plate, tip);
   Probes& pr = r.probes;
   double work = 0.0;
   double fu_prev = dot(f_photo.vec(), integrator.u());

@@ -1785,7 +1785,9 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   // new level in both cases, so that a better first iterate ends the step
   // sooner instead of asking for a smaller residual.
   double reference = 0.0;
-  if (warm)
+  const bool extrapolate
+      = !warm && p.extrapolate && _step > 0 && _last_converged;
+  if (warm || extrapolate)
   {
     update_ghosts();
     LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
@@ -1794,20 +1796,16 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
     _ql = nullptr;
     const auto r0 = residual_norms(_r);
     reference = *std::max_element(r0.begin(), r0.end());
+  }
+  if (warm)
+  {
     PetscScalar* q;
     LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
     std::copy(trial.begin(), trial.end(), q);
     LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
   }
-  else if (p.extrapolate && _step > 0 && _last_converged)
+  else if (extrapolate)
   {
-    update_ghosts();
-    LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
-    compute_residual();
-    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
-    _ql = nullptr;
-    const auto r0 = residual_norms(_r);
-    reference = *std::max_element(r0.begin(), r0.end());
     const double w = dt / _dt_last;
     PetscScalar* q;
     LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));

@@ -81,6 +81,40 @@ nlohmann::json walls_json(const driver::FluidRunResult& r)
   }
   return walls;
 }
+
+/// The fluid's properties: cells, density, viscosity, beta, velocity scale,
+/// Reynolds number, reference length
+void fluid_properties_json(nlohmann::json& j, const driver::FluidRunResult& r)
+{
+  j["cells"] = r.cells;
+  j["density_kg_m3"] = r.density;
+  j["viscosity_pa_s"] = r.viscosity;
+  j["beta_m2_s2"] = r.beta;
+  j["velocity_scale_m_s"] = r.velocity_scale;
+  j["reynolds"] = r.reynolds;
+  j["reference_length_m"] = r.reference_length;
+}
+
+/// A moving grid's mover iterations and worst quality
+void grid_motion_json(nlohmann::json& j, const scene::Scene& s,
+                      const driver::FluidRunResult& r)
+{
+  j["mesh_motion"] = scene::to_string(s.effects.mesh_motion);
+  if (!r.mesh_iterations.empty())
+  {
+    double sum = 0.0;
+    for (int it : r.mesh_iterations)
+      sum += it;
+    j["mesh_iterations_mean"] = sum / r.mesh_iterations.size();
+    j["mesh_iterations_max"]
+        = *std::max_element(r.mesh_iterations.begin(), r.mesh_iterations.end());
+    j["mesh_unconverged_updates"] = r.mesh_unconverged;
+  }
+  const auto& q = r.grid_quality_worst;
+  j["grid_quality"] = {{"min_volume_m3", q.min_volume},
+                       {"max_skewness", q.max_skewness},
+                       {"max_aspect_ratio_change", q.max_aspect_change}};
+}
 } // namespace
 
 nlohmann::json effects_json(const scene::Scene& s)
@@ -143,19 +177,13 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
                ec.message());
   json j;
   j["effects"] = effects_json(s);
-  j["cells"] = r.cells;
+  fluid_properties_json(j, r);
   j["iterations"] = r.iterations;
   j["converged"] = r.converged;
   j["residual"] = {{"continuity", r.residual[0]},
                    {"momentum_x", r.residual[1]},
                    {"momentum_y", r.residual[2]},
                    {"momentum_z", r.residual[3]}};
-  j["density_kg_m3"] = r.density;
-  j["viscosity_pa_s"] = r.viscosity;
-  j["beta_m2_s2"] = r.beta;
-  j["velocity_scale_m_s"] = r.velocity_scale;
-  j["reynolds"] = r.reynolds;
-  j["reference_length_m"] = r.reference_length;
   j["wall_time_s"] = r.wall_time_s;
   if (r.moving)
   {
@@ -182,21 +210,7 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
       j["stokes_force_amplitude_n_per_m"] = st.amplitude;
       j["stokes_force_phase_rad"] = st.phase;
     }
-    j["mesh_motion"] = scene::to_string(s.effects.mesh_motion);
-    if (!r.mesh_iterations.empty())
-    {
-      double sum = 0.0;
-      for (int it : r.mesh_iterations)
-        sum += it;
-      j["mesh_iterations_mean"] = sum / r.mesh_iterations.size();
-      j["mesh_iterations_max"] = *std::max_element(r.mesh_iterations.begin(),
-                                                   r.mesh_iterations.end());
-      j["mesh_unconverged_updates"] = r.mesh_unconverged;
-    }
-    const auto& q = r.grid_quality_worst;
-    j["grid_quality"] = {{"min_volume_m3", q.min_volume},
-                         {"max_skewness", q.max_skewness},
-                         {"max_aspect_ratio_change", q.max_aspect_change}};
+    grid_motion_json(j, s, r);
   }
   if (r.unsteady)
   {
@@ -216,24 +230,14 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
     j["subiterations_max"] = most;
     j["unconverged_steps"] = unconverged;
     j["analysis_window_s"] = r.analysis_window_s;
-    json walls = json::object();
+    j["walls"] = walls_json(r);
+    // per wall at the top level too: <name>_lift_mean, <name>_lift_amplitude
+    // [N/m of span in 2-D, N in 3-D]
     for (const auto& w : r.walls)
     {
-      json o;
-      o["drag_coefficient_mean"] = w.drag_coefficient_mean;
-      o["lift_coefficient_mean"] = w.lift_coefficient_mean;
-      o["lift_coefficient_amplitude"] = w.lift_coefficient_amplitude;
-      o["frequency_hz"] = w.frequency_hz ? json(*w.frequency_hz) : json();
-      o["strouhal"] = w.strouhal ? json(*w.strouhal) : json();
-      o["lift_mean"] = w.lift_mean;
-      o["lift_amplitude"] = w.lift_amplitude;
-      walls[w.name] = o;
-      // per wall at the top level too: <name>_lift_mean, <name>_lift_amplitude
-      // [N/m of span in 2-D, N in 3-D]
       j[w.name + "_lift_mean"] = w.lift_mean;
       j[w.name + "_lift_amplitude"] = w.lift_amplitude;
     }
-    j["walls"] = walls;
     // the headline numbers of the first named wall
     if (!r.walls.empty())
     {
@@ -343,28 +347,8 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["fluid_work_j"] = r.fluid_work_j;
   j["photo_work_j"] = r.photo_work_j;
   j["film_energy_change_j"] = r.film_energy_change_j;
-  j["cells"] = fr.cells;
-  j["density_kg_m3"] = fr.density;
-  j["viscosity_pa_s"] = fr.viscosity;
-  j["beta_m2_s2"] = fr.beta;
-  j["velocity_scale_m_s"] = fr.velocity_scale;
-  j["reynolds"] = fr.reynolds;
-  j["reference_length_m"] = fr.reference_length;
-  j["mesh_motion"] = scene::to_string(s.effects.mesh_motion);
-  if (!fr.mesh_iterations.empty())
-  {
-    double sum = 0.0;
-    for (int it : fr.mesh_iterations)
-      sum += it;
-    j["mesh_iterations_mean"] = sum / fr.mesh_iterations.size();
-    j["mesh_iterations_max"] = *std::max_element(fr.mesh_iterations.begin(),
-                                                 fr.mesh_iterations.end());
-    j["mesh_unconverged_updates"] = fr.mesh_unconverged;
-  }
-  const auto& q = fr.grid_quality_worst;
-  j["grid_quality"] = {{"min_volume_m3", q.min_volume},
-                       {"max_skewness", q.max_skewness},
-                       {"max_aspect_ratio_change", q.max_aspect_change}};
+  fluid_properties_json(j, fr);
+  grid_motion_json(j, s, fr);
   j["walls"] = walls_json(fr);
   j["time_s"] = fr.time.empty() ? 0.0 : fr.time.back();
   write_text(dir / "results.json", j.dump(2) + "\n");
