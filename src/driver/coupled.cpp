@@ -55,10 +55,9 @@ Eigen::VectorXd predict(const std::deque<Eigen::VectorXd>& d, int p)
 }
 
 /// The film's plate body among the scene's fluid bodies, as snapped
-const fluid::InternalWall& film_wall(const Scene& s,
-                                     const fluid::FluidParameters& p)
+fluid::InternalWall& film_wall(const Scene& s, fluid::FluidParameters& p)
 {
-  for (const auto& w : p.internal_walls)
+  for (auto& w : p.internal_walls)
     for (const FluidBody& b : s.fluid.bodies)
       if (b.type == FluidBodyType::Plate && b.name == w.name
           && (s.coupling.wall.empty() || b.name == s.coupling.wall))
@@ -84,9 +83,7 @@ CoupledRunResult run_coupled(const Scene& s)
   // the fluid, its film wall moving with the grid
   FluidSetup setup = fluid_setup(s);
   fluid::FluidParameters& p = setup.p;
-  for (auto& w : p.internal_walls)
-    if (w.name == film_wall(s, p).name)
-      w.moving = true;
+  film_wall(s, p).moving = true;
   const fluid::InternalWall wall = film_wall(s, p);
   fr.unsteady = fr.moving = true;
   fr.density = p.density;
