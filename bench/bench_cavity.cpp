@@ -6,10 +6,14 @@
 //
 //   build/bench/bench_cavity N RE [CFL] [BETA] [RTOL] [MAX_IT] [3d]
 // With "3d" the cavity is a cube of N^3 cells with walls on all sides.
+// LCEFSI_MG="levels cycle pre post coarsest [first_order]" (e.g. "0 1 1 1 4")
+// selects the FAS multigrid with those parameters instead of AF-ADI alone;
+// LCEFSI_RECONSTRUCTION=unlimited|minmod|van_albada the MUSCL limiter.
 #include "common/Runtime.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -46,15 +50,50 @@ int main(int argc, char** argv)
   if (!three_d)
     p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
   p.boundary[5].velocity = {1.0, 0.0, 0.0};
+  if (const char* rec = std::getenv("LCEFSI_RECONSTRUCTION"))
+    p.reconstruction
+        = std::string(rec) == "unlimited"
+              ? ac::Reconstruction::Unlimited
+              : (std::string(rec) == "minmod" ? ac::Reconstruction::Minmod
+                                              : ac::Reconstruction::VanAlbada);
+  if (const char* mg = std::getenv("LCEFSI_MG"))
+  {
+    p.solver = PseudoSolver::Multigrid;
+    int first = 1;
+    std::sscanf(mg, "%d %d %d %d %d %d", &p.multigrid.levels,
+                &p.multigrid.cycle, &p.multigrid.pre_smoothing,
+                &p.multigrid.post_smoothing, &p.multigrid.coarsest_iterations,
+                &first);
+    p.multigrid.coarse_first_order = first != 0;
+  }
   FluidSolver s(grid, p);
   const auto r = s.solve_steady();
   for (std::size_t i = 0; i < r.history.size();
        i += std::max<std::size_t>(1, r.history.size() / 20))
     std::printf("  it %6d  residual %.3e\n", r.history[i].first,
                 r.history[i].second);
-  std::printf("n %d Re %g cfl %g beta %g: %d iterations, converged %d, %.2f "
-              "s, %.3f us per cell-iteration\n",
-              n, re, cfl, beta, r.iterations, r.converged, r.wall_time_s,
+  if (std::getenv("LCEFSI_MG_DEBUG"))
+  {
+    const auto& rr = s.residual();
+    const auto& o = grid->owned();
+    std::vector<std::pair<double, int>> w;
+    for (int id = 0; id < o.size(); ++id)
+      w.push_back({std::abs(rr[4 * id]) + std::abs(rr[4 * id + 1])
+                       + std::abs(rr[4 * id + 3]),
+                   id});
+    std::sort(w.rbegin(), w.rend());
+    for (int m = 0; m < 8; ++m)
+      std::printf("cell i %d k %d: R %.3e %.3e %.3e\n", w[m].second % n,
+                  w[m].second / n, rr[4 * w[m].second], rr[4 * w[m].second + 1],
+                  rr[4 * w[m].second + 3]);
+  }
+  std::printf("final residual norms (continuity, momentum x, y, z): %.3e %.3e "
+              "%.3e %.3e\n",
+              r.residual[0], r.residual[1], r.residual[2], r.residual[3]);
+  std::printf("n %d Re %g cfl %g beta %g levels %d: %d iterations, %.1f work "
+              "units, converged %d, %.2f s, %.3f us per cell-iteration\n",
+              n, re, cfl, beta, s.levels(), r.iterations, r.work_units,
+              r.converged, r.wall_time_s,
               1e6 * r.wall_time_s
                   / (double(grid->size()) * std::max(1, r.iterations)));
   return 0;

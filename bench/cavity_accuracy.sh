@@ -3,6 +3,8 @@
 # scene, compare the centre-line profiles with Ghia et al. (1982) and print
 # max |error|, pseudo-iterations and wall time as a Markdown table.
 # Usage: bench/cavity_accuracy.sh RE "N1 N2 ..." [LCEFSI]   (RE = 100, 400, 1000)
+# Extra scene settings in LCEFSI_SET, e.g. the multigrid solver:
+#   LCEFSI_SET='fluid.solver="multigrid" fluid.reconstruction="unlimited" fluid.cfl=10'
 # Also appends the rows to $LCEFSI_BENCH_CSV (default out/bench/cavity_accuracy.csv);
 # /usr/bin/python3 scripts/plot_cavity_cost.py draws error against wall time from it.
 set -euo pipefail
@@ -16,8 +18,10 @@ mkdir -p "$(dirname "$csv")"
 echo "| Re | grid | max err u | max err v | pseudo-iterations | wall [s] | us/cell-it |"
 echo "|---|---|---|---|---|---|---|"
 for n in $grids; do
+  extra=()
+  for kv in ${LCEFSI_SET:-}; do extra+=(--set "$kv"); done
   "$lcefsi" run "$root/scenes/cavity_re$re.toml" --out "$work/$n" \
-    --set "fluid.grid.cells=[$n,1,$n]" >/dev/null 2>&1 || true
+    --set "fluid.grid.cells=[$n,1,$n]" "${extra[@]}" >/dev/null 2>&1 || true
   /usr/bin/python3 - "$work/$n" "$root/tests/data" "$re" "$n" "$csv" <<'PY'
 import csv, json, sys
 out, data, re, n = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]

@@ -394,6 +394,7 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
     r.step_residual.push_back(st.residual_max);
     r.step_converged.push_back(st.converged);
     r.iterations += st.subiterations;
+    r.work_units += st.work_units;
     r.residual = st.residual;
     if (!st.converged)
     {
@@ -515,6 +516,15 @@ FluidSetup fluid_setup(const Scene& s)
   p.atol = s.fluid.absolute_tolerance;
   p.max_iterations = s.fluid.max_iterations;
   p.kappa = s.fluid.kappa;
+  p.solver = s.fluid.solver == FluidSolverType::Multigrid
+                 ? fluid::PseudoSolver::Multigrid
+                 : fluid::PseudoSolver::AfAdi;
+  p.multigrid.levels = s.fluid.multigrid.levels;
+  p.multigrid.cycle = s.fluid.multigrid.cycle;
+  p.multigrid.pre_smoothing = s.fluid.multigrid.pre_smoothing;
+  p.multigrid.post_smoothing = s.fluid.multigrid.post_smoothing;
+  p.multigrid.coarsest_iterations = s.fluid.multigrid.coarsest_iterations;
+  p.multigrid.coarse_first_order = s.fluid.multigrid.coarse_first_order;
   switch (s.fluid.reconstruction)
   {
   case Reconstruction::VanAlbada:
@@ -670,6 +680,7 @@ FluidRunResult run_fluid(const Scene& s)
             sg.cells[0], sg.cells[1], sg.cells[2], r.density, r.viscosity,
             r.reynolds, r.beta, p.cfl);
   fluid::FluidSolver solver(grid, p);
+  r.levels = solver.levels();
 
   t_solve.start();
   if (s.fluid.mode == FluidMode::Unsteady)
@@ -678,6 +689,7 @@ FluidRunResult run_fluid(const Scene& s)
   {
     const auto sr = solver.solve_steady();
     r.iterations = sr.iterations;
+    r.work_units = sr.work_units;
     r.converged = sr.converged;
     r.residual = sr.residual;
     r.history = sr.history;

@@ -143,6 +143,10 @@ struct FluidRunResult
   double reference_length = 0.0;
   std::int64_t cells = 0;
   int iterations = 0;
+  /// The iterations' work in fine-grid AF-ADI iterations, and the grid
+  /// levels of the pseudo-time solver (1 = AF-ADI alone)
+  double work_units = 0.0;
+  int levels = 1;
   bool converged = false;
   /// Final residual norms (continuity, momentum x, y, z)
   std::array<double, 4> residual{};

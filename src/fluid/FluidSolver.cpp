@@ -97,6 +97,8 @@ FluidSolver::FluidSolver(std::shared_ptr<Grid> grid, const FluidParameters& p)
   _x2.assign(4 * n, 0.0);
   _dq.assign(4 * n, 0.0);
   set_uniform(p.initial_pressure, p.initial_velocity);
+  if (p.solver == PseudoSolver::Multigrid)
+    build_levels();
   if (p.source)
   {
     _source.assign(4 * n, 0.0);
@@ -760,6 +762,15 @@ void FluidSolver::move_grid(const NodeFunction& next)
   LCEFSI_CHECK(!_qn.empty(), "fluid: move_grid() before start_unsteady()");
   _grid->move(next,
               fmt::format(" at time step {} (t = {:.6g} s)", _step + 1, _time));
+  // the coarse levels' nodes are a subset of the fine ones
+  NodeFunction f = next;
+  for (int l = 1; l < levels(); ++l)
+  {
+    f = Grid::coarse_nodes(f, level(l - 1)._grid->n_cells());
+    level(l)._grid->move(f, fmt::format(" (multigrid level {}) at time step "
+                                        "{} (t = {:.6g} s)",
+                                        l, _step + 1, _time));
+  }
 }
 
 void FluidSolver::compute_residual()
@@ -884,6 +895,10 @@ void FluidSolver::compute_residual()
           }
         }
   }
+  // a coarse level's FAS forcing (zero in blanked cells)
+  if (!_forcing.empty())
+    for (std::size_t m = 0; m < _r.size(); ++m)
+      _r[m] += _forcing[m];
   // blanked cells are not solved
   if (_bodies)
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
@@ -1585,37 +1600,77 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       _ql = nullptr;
       break;
     }
-    compute_pseudo_time_steps();
-    // (D + L_xi) X1 = -R, (D + L_eta) X2 = D X1, (D + L_zeta) dQ = D X2
-    for (std::size_t m = 0; m < _r.size(); ++m)
-      _x2[m] = -_r[m];
-    int last = -1;
-    for (int d = 0; d < 3; ++d)
+    if (_coarse.empty())
     {
-      if (_skip[d])
-        continue;
-      if (last >= 0)
-        for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
-          for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
-            for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
-            {
-              const auto id = o(i, j, k);
-              const double v = _grid->volume(i, j, k);
-              for (int c = 0; c < 4; ++c)
-                _x2[4 * id + c] = diagonal(id, v, c) * _x1[4 * id + c];
-            }
-      sweep(d, _x2, _x1);
-      last = d;
+      af_adi_update();
+      res.work_units += 1.0;
     }
-    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
-    _ql = nullptr;
-    PetscScalar* q;
-    LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
-    for (std::size_t m = 0; m < _x1.size(); ++m)
-      q[m] += _x1[m];
-    LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+    else
+    {
+      // a FAS cycle whose first smoothing starts from this residual
+      double work = 0.0;
+      int done = 0;
+      if (_p.multigrid.pre_smoothing > 0)
+      {
+        af_adi_update();
+        work = 1.0;
+        done = 1;
+      }
+      else
+      {
+        LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+        _ql = nullptr;
+      }
+      cycle(0, work, done);
+      res.work_units += work;
+    }
   }
   return res;
+}
+
+void FluidSolver::af_adi_update()
+{
+  const Box& o = _grid->owned();
+  compute_pseudo_time_steps();
+  // (D + L_xi) X1 = -R, (D + L_eta) X2 = D X1, (D + L_zeta) dQ = D X2
+  for (std::size_t m = 0; m < _r.size(); ++m)
+    _x2[m] = -_r[m];
+  int last = -1;
+  for (int d = 0; d < 3; ++d)
+  {
+    if (_skip[d])
+      continue;
+    if (last >= 0)
+      for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+        for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+          for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+          {
+            const auto id = o(i, j, k);
+            const double v = _grid->volume(i, j, k);
+            for (int c = 0; c < 4; ++c)
+              _x2[4 * id + c] = diagonal(id, v, c) * _x1[4 * id + c];
+          }
+    sweep(d, _x2, _x1);
+    last = d;
+  }
+  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+  _ql = nullptr;
+  PetscScalar* q;
+  LCEFSI_PETSC_CHECK(VecGetArray(_q, &q));
+  for (std::size_t m = 0; m < _x1.size(); ++m)
+    q[m] += _x1[m];
+  LCEFSI_PETSC_CHECK(VecRestoreArray(_q, &q));
+}
+
+void FluidSolver::smooth(int n)
+{
+  for (int it = 0; it < n; ++it)
+  {
+    update_ghosts();
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
+    compute_residual();
+    af_adi_update();
+  }
 }
 
 void FluidSolver::fix_pressure_level()
@@ -1660,9 +1715,11 @@ SteadyResult FluidSolver::solve_steady()
   Timer timer;
   timer.start();
   _bdf = {0.0, 0.0, 0.0};
+  sync_levels();
   const PseudoRun run = pseudo_iterate(_p.rtol, _p.atol, _p.max_iterations,
                                        &res.history, true, "");
   res.iterations = run.iterations;
+  res.work_units = run.work_units;
   res.converged = run.converged;
   res.residual = run.residual;
   fix_pressure_level();
@@ -1721,13 +1778,17 @@ void FluidSolver::accept_step()
   std::swap(_q_level_nm1, _q_level_n);
   _q_level_n.assign(q, q + _r.size());
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
-  _grid->commit();
-  if (_grid->moving())
-    for (int d = 0; d < 3; ++d)
-    {
-      _uf_nm1[d] = _uf_n[d];
-      _uf_n[d] = _uf[d];
-    }
+  for (int l = 0; l < levels(); ++l)
+  {
+    FluidSolver& s = level(l);
+    s._grid->commit();
+    if (s._grid->moving())
+      for (int d = 0; d < 3; ++d)
+      {
+        s._uf_nm1[d] = s._uf_n[d];
+        s._uf_n[d] = s._uf[d];
+      }
+  }
   _last_converged = _pending_converged;
   _time += _pending_dt;
   _dt_last = _pending_dt;
@@ -1776,6 +1837,7 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
             w * w / ((1.0 + w) * dt)};
   }
   compute_grid_fluxes();
+  sync_levels();
   // first sub-iterate: Q^n, or its velocity extrapolated linearly from the
   // levels n and n-1 when the last step converged (extrapolating an unconverged
   // step amplifies its error: the impulsive start of a cylinder diverged).
@@ -1829,6 +1891,7 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
                "iterate {:.3e}, {} sub-iterations",
                res.step, reference, run.first, run.iterations);
   res.subiterations = run.iterations;
+  res.work_units = run.work_units;
   res.converged = run.converged;
   res.residual = run.residual;
   res.residual_max = run.worst;

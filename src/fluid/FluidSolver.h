@@ -122,9 +122,36 @@ struct InternalWall
   bool moving = false;
 };
 
+/// The pseudo-time iteration (docs/theory.md, "Multigrid").
+enum class PseudoSolver
+{
+  AfAdi,    ///< the AF-ADI scheme alone, on the grid itself (the paper's)
+  Multigrid ///< FAS multigrid cycles with AF-ADI smoothing on every level
+};
+
+/// FAS multigrid cycle parameters.
+struct MultigridParameters
+{
+  /// Grid levels, the given one included (0: as many as the grid and its
+  /// decomposition allow, down to two cells a rank per direction)
+  int levels = 0;
+  /// Cycle index: 1 = V cycle, 2 = W cycle
+  int cycle = 1;
+  /// AF-ADI iterations before and after the coarse-grid correction
+  int pre_smoothing = 1, post_smoothing = 1;
+  /// AF-ADI iterations on the coarsest level per visit
+  int coarsest_iterations = 4;
+  /// First-order upwind fluxes on the coarse levels (more dissipative, the
+  /// usual choice; the given grid keeps its reconstruction)
+  bool coarse_first_order = true;
+};
+
 /// Fluid solver parameters, SI units.
 struct FluidParameters
 {
+  /// Pseudo-time iteration and its multigrid cycle
+  PseudoSolver solver = PseudoSolver::AfAdi;
+  MultigridParameters multigrid;
   /// Density rho [kg/m^3]
   double density = 1.0;
   /// Dynamic viscosity mu [Pa s]
@@ -170,6 +197,9 @@ struct SteadyResult
   /// Residual history: iteration and max over equations of the norm
   std::vector<std::pair<int, double>> history;
   double wall_time_s = 0.0;
+  /// Work in fine-grid AF-ADI iterations (a multigrid cycle counts its
+  /// smoothing on every level by the level's share of the cells)
+  double work_units = 0.0;
 };
 
 /// Sub-iteration control of a physical time step (dual time stepping).
@@ -199,8 +229,10 @@ struct StepResult
   int step = 0;
   /// Time at the end of the step [s]
   double time = 0.0;
-  /// Sub-iterations taken
+  /// Sub-iterations taken (multigrid: cycles)
   int subiterations = 0;
+  /// Their work in fine-grid AF-ADI iterations (SteadyResult::work_units)
+  double work_units = 0.0;
   bool converged = false;
   /// Final residual norms per equation (continuity, momentum x, y, z)
   std::array<double, 4> residual{};
@@ -322,6 +354,8 @@ public:
   double kinematic_viscosity() const { return _nu; }
   /// @return Whether direction d is skipped (a 2-D span)
   bool skipped(int d) const { return _skip[d]; }
+  /// @return Grid levels of the multigrid cycle (1 without multigrid)
+  int levels() const { return 1 + static_cast<int>(_coarse.size()); }
 
   /// @return Q of an owned cell (p / rho, u)
   ac::State cell_state(std::int32_t i, std::int32_t j, std::int32_t k) const;
@@ -350,6 +384,7 @@ private:
   struct PseudoRun
   {
     int iterations = 0;
+    double work_units = 0.0;
     bool converged = false;
     std::array<double, 4> residual{};
     double worst = 0.0, drop = 1.0;
@@ -364,6 +399,27 @@ private:
                            std::vector<std::pair<int, double>>* history,
                            bool progress, const std::string& where,
                            double reference = 0.0);
+  /// One AF-ADI update of the state from the residual in _r (the local
+  /// array _ql held; released on return)
+  void af_adi_update();
+  /// n AF-ADI iterations (residual, pseudo-time steps, sweeps, update)
+  void smooth(int n);
+  // Multigrid (fluid/multigrid.cpp): the coarse levels, built once
+  void build_levels();
+  /// One FAS cycle from level l (0 = this grid) down, `done` of its
+  /// pre-smoothing iterations already taken; adds its work
+  void cycle(int l, double& work, int done = 0);
+  /// Level l (0 = this solver)
+  FluidSolver& level(int l) { return l == 0 ? *this : *_coarse[l - 1]; }
+  /// Restrict the state and residual of level l to level l + 1 and set its
+  /// FAS forcing; returns the restricted state (owned cells)
+  std::vector<double> restrict_to(int l);
+  /// Add the coarse correction of level l + 1 (its state minus q0) to
+  /// level l, trilinearly interpolated between coarse cell centres
+  void prolong_from(int l, const std::vector<double>& q0);
+  /// Copy the physical-time weights and the grid's motion terms of this
+  /// step to the coarse levels
+  void sync_levels();
   /// Cell with the largest |R_c| / V over all ranks (non-finite first)
   std::pair<Idx3, double> worst_cell() const;
   /// Set the volume-mean pressure to zero when no outflow fixes it
@@ -513,6 +569,11 @@ private:
   const PetscScalar* _ql = nullptr; ///< local array during an iteration
   std::vector<double> _r, _dtau, _x1, _x2, _dq;
   std::vector<double> _source; ///< V s per owned cell, empty if none
+  /// FAS forcing of a coarse level, added to its residual (empty on the
+  /// given grid)
+  std::vector<double> _forcing;
+  /// Coarse levels (multigrid), finest first
+  std::vector<std::unique_ptr<FluidSolver>> _coarse;
   bool _bodies = false;
   std::vector<WallInfo> _wall_info;
   std::array<std::vector<std::int16_t>, 3> _wall_face;

@@ -79,6 +79,13 @@ double hex_volume(const std::array<Vec3, 8>& x)
 
 Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
            std::array<bool, 3> periodic, const NodeFunction& node)
+    : Grid(comm, n_cells, periodic, node, nullptr)
+{
+}
+
+Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
+           std::array<bool, 3> periodic, const NodeFunction& node,
+           const std::array<std::vector<PetscInt>, 3>* ownership)
     : _comm(comm), _node(node), _n(n_cells), _periodic(periodic)
 {
   for (int d = 0; d < 3; ++d)
@@ -116,17 +123,53 @@ Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
         procs = p;
       }
     }
+  if (ownership)
+    for (int d = 0; d < 3; ++d)
+      procs[d] = static_cast<int>((*ownership)[d].size());
   if (procs[0] == 0)
     throw Error(fmt::format(
         "fluid grid: {} x {} x {} cells cannot be split over {} MPI ranks "
         "with at least {} cells per rank in every split direction; use "
         "fewer ranks or more cells",
         n_cells[0], n_cells[1], n_cells[2], size, stencil_width));
+  // Cells per rank: balanced, with every rank's first cell a multiple of
+  // the largest power of two a <= n / (8 p) (within a / 2 of the balanced
+  // split, so at most 1/8 from balance), so that the multigrid's coarse
+  // levels, which halve the index ranges, keep each coarse cell's fine
+  // cells on one rank.
   std::array<std::vector<PetscInt>, 3> own;
+  if (ownership)
+    own = *ownership;
+  else
+    for (int d = 0; d < 3; ++d)
+    {
+      std::int64_t align = 1;
+      while (2 * align * 8 * procs[d] <= n_cells[d])
+        align *= 2;
+      std::vector<std::int64_t> start(procs[d] + 1, n_cells[d]);
+      for (int r = 0; r < procs[d]; ++r)
+      {
+        const double ideal = static_cast<double>(r) * n_cells[d] / procs[d];
+        start[r] = r == 0 ? 0
+                          : static_cast<std::int64_t>(
+                              std::llround(ideal / align) * align);
+      }
+      for (int r = 0; r < procs[d]; ++r)
+        own[d].push_back(static_cast<PetscInt>(start[r + 1] - start[r]));
+    }
   for (int d = 0; d < 3; ++d)
-    for (int r = 0; r < procs[d]; ++r)
-      own[d].push_back(n_cells[d] / procs[d]
-                       + (r < n_cells[d] % procs[d] ? 1 : 0));
+  {
+    LCEFSI_CHECK(static_cast<int>(own[d].size()) == procs[d],
+                 "fluid grid: {} ownership ranges in direction {} for {} "
+                 "ranks",
+                 own[d].size(), d, procs[d]);
+    for (const PetscInt m : own[d])
+      LCEFSI_CHECK(procs[d] == 1 || m >= stencil_width,
+                   "fluid grid: a rank would hold {} cells in direction {}, "
+                   "fewer than the stencil's {}",
+                   m, d, stencil_width);
+  }
+  _own = own;
   LCEFSI_PETSC_CHECK(DMDACreate3d(
       comm, bt(0), bt(1), bt(2), DMDA_STENCIL_BOX, n_cells[0], n_cells[1],
       n_cells[2], procs[0], procs[1], procs[2], 4, stencil_width, own[0].data(),
@@ -148,6 +191,62 @@ Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
   compute_metrics();
   check_volumes("");
   _aspect0 = cell_aspect_ratios();
+}
+
+bool Grid::coarsenable() const
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    if (_n[d] == 1)
+      continue;
+    if (_periodic[d] && _n[d] % 2 != 0)
+      return false;
+    std::int64_t start = 0;
+    for (const PetscInt m : _own[d])
+    {
+      // every rank's first cell even, and at least two coarse cells a rank
+      if (start % 2 != 0 || (start + m + 1) / 2 - start / 2 < 2)
+        return false;
+      start += m;
+    }
+  }
+  return true;
+}
+
+std::shared_ptr<Grid> Grid::coarsened() const
+{
+  LCEFSI_CHECK(coarsenable(),
+               "fluid grid: {} x {} x {} cells cannot be coarsened on this "
+               "decomposition",
+               _n[0], _n[1], _n[2]);
+  std::array<std::int32_t, 3> nc;
+  std::array<std::vector<PetscInt>, 3> own;
+  for (int d = 0; d < 3; ++d)
+  {
+    nc[d] = (_n[d] + 1) / 2;
+    std::int64_t start = 0;
+    for (const PetscInt m : _own[d])
+    {
+      own[d].push_back(static_cast<PetscInt>(
+          _n[d] == 1 ? 1 : (start + m + 1) / 2 - start / 2));
+      start += m;
+    }
+  }
+  // coarse node I is fine node min(2 I, n): the coarse cell I is the fine
+  // cells 2 I and 2 I + 1 (only 2 I at the end of an odd count)
+  return std::make_shared<Grid>(_comm, nc, _periodic, coarse_nodes(_node, _n),
+                                &own);
+}
+
+NodeFunction Grid::coarse_nodes(const NodeFunction& fine,
+                                const std::array<std::int32_t, 3>& n)
+{
+  return [fine, n](std::int64_t i, std::int64_t j, std::int64_t k)
+  {
+    auto f = [](std::int64_t c, std::int32_t nd)
+    { return nd == 1 ? c : std::min<std::int64_t>(2 * c, nd); };
+    return fine(f(i, n[0]), f(j, n[1]), f(k, n[2]));
+  };
 }
 
 Grid::~Grid()

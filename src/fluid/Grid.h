@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mpi.h>
 #include <petscdm.h>
 #include <string>
@@ -82,7 +83,30 @@ public:
   /// @throws lcefsi::Error on a cell with non-positive volume, naming it
   Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
        std::array<bool, 3> periodic, const NodeFunction& node);
+  /// @brief As above, with the cells per rank of every direction given
+  /// (ownership[d][r]: the r-th rank's count along d; the process grid is
+  /// their sizes)
+  Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
+       std::array<bool, 3> periodic, const NodeFunction& node,
+       const std::array<std::vector<PetscInt>, 3>* ownership);
   ~Grid();
+
+  /// @return Whether coarsened() can build the next coarser grid: every
+  /// rank's first cell even in each direction with more than one cell, at
+  /// least two coarse cells a rank, an even count in periodic directions
+  bool coarsenable() const;
+  /// @brief The grid coarsened by two in every direction with more than one
+  /// cell (multigrid): coarse node I is fine node min(2 I, n), so a coarse
+  /// cell is two fine cells (one, at the end of an odd count), held by the
+  /// same rank. Metrics come from the coarse nodes (docs/theory.md,
+  /// "Multigrid").
+  std::shared_ptr<Grid> coarsened() const;
+  /// @return The node function of the coarse grid of a grid of n cells
+  /// whose nodes are `fine`
+  static NodeFunction coarse_nodes(const NodeFunction& fine,
+                                   const std::array<std::int32_t, 3>& n);
+  /// @return Cells per rank along each direction (the process grid)
+  const std::array<std::vector<PetscInt>, 3>& ownership() const { return _own; }
 
   Grid(const Grid&) = delete;
   Grid& operator=(const Grid&) = delete;
@@ -190,6 +214,7 @@ private:
   NodeFunction _node;
   std::array<std::int32_t, 3> _n;
   std::array<bool, 3> _periodic;
+  std::array<std::vector<PetscInt>, 3> _own;
   DM _cell_dm = nullptr;
   Box _owned, _ghosted;
   std::array<std::vector<Vec3>, 3> _face, _face_centre;

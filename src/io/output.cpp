@@ -179,6 +179,11 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["effects"] = effects_json(s);
   fluid_properties_json(j, r);
   j["iterations"] = r.iterations;
+  j["fluid_solver"] = s.fluid.solver == scene::FluidSolverType::Multigrid
+                          ? "multigrid"
+                          : "af_adi";
+  j["multigrid_levels"] = r.levels;
+  j["work_units"] = r.work_units;
   j["converged"] = r.converged;
   j["residual"] = {{"continuity", r.residual[0]},
                    {"momentum_x", r.residual[1]},

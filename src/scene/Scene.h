@@ -222,6 +222,24 @@ struct FluidBoundary
   std::string name;
 };
 
+/// The pseudo-time iteration of the fluid (fluid.solver)
+enum class FluidSolverType
+{
+  AfAdi,
+  Multigrid
+};
+
+/// FAS multigrid cycle ([fluid.multigrid]; docs/theory.md, "Multigrid")
+struct FluidMultigrid
+{
+  /// Levels including the given grid (0 = as many as it allows)
+  int levels = 0;
+  /// Cycle index: 1 = V, 2 = W
+  int cycle = 1;
+  int pre_smoothing = 1, post_smoothing = 1, coarsest_iterations = 4;
+  bool coarse_first_order = true;
+};
+
 enum class Reconstruction
 {
   VanAlbada,
@@ -320,6 +338,9 @@ struct FluidSceneParameters
   Reconstruction reconstruction = Reconstruction::VanAlbada;
   /// MUSCL kappa [-]
   double kappa = 1.0 / 3.0;
+  /// The pseudo-time iteration: AF-ADI alone or FAS multigrid around it
+  FluidSolverType solver = FluidSolverType::AfAdi;
+  FluidMultigrid multigrid;
   FluidGridParameters grid;
   /// Faces xmin, xmax, ymin, ymax, zmin, zmax: walls, except the span faces
   /// ymin and ymax of the default 2-D grid (one cell along y), symmetry

@@ -210,6 +210,37 @@ std::vector<KeySpec> make_specs()
   k.push_back(real_key("fluid.kappa", LCEFSI_REF(fluid.kappa), "",
                        Bounds{Bounds::Kind::Closed, -1.0, 1.0},
                        "MUSCL kappa (1/3: third order for smooth data)"));
+  k.push_back(enum_key<FluidSolverType>(
+      "fluid.solver", fluid_solvers,
+      [](Draft& d, FluidSolverType t) { d.scene.fluid.solver = t; },
+      [](const Draft& d) { return d.scene.fluid.solver; },
+      "pseudo-time iteration: the AF-ADI scheme alone, or FAS multigrid "
+      "cycles with AF-ADI smoothing (same converged answer)"));
+  k.push_back(int_key("fluid.multigrid.levels",
+                      LCEFSI_REF(fluid.multigrid.levels), 0, 20,
+                      "multigrid: grid levels including the given one (0 = "
+                      "as many as the grid and its ranks allow)"));
+  k.push_back(enum_key<int>(
+      "fluid.multigrid.cycle", multigrid_cycles,
+      [](Draft& d, int c) { d.scene.fluid.multigrid.cycle = c; },
+      [](const Draft& d) { return d.scene.fluid.multigrid.cycle; },
+      "multigrid: V or W cycle"));
+  k.push_back(int_key("fluid.multigrid.pre_smoothing",
+                      LCEFSI_REF(fluid.multigrid.pre_smoothing), 0, 100,
+                      "multigrid: AF-ADI iterations before the coarse "
+                      "correction"));
+  k.push_back(int_key("fluid.multigrid.post_smoothing",
+                      LCEFSI_REF(fluid.multigrid.post_smoothing), 0, 100,
+                      "multigrid: AF-ADI iterations after it"));
+  k.push_back(int_key("fluid.multigrid.coarsest_iterations",
+                      LCEFSI_REF(fluid.multigrid.coarsest_iterations), 1, 1000,
+                      "multigrid: AF-ADI iterations on the coarsest "
+                      "level per visit"));
+  k.push_back(bool_key(
+      "fluid.multigrid.coarse_first_order",
+      [](Draft& d, bool v) { d.scene.fluid.multigrid.coarse_first_order = v; },
+      [](const Draft& d) { return d.scene.fluid.multigrid.coarse_first_order; },
+      "multigrid: first-order upwind fluxes on the coarse levels"));
   k.push_back(enum_key<FluidGridType>(
       "fluid.grid.type", grid_types,
       [](Draft& d, FluidGridType t) { d.scene.fluid.grid.type = t; },

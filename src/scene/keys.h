@@ -436,6 +436,10 @@ const Choices<FluidBoundaryType> boundary_types
        {"symmetry", FluidBoundaryType::Symmetry},
        {"periodic", FluidBoundaryType::Periodic},
        {"farfield", FluidBoundaryType::Farfield}};
+const Choices<FluidSolverType> fluid_solvers
+    = {{"af_adi", FluidSolverType::AfAdi},
+       {"multigrid", FluidSolverType::Multigrid}};
+const Choices<int> multigrid_cycles = {{"V", 1}, {"W", 2}};
 const Choices<Reconstruction> reconstructions
     = {{"van_albada", Reconstruction::VanAlbada},
        {"minmod", Reconstruction::Minmod},

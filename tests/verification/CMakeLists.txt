@@ -10,6 +10,7 @@ add_executable(verification_tests
   test_fluid_cavity.cpp
   test_fluid_unsteady.cpp
   test_fluid_moving.cpp
+  test_fluid_multigrid.cpp
   test_interface_map.cpp
   test_coupled_run.cpp)
 target_link_libraries(verification_tests PRIVATE lcefsi::lcefsi GTest::gtest)
@@ -53,6 +54,19 @@ lcefsi_add_test(NAME verification_fluid_oscillating_cylinder LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Force*:FluidOscillatingCylinder.Stokes*:FluidOscillatingCylinder.Scene*)
 lcefsi_add_test(NAME verification_fluid_oscillating_cylinder_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Decomposed* NP 2)
+lcefsi_add_test(NAME verification_fluid_multigrid LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.*)
+lcefsi_add_test(NAME verification_fluid_multigrid_mpi LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.Decomposed* NP 2)
+# The fluid verification tests again with the multigrid solver
+# (tests/common/fluid_solver.h): the same discretisation, so the same answers
+foreach(t Poiseuille Cavity Manufactured Bodies)
+  string(TOLOWER ${t} lower)
+  lcefsi_add_test(NAME verification_fluid_${lower}_multigrid
+    LABELS verification multigrid
+    COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Fluid${t}.*
+    ENV LCEFSI_TEST_FLUID_SOLVER=multigrid)
+endforeach()
 lcefsi_add_test(NAME verification_fluid_mesh_motion LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMeshMotion.*)
 add_test(NAME verification_fluid_cylinder_re100

@@ -4,6 +4,7 @@
 // [fluid] Lid-driven cavity against Ghia, Ghia & Shin (1982), Tables I-II
 // (tests/data/ghia1982_*.csv, with their sources and flagged points).
 #include "../common/csv.h"
+#include "../common/fluid_solver.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
@@ -45,7 +46,7 @@ CavityError cavity(int n, int re, double cfl, double beta,
     b.type = BoundaryType::Wall;
   p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
   p.boundary[5].velocity = {1.0, 0.0, 0.0};
-  FluidSolver s(grid, p);
+  FluidSolver s(grid, test::with_test_solver(p));
   const auto r = s.solve_steady();
   EXPECT_TRUE(r.converged) << "n = " << n << " Re = " << re;
 

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/signal.h"
 #include "driver/run.h"
+#include "../common/fluid_solver.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "fluid/stokes_cylinder.h"
@@ -305,7 +306,7 @@ Oscillation oscillate(double re, std::int32_t around, std::int32_t radial,
   p.boundary[4].moving = true;
   p.boundary[4].name = "cylinder";
   p.boundary[5].type = B::Farfield;
-  FluidSolver solver(grid, p);
+  FluidSolver solver(grid, test::with_test_solver(p));
   DualTimeParameters dt;
   dt.rtol = rtol;
   dt.atol = 1e-14;

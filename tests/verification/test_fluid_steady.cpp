@@ -3,6 +3,7 @@
 //
 // [fluid] Steady flows: plane Poiseuille flow exactly and at second order.
 #include "../common/ConvergenceTable.h"
+#include "../common/fluid_solver.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
@@ -71,7 +72,7 @@ Channel channel(int nx, int nz, double clustering,
   p.boundary[5].name = "top";
   if (bodies)
     bodies(p);
-  c.solver = std::make_unique<FluidSolver>(c.grid, p);
+  c.solver = std::make_unique<FluidSolver>(c.grid, test::with_test_solver(p));
   return c;
 }
 
@@ -224,7 +225,7 @@ std::array<double, 2> mms_errors(int n, bool three_d = false)
   p.boundary[1].pressure_profile
       = [](const Vec3& x) { return mms_exact(x)[0]; };
   p.source = mms_source;
-  FluidSolver s(grid, p);
+  FluidSolver s(grid, test::with_test_solver(p));
   const auto r = s.solve_steady();
   EXPECT_TRUE(r.converged) << n;
   const Box& o = grid->owned();
@@ -304,7 +305,7 @@ TEST(FluidPoiseuille, PeriodicChannelDrivenByABodyForce)
   p.source = [](const Vec3&) -> std::array<double, 4> {
     return {0.0, G, 0.0, 0.0};
   };
-  FluidSolver s(grid, p);
+  FluidSolver s(grid, test::with_test_solver(p));
   const auto r = s.solve_steady();
   EXPECT_TRUE(r.converged);
   double err = 0.0;
@@ -503,7 +504,7 @@ TEST(FluidBodies, WallForceIsTheResidualsWallFlux)
   w.velocity = {0.0, 0.0, -0.3};
   w.name = "plate";
   p.internal_walls.push_back(w);
-  FluidSolver s(grid, p);
+  FluidSolver s(grid, test::with_test_solver(p));
   s.set(
       [](const Vec3& x) -> std::array<double, 4>
       {
@@ -590,7 +591,7 @@ TEST(FluidBodies, FluidAtRestUnderGravityIsExact)
   p.source = [](const Vec3&) -> std::array<double, 4> {
     return {0.0, gx, 0.0, gz};
   };
-  FluidSolver s(grid, p);
+  FluidSolver s(grid, test::with_test_solver(p));
   auto pk = [](double x, double z) { return p0 + gx * x + gz * z; };
   s.set(
       [&](const Vec3& x) -> std::array<double, 4> {

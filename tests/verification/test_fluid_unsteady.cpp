@@ -5,6 +5,7 @@
 // box, observed order 2 in space and 2 in time.
 #include "../common/ConvergenceTable.h"
 #include "../common/csv.h"
+#include "../common/fluid_solver.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
@@ -58,7 +59,7 @@ Vortex vortex(int n, double nu, double beta, MPI_Comm comm = MPI_COMM_WORLD)
   p.boundary[0].type = p.boundary[1].type = B::Periodic;
   p.boundary[4].type = p.boundary[5].type = B::Periodic;
   p.boundary[2].type = p.boundary[3].type = B::Symmetry;
-  v.solver = std::make_unique<FluidSolver>(v.grid, p);
+  v.solver = std::make_unique<FluidSolver>(v.grid, test::with_test_solver(p));
   v.solver->set([nu](const Vec3& x) { return exact(x, nu, 0.0); });
   return v;
 }
@@ -297,7 +298,7 @@ TEST(FluidCylinder, SteadyDragAtRe20)
   p.boundary[5].type = B::Farfield;
   p.boundary[5].velocity = {1.0, 0.0, 0.0};
   p.initial_velocity = {1.0, 0.0, 0.0};
-  FluidSolver s(grid, p);
+  FluidSolver s(grid, test::with_test_solver(p));
   const auto r = s.solve_steady();
   ASSERT_TRUE(r.converged);
   const WallForce f = s.wall_force("cylinder");

@@ -1,0 +1,133 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+//
+// [fluid] FAS multigrid around the AF-ADI iteration (docs/theory.md,
+// "Multigrid"): the work to converge does not grow with the grid, and the
+// converged answer is the single-grid one, on any number of ranks.
+#include "fluid/FluidSolver.h"
+#include "fluid/generators.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <memory>
+
+using namespace lcefsi;
+using namespace lcefsi::fluid;
+
+namespace
+{
+struct Cavity
+{
+  SteadyResult result;
+  int levels = 1;
+  std::vector<double> field; ///< gathered (p, u) on rank 0
+};
+
+/// Unit lid-driven cavity at Re 100 in the x-z plane (the set-up of
+/// test_fluid_cavity.cpp, unlimited MUSCL), solved to a residual drop rtol
+Cavity cavity(MPI_Comm comm, int n, PseudoSolver solver, double rtol)
+{
+  BoxGridParameters g;
+  g.cells = {n, 1, n};
+  g.length = {1.0, 0.1, 1.0};
+  auto grid = std::make_shared<Grid>(comm, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     box_nodes(g));
+  FluidParameters p;
+  p.viscosity = 1.0 / 100.0;
+  p.beta = 4.0;
+  p.cfl = 10.0;
+  p.rtol = rtol;
+  p.atol = 0.0;
+  p.max_iterations = 20000;
+  p.solver = solver;
+  // the kappa = 1/3 scheme without a limiter: van Albada's limiter, switching
+  // near the walls, holds the multigrid cycle at a residual drop of 1e-3 to
+  // 1e-6 (docs/theory.md, "Multigrid")
+  p.reconstruction = ac::Reconstruction::Unlimited;
+  for (auto& b : p.boundary)
+    b.type = BoundaryType::Wall;
+  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  p.boundary[5].velocity = {1.0, 0.0, 0.0};
+  FluidSolver s(grid, p);
+  Cavity c;
+  c.result = s.solve_steady();
+  c.levels = s.levels();
+  c.field = s.gather();
+  return c;
+}
+
+double max_difference(const std::vector<double>& a,
+                      const std::vector<double>& b)
+{
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+} // namespace
+
+TEST(FluidMultigrid, CavityWorkDoesNotGrowWithTheGrid)
+{
+  // Work units (fine-grid AF-ADI iterations) to a drop of 1e-8 on 32^2,
+  // 64^2 and 128^2: measured 224, 196, 175 (it falls: the finer grids have
+  // more levels). The goal: growth of at most 1.3 a grid doubling. AF-ADI
+  // alone grows 2.1 times (523 -> 1090 iterations), so the test tells the
+  // two apart.
+  std::vector<double> work;
+  for (int n : {32, 64, 128})
+  {
+    const auto c = cavity(MPI_COMM_WORLD, n, PseudoSolver::Multigrid, 1e-8);
+    ASSERT_TRUE(c.result.converged) << n;
+    std::printf("multigrid cavity Re 100, %d^2, %d levels: %d cycles, %.1f "
+                "work units, %.2f s\n",
+                n, c.levels, c.result.iterations, c.result.work_units,
+                c.result.wall_time_s);
+    EXPECT_GE(c.levels, 4) << n;
+    work.push_back(c.result.work_units);
+  }
+  for (std::size_t i = 1; i < work.size(); ++i)
+    EXPECT_LE(work[i] / work[i - 1], 1.3) << i;
+  const auto a32 = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-8);
+  const auto a64 = cavity(MPI_COMM_WORLD, 64, PseudoSolver::AfAdi, 1e-8);
+  std::printf("AF-ADI alone: %.0f and %.0f iterations on 32^2 and 64^2\n",
+              a32.result.work_units, a64.result.work_units);
+  EXPECT_GT(a64.result.work_units / a32.result.work_units, 1.8);
+}
+
+TEST(FluidMultigrid, SameConvergedAnswerAsAfAdi)
+{
+  // Both to a drop of 1e-11: the fields agree to the residual left, not to
+  // the discretisation error (which is 1e-3 here)
+  const auto m = cavity(MPI_COMM_WORLD, 32, PseudoSolver::Multigrid, 1e-11);
+  const auto a = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-11);
+  ASSERT_TRUE(m.result.converged && a.result.converged);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+  {
+    const double d = max_difference(m.field, a.field);
+    std::printf("max |multigrid - AF-ADI| = %.3e (lid speed 1)\n", d);
+    EXPECT_LT(d, 1e-7);
+  }
+}
+
+TEST(FluidMultigrid, DecomposedAnswerIsTheSerialOne)
+{
+  // The coarse levels follow the fine decomposition and their lines are cut
+  // at the ranks' boundaries: the path changes with the ranks, the answer
+  // (set by the fine residual alone) does not
+  const auto all = cavity(MPI_COMM_WORLD, 64, PseudoSolver::Multigrid, 1e-10);
+  ASSERT_TRUE(all.result.converged);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+  {
+    const auto one = cavity(MPI_COMM_SELF, 64, PseudoSolver::Multigrid, 1e-10);
+    ASSERT_TRUE(one.result.converged);
+    const double d = max_difference(all.field, one.field);
+    std::printf("%d and %d levels: max |ranks - serial| = %.3e\n", all.levels,
+                one.levels, d);
+    EXPECT_LT(d, 1e-7);
+  }
+}
