@@ -142,8 +142,9 @@ struct MultigridParameters
   /// AF-ADI iterations on the coarsest level per visit
   int coarsest_iterations = 4;
   /// First-order upwind fluxes on the coarse levels (more dissipative, the
-  /// usual choice; the given grid keeps its reconstruction)
-  bool coarse_first_order = true;
+  /// usual choice elsewhere; measured slower here, docs/theory.md); false:
+  /// the given grid's reconstruction on every level
+  bool coarse_first_order = false;
 };
 
 /// Fluid solver parameters, SI units.

@@ -199,7 +199,9 @@ bool Grid::coarsenable() const
   {
     if (_n[d] == 1)
       continue;
-    if (_periodic[d] && _n[d] % 2 != 0)
+    // a periodic direction (an O-grid's circumference) keeps at least four
+    // cells: two would be a degenerate ring
+    if (_periodic[d] && (_n[d] % 2 != 0 || _n[d] < 8))
       return false;
     std::int64_t start = 0;
     for (const PetscInt m : _own[d])

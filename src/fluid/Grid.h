@@ -93,7 +93,8 @@ public:
 
   /// @return Whether coarsened() can build the next coarser grid: every
   /// rank's first cell even in each direction with more than one cell, at
-  /// least two coarse cells a rank, an even count in periodic directions
+  /// least two coarse cells a rank, an even count of at least eight in
+  /// periodic directions
   bool coarsenable() const;
   /// @brief The grid coarsened by two in every direction with more than one
   /// cell (multigrid): coarse node I is fine node min(2 I, n), so a coarse

@@ -89,7 +89,18 @@ void FluidSolver::build_levels()
     FluidParameters next = cp;
     if (!coarsen(next, grid->n_cells()))
       break;
-    auto coarse = grid->coarsened();
+    std::shared_ptr<Grid> coarse;
+    try
+    {
+      coarse = grid->coarsened();
+    }
+    catch (const Error& e)
+    {
+      // a coarse cell that is not a valid cell (a strongly curved fine
+      // grid): the levels end above it (the check is collective)
+      log::debug("fluid: multigrid stops at level {}: {}", levels(), e.what());
+      break;
+    }
     _coarse.push_back(std::make_unique<FluidSolver>(coarse, next));
     grid = coarse;
     cp = next;

@@ -237,7 +237,7 @@ struct FluidMultigrid
   /// Cycle index: 1 = V, 2 = W
   int cycle = 1;
   int pre_smoothing = 1, post_smoothing = 1, coarsest_iterations = 4;
-  bool coarse_first_order = true;
+  bool coarse_first_order = false;
 };
 
 enum class Reconstruction
