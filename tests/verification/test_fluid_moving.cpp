@@ -5,10 +5,10 @@
 // volumes add up to the volume change) and free-stream preservation of a
 // uniform flow on a 3-D grid that deforms non-uniformly, with BDF2 at
 // variable steps.
+#include "../common/fluid_solver.h"
 #include "common/error.h"
 #include "common/signal.h"
 #include "driver/run.h"
-#include "../common/fluid_solver.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 #include "fluid/stokes_cylinder.h"

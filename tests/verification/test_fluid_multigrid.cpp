@@ -30,9 +30,8 @@ Cavity cavity(MPI_Comm comm, int n, PseudoSolver solver, double rtol)
   BoxGridParameters g;
   g.cells = {n, 1, n};
   g.length = {1.0, 0.1, 1.0};
-  auto grid = std::make_shared<Grid>(comm, g.cells,
-                                     std::array<bool, 3>{false, false, false},
-                                     box_nodes(g));
+  auto grid = std::make_shared<Grid>(
+      comm, g.cells, std::array<bool, 3>{false, false, false}, box_nodes(g));
   FluidParameters p;
   p.viscosity = 1.0 / 100.0;
   p.beta = 4.0;
