@@ -13,7 +13,6 @@
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -72,21 +71,6 @@ int main(int argc, char** argv)
        i += std::max<std::size_t>(1, r.history.size() / 20))
     std::printf("  it %6d  residual %.3e\n", r.history[i].first,
                 r.history[i].second);
-  if (std::getenv("LCEFSI_MG_DEBUG"))
-  {
-    const auto& rr = s.residual();
-    const auto& o = grid->owned();
-    std::vector<std::pair<double, int>> w;
-    for (int id = 0; id < o.size(); ++id)
-      w.push_back({std::abs(rr[4 * id]) + std::abs(rr[4 * id + 1])
-                       + std::abs(rr[4 * id + 3]),
-                   id});
-    std::sort(w.rbegin(), w.rend());
-    for (int m = 0; m < 8; ++m)
-      std::printf("cell i %d k %d: R %.3e %.3e %.3e\n", w[m].second % n,
-                  w[m].second / n, rr[4 * w[m].second], rr[4 * w[m].second + 1],
-                  rr[4 * w[m].second + 3]);
-  }
   std::printf("final residual norms (continuity, momentum x, y, z): %.3e %.3e "
               "%.3e %.3e\n",
               r.residual[0], r.residual[1], r.residual[2], r.residual[3]);

@@ -141,7 +141,9 @@ void FluidSolver::cycle(int l, double& work, int done)
   // the restriction's residual and the coarse residual: about half an
   // iteration each on their levels
   const std::vector<double> q0 = restrict_to(l);
-  work += share * (mg.pre_smoothing - done + 0.5 + 0.5 / 4.0);
+  const double coarse_share = static_cast<double>(level(l + 1)._grid->size())
+                              / static_cast<double>(_grid->size());
+  work += share * (mg.pre_smoothing - done + 0.5) + 0.5 * coarse_share;
   for (int c = 0; c < mg.cycle; ++c)
     cycle(l + 1, work);
   prolong_from(l, q0);
@@ -154,11 +156,7 @@ std::vector<double> FluidSolver::restrict_to(int l)
   FluidSolver& f = level(l);
   FluidSolver& c = level(l + 1);
   // the fine residual (with its own forcing) at the smoothed state
-  f.update_ghosts();
-  LCEFSI_PETSC_CHECK(VecGetArrayRead(f._q_local, &f._ql));
-  f.compute_residual();
-  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(f._q_local, &f._ql));
-  f._ql = nullptr;
+  f.residual();
   const Box& fo = f._grid->owned();
   const Box& co = c._grid->owned();
   const auto& fn = f._grid->n_cells();
@@ -198,11 +196,7 @@ std::vector<double> FluidSolver::restrict_to(int l)
   }
   // forcing = restricted fine residual - coarse residual of the restriction
   c._forcing.clear();
-  c.update_ghosts();
-  LCEFSI_PETSC_CHECK(VecGetArrayRead(c._q_local, &c._ql));
-  c.compute_residual();
-  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(c._q_local, &c._ql));
-  c._ql = nullptr;
+  c.residual();
   c._forcing.resize(rr.size());
   for (std::size_t m = 0; m < rr.size(); ++m)
     c._forcing[m] = rr[m] - c._r[m];
@@ -275,11 +269,8 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
           // otherwise
           kind[d] = 2;
           mirror[d] = {1.0, 1.0, 1.0, 1.0};
-          BoundaryType t = BoundaryType::Wall;
-          if (inside)
-            t = BoundaryType::Wall;
-          else
-            t = c.bc(d, s < 0 ? 0 : 1, pc).type;
+          const BoundaryType t
+              = inside ? BoundaryType::Wall : c.bc(d, s < 0 ? 0 : 1, pc).type;
           if (t == BoundaryType::Wall || t == BoundaryType::Inflow)
             mirror[d] = {1.0, -1.0, -1.0, -1.0};
           else if (t == BoundaryType::Outflow)

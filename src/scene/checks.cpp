@@ -103,6 +103,14 @@ void resolve_effects(Draft& d, const std::string& where,
         "{}: key 'fluid.velocity_scale' = \"auto\" finds no moving wall, "
         "inflow or lit film to derive it from; allowed: a number > 0 [m/s]",
         where));
+  const FluidMultigrid& mg = s.fluid.multigrid;
+  if (e.fluid && s.fluid.solver == FluidSolverType::Multigrid
+      && mg.pre_smoothing + mg.post_smoothing < 1)
+    errors.push_back(fmt::format(
+        "{}: keys 'fluid.multigrid.pre_smoothing' = {} and "
+        "'fluid.multigrid.post_smoothing' = {} leave a cycle without "
+        "smoothing on the given grid; allowed: at least one of them >= 1",
+        where, mg.pre_smoothing, mg.post_smoothing));
   if (e.coupling == Coupling::None && fsi)
     errors.push_back(fmt::format(
         "{}: key 'effects.coupling' = \"none\" with a fluid and a flexible "

@@ -64,7 +64,17 @@ add_test(NAME cli_rejects_bad_set
 add_test(NAME cli_rejects_unknown_set
   COMMAND ${_expect} "film.thicknes" $<TARGET_FILE:lcefsi> check
           ${_scenes}/film_default.toml --set film.thicknes=1e-5)
-set_tests_properties(cli_rejects_bad_set cli_rejects_unknown_set PROPERTIES
+add_test(NAME cli_rejects_multigrid_without_smoothing
+  COMMAND ${_expect} "fluid.multigrid.pre_smoothing' = 0.*post_smoothing' = 0"
+          $<TARGET_FILE:lcefsi> check ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml
+          --set fluid.solver="multigrid" --set fluid.multigrid.pre_smoothing=0
+          --set fluid.multigrid.post_smoothing=0)
+add_test(NAME cli_rejects_unknown_fluid_solver
+  COMMAND ${_expect} "fluid.solver.*af_adi.*multigrid"
+          $<TARGET_FILE:lcefsi> check ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml
+          --set fluid.solver="multgrid")
+set_tests_properties(cli_rejects_bad_set cli_rejects_unknown_set
+  cli_rejects_multigrid_without_smoothing cli_rejects_unknown_fluid_solver PROPERTIES
   LABELS unit ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
 # Command lines that must be refused before any work, naming what is wrong.
