@@ -69,7 +69,7 @@ double max_difference(const std::vector<double>& a,
 TEST(FluidMultigrid, CavityWorkDoesNotGrowWithTheGrid)
 {
   // Work units (fine-grid AF-ADI iterations) to a drop of 1e-8 on 32^2,
-  // 64^2 and 128^2: measured 224, 196, 175 (it falls: the finer grids have
+  // 64^2 and 128^2: measured 193, 165, 147 (it falls: the finer grids have
   // more levels). The goal: growth of at most 1.3 a grid doubling. AF-ADI
   // alone grows 2.1 times (523 -> 1090 iterations), so the test tells the
   // two apart.
