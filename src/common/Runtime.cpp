@@ -56,6 +56,8 @@ void log::init(int verbosity)
   spdlog::set_default_logger(logger);
   if (Runtime::rank() != 0)
     spdlog::set_level(spdlog::level::err);
+  else if (verbosity >= 3)
+    spdlog::set_level(spdlog::level::trace);
   else if (verbosity >= 2)
     spdlog::set_level(spdlog::level::debug);
   else

@@ -14,6 +14,7 @@ void init(int verbosity);
 using spdlog::debug;
 using spdlog::error;
 using spdlog::info;
+using spdlog::trace;
 using spdlog::warn;
 
 } // namespace lcefsi::log

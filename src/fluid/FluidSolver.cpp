@@ -323,127 +323,136 @@ void FluidSolver::update_ghosts()
   {
     if (_grid->periodic()[d])
       continue;
-    for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
-      for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
-        for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
-        {
-          const Idx c = {i, j, k};
-          if (c[d] >= 0 && c[d] < n[d])
-            continue;
-          const int side = c[d] < 0 ? 0 : 1;
-          const int layer = side == 0 ? -c[d] : c[d] - n[d] + 1; // 1 or 2
-          Idx m = c;
-          m[d] = side == 0 ? layer - 1 : n[d] - layer;
-          m[d] = std::clamp(m[d], 0, n[d] - 1);
-          const auto im = 4 * g(m[0], m[1], m[2]);
-          const auto ig = 4 * g(i, j, k);
-          const BoundaryCondition& b = bc(d, side, c);
-          const double pm = q[im];
-          const Vec3d um(q[im + 1], q[im + 2], q[im + 3]);
-          // boundary face of this column (transverse index clamped to the
-          // owned range where the ghost lies beyond it)
-          Idx f = c;
-          f[d] = side == 0 ? 0 : n[d];
-          for (int e = 0; e < 3; ++e)
-            if (e != d)
-              f[e] = std::clamp(f[e], o.lo[e], o.lo[e] + o.n[e] - 1);
-          // second interior cell, for quadratic/linear extrapolation
-          Idx m2 = c;
-          m2[d] = side == 0 ? 1 : n[d] - 2;
-          const bool have2 = n[d] >= 2;
-          const auto i2 = have2 ? 4 * g(m2[0], m2[1], m2[2]) : im;
-          double pg = pm;
-          Vec3d ug = um;
-          switch (b.type)
+    // the ghost layers beyond the boundary faces of direction d only (a
+    // loop over the whole ghosted box took a fifth of a 2-D run's time)
+    for (int side = 0; side < 2; ++side)
+    {
+      Idx lo = g.lo,
+          hi = {g.lo[0] + g.n[0], g.lo[1] + g.n[1], g.lo[2] + g.n[2]};
+      if (side == 0)
+        hi[d] = std::min(hi[d], 0);
+      else
+        lo[d] = std::max(lo[d], n[d]);
+      for (std::int32_t k = lo[2]; k < hi[2]; ++k)
+        for (std::int32_t j = lo[1]; j < hi[1]; ++j)
+          for (std::int32_t i = lo[0]; i < hi[0]; ++i)
           {
-          case BoundaryType::Wall:
-          case BoundaryType::Inflow:
-          {
-            // velocity given on the face. Layer 1: quadratic extrapolation
-            // through the face value and the first two cells, so the face
-            // shear is second order (docs/theory.md Eq. F13); layer 2: mirror
-            const Vec3d uw = boundary_velocity(b, d, f);
-            if (layer == 1 && have2)
-              ug = (8.0 * uw - 6.0 * um
-                    + Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]))
-                   / 3.0;
-            else
-              ug = 2.0 * uw - um;
-            // inflow: pressure extrapolated linearly from the interior
-            if (b.type == BoundaryType::Inflow && layer == 1 && have2)
-              pg = 2.0 * pm - q[i2];
-            // a wall: the linear mirror of the face pressure of
-            // wall_pressure (both layers on the line through the first two
-            // cells)
-            if (b.type == BoundaryType::Wall)
+            const Idx c = {i, j, k};
+            const int layer = side == 0 ? -c[d] : c[d] - n[d] + 1; // 1 or 2
+            Idx m = c;
+            m[d] = side == 0 ? layer - 1 : n[d] - layer;
+            m[d] = std::clamp(m[d], 0, n[d] - 1);
+            const auto im = 4 * g(m[0], m[1], m[2]);
+            const auto ig = 4 * g(i, j, k);
+            const BoundaryCondition& b = bc(d, side, c);
+            const double pm = q[im];
+            const Vec3d um(q[im + 1], q[im + 2], q[im + 3]);
+            // boundary face of this column (transverse index clamped to the
+            // owned range where the ghost lies beyond it)
+            Idx f = c;
+            f[d] = side == 0 ? 0 : n[d];
+            for (int e = 0; e < 3; ++e)
+              if (e != d)
+                f[e] = std::clamp(f[e], o.lo[e], o.lo[e] + o.n[e] - 1);
+            // second interior cell, for quadratic/linear extrapolation
+            Idx m2 = c;
+            m2[d] = side == 0 ? 1 : n[d] - 2;
+            const bool have2 = n[d] >= 2;
+            const auto i2 = have2 ? 4 * g(m2[0], m2[1], m2[2]) : im;
+            double pg = pm;
+            Vec3d ug = um;
+            switch (b.type)
             {
-              Idx c1 = c, c2;
-              c1[d] = side == 0 ? 0 : n[d] - 1;
-              const bool wall2 = second_cell(d, f, c1, c2);
-              const double p1 = q[4 * g(c1[0], c1[1], c1[2])];
+            case BoundaryType::Wall:
+            case BoundaryType::Inflow:
+            {
+              // velocity given on the face. Layer 1: quadratic extrapolation
+              // through the face value and the first two cells, so the face
+              // shear is second order (docs/theory.md Eq. F13); layer 2: mirror
+              const Vec3d uw = boundary_velocity(b, d, f);
+              if (layer == 1 && have2)
+                ug = (8.0 * uw - 6.0 * um
+                      + Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]))
+                     / 3.0;
+              else
+                ug = 2.0 * uw - um;
+              // inflow: pressure extrapolated linearly from the interior
+              if (b.type == BoundaryType::Inflow && layer == 1 && have2)
+                pg = 2.0 * pm - q[i2];
+              // a wall: the linear mirror of the face pressure of
+              // wall_pressure (both layers on the line through the first two
+              // cells)
+              if (b.type == BoundaryType::Wall)
+              {
+                Idx c1 = c, c2;
+                c1[d] = side == 0 ? 0 : n[d] - 1;
+                const bool wall2 = second_cell(d, f, c1, c2);
+                const double p1 = q[4 * g(c1[0], c1[1], c1[2])];
+                pg = 2.0
+                         * wall_pressure(d, f, c1, p1,
+                                         wall2 ? q[4 * g(c2[0], c2[1], c2[2])]
+                                               : p1,
+                                         wall2, b.moving)
+                     - pm;
+              }
+              break;
+            }
+            case BoundaryType::Outflow:
               pg = 2.0
-                       * wall_pressure(d, f, c1, p1,
-                                       wall2 ? q[4 * g(c2[0], c2[1], c2[2])]
-                                             : p1,
-                                       wall2, b.moving)
+                       * (b.pressure_profile ? b.pressure_profile(
+                              _grid->face_centre(d, f[0], f[1], f[2]))
+                                             : b.pressure)
+                       / _p.density
                    - pm;
-            }
-            break;
-          }
-          case BoundaryType::Outflow:
-            pg = 2.0
-                     * (b.pressure_profile ? b.pressure_profile(
-                            _grid->face_centre(d, f[0], f[1], f[2]))
-                                           : b.pressure)
-                     / _p.density
-                 - pm;
-            // velocity: quadratic extrapolation (layer 1), so the viscous
-            // stress on the face is second order; linear with two cells
-            if (layer == 1 && n[d] >= 3)
+              // velocity: quadratic extrapolation (layer 1), so the viscous
+              // stress on the face is second order; linear with two cells
+              if (layer == 1 && n[d] >= 3)
+              {
+                Idx m3 = c;
+                m3[d] = side == 0 ? 2 : n[d] - 3;
+                const auto i3 = 4 * g(m3[0], m3[1], m3[2]);
+                ug = 3.0 * um - 3.0 * Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3])
+                     + Vec3d(q[i3 + 1], q[i3 + 2], q[i3 + 3]);
+              }
+              else if (have2)
+                ug = 2.0 * um - Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]);
+              break;
+            case BoundaryType::Extrapolation:
             {
-              Idx m3 = c;
-              m3[d] = side == 0 ? 2 : n[d] - 3;
-              const auto i3 = 4 * g(m3[0], m3[1], m3[2]);
-              ug = 3.0 * um - 3.0 * Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3])
-                   + Vec3d(q[i3 + 1], q[i3 + 2], q[i3 + 3]);
+              Idx f0 = c;
+              f0[d] = side == 0 ? 0 : n[d] - 1;
+              const auto i0 = 4 * g(f0[0], f0[1], f0[2]);
+              pg = q[i0];
+              ug = Vec3d(q[i0 + 1], q[i0 + 2], q[i0 + 3]);
+              break;
             }
-            else if (have2)
-              ug = 2.0 * um - Vec3d(q[i2 + 1], q[i2 + 2], q[i2 + 3]);
-            break;
-          case BoundaryType::Extrapolation:
-          {
-            Idx f0 = c;
-            f0[d] = side == 0 ? 0 : n[d] - 1;
-            const auto i0 = 4 * g(f0[0], f0[1], f0[2]);
-            pg = q[i0];
-            ug = Vec3d(q[i0 + 1], q[i0 + 2], q[i0 + 3]);
-            break;
+            case BoundaryType::Symmetry:
+            {
+              const Vec3d s = v3(_grid->face(d, f[0], f[1], f[2])).normalized();
+              ug = um - 2.0 * s.dot(um) * s;
+              break;
+            }
+            case BoundaryType::Farfield:
+            {
+              // ghost = linear mirror of the characteristic face state
+              const Vec3d sf = v3(_grid->face(d, f[0], f[1], f[2]));
+              const State q1(pm, um[0], um[1], um[2]);
+              const double kt = grid_flux(d, f[0], f[1], f[2]);
+              const State qb
+                  = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf,
+                                   side == 0 ? -kt : kt, nullptr);
+              pg = 2.0 * qb[0] - pm;
+              ug = 2.0 * qb.tail<3>() - um;
+              break;
+            }
+            case BoundaryType::Periodic:
+              break;
+            }
+            q[ig] = pg;
+            for (int e = 0; e < 3; ++e)
+              q[ig + 1 + e] = ug[e];
           }
-          case BoundaryType::Symmetry:
-          {
-            const Vec3d s = v3(_grid->face(d, f[0], f[1], f[2])).normalized();
-            ug = um - 2.0 * s.dot(um) * s;
-            break;
-          }
-          case BoundaryType::Farfield:
-          {
-            // ghost = linear mirror of the characteristic face state
-            const Vec3d sf = v3(_grid->face(d, f[0], f[1], f[2]));
-            const State q1(pm, um[0], um[1], um[2]);
-            const double kt = grid_flux(d, f[0], f[1], f[2]);
-            const State qb = farfield_state(b, q1, side == 0 ? Vec3d(-sf) : sf,
-                                            side == 0 ? -kt : kt, nullptr);
-            pg = 2.0 * qb[0] - pm;
-            ug = 2.0 * qb.tail<3>() - um;
-            break;
-          }
-          case BoundaryType::Periodic:
-            break;
-          }
-          q[ig] = pg;
-          for (int e = 0; e < 3; ++e)
-            q[ig + 1 + e] = ug[e];
-        }
+    }
   }
   LCEFSI_PETSC_CHECK(VecRestoreArray(_q_local, &q));
 }
@@ -1559,6 +1568,13 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       res.first = worst;
     if (history)
       history->emplace_back(it, worst);
+    if (spdlog::should_log(spdlog::level::trace))
+    {
+      const auto [cell, value] = worst_cell();
+      log::trace("fluid: {}pseudo-iteration {}: residual {:.3e}, drop {:.3e}, "
+                 "worst cell ({}, {}, {}) {:.3e}",
+                 where, it, worst, worst_rel, cell[0], cell[1], cell[2], value);
+    }
     // progress on rank 0 about every 5 s, with a guess of the iterations
     // left from the mean convergence rate so far
     if (progress

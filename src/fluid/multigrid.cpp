@@ -14,48 +14,66 @@
 
 #include <petscdmda.h>
 
+#include <algorithm>
+
 namespace lcefsi::fluid
 {
 namespace
 {
-/// Coarse index range [lo/2, ceil(hi/2)) of a fine range [lo, hi) of n
-/// cells, if its coarse cells hold only cells of the range: lo even, hi
-/// even or n
-bool coarse_range(std::int32_t& lo, std::int32_t& hi, std::int32_t n)
+/// Coarse index range of a fine range [lo, hi) of n cells: [lo/2, hi/2)
+/// when both ends are even (or hi = n), the coarse cells holding only cells
+/// of the range. Otherwise (`outward`) the coarse cells touching the range,
+/// as for a blanked block, which so covers its fine cells; or (not
+/// `outward`) both ends rounded up, as for an internal wall or a boundary
+/// patch, so that ranges that meet on the fine grid still meet. A range
+/// keeps at least one coarse cell. Returns whether it was exact.
+bool coarse_range(std::int32_t& lo, std::int32_t& hi, std::int32_t n,
+                  bool outward)
 {
   if (n == 1)
     return true;
-  if (lo % 2 != 0 || (hi % 2 != 0 && hi != n))
-    return false;
-  lo /= 2;
+  const bool exact = lo % 2 == 0 && (hi % 2 == 0 || hi == n);
+  const std::int32_t nc = (n + 1) / 2;
+  lo = outward ? lo / 2 : (lo + 1) / 2;
   hi = (hi + 1) / 2;
-  return true;
+  lo = std::min(lo, nc - 1);
+  hi = std::max(hi, lo + 1);
+  return exact;
 }
 
-/// The parameters of the next coarser level, or false if a patch, block or
-/// internal wall does not fall on whole coarse cells
-bool coarsen(FluidParameters& p, const std::array<std::int32_t, 3>& n)
+/// The parameters of the next coarser level. A patch, block or internal
+/// wall that does not fall on whole coarse cells is rounded to them (see
+/// coarse_range; an odd wall surface moves up by half a coarse cell): the
+/// coarse level's operator then differs near it, which slows the cycle a
+/// little there but leaves the fine answer as it is, since the forcing
+/// makes every level solve for the restriction of the fine level's
+/// solution. Returns whether all was exact; false without changing `p` if
+/// the coarse grid has no interior surface for a wall.
+bool coarsen(FluidParameters& p, const std::array<std::int32_t, 3>& n,
+             bool& exact)
 {
+  for (const auto& w : p.internal_walls)
+    if (n[w.direction] < 4)
+      return false;
+  exact = true;
   for (auto& bp : p.patches)
   {
     const int d = bp.face / 2;
     for (int t = 0; t < 2; ++t)
-      if (!coarse_range(bp.range[t][0], bp.range[t][1], n[(d + 1 + t) % 3]))
-        return false;
+      exact &= coarse_range(bp.range[t][0], bp.range[t][1], n[(d + 1 + t) % 3],
+                            false);
   }
   for (auto& b : p.blanked)
     for (int d = 0; d < 3; ++d)
-      if (!coarse_range(b.lo[d], b.hi[d], n[d]))
-        return false;
+      exact &= coarse_range(b.lo[d], b.hi[d], n[d], true);
   for (auto& w : p.internal_walls)
   {
-    if (w.index % 2 != 0)
-      return false;
-    w.index /= 2;
+    const std::int32_t nc = (n[w.direction] + 1) / 2;
+    exact &= w.index % 2 == 0;
+    w.index = std::clamp((w.index + 1) / 2, 1, nc - 1);
     for (int t = 0; t < 2; ++t)
-      if (!coarse_range(w.range[t][0], w.range[t][1],
-                        n[(w.direction + 1 + t) % 3]))
-        return false;
+      exact &= coarse_range(w.range[t][0], w.range[t][1],
+                            n[(w.direction + 1 + t) % 3], false);
   }
   return true;
 }
@@ -87,8 +105,13 @@ void FluidSolver::build_levels()
   while ((mg.levels == 0 || levels() < mg.levels) && grid->coarsenable())
   {
     FluidParameters next = cp;
-    if (!coarsen(next, grid->n_cells()))
+    bool exact = true;
+    if (!coarsen(next, grid->n_cells(), exact))
       break;
+    if (!exact)
+      log::debug("fluid: multigrid level {} rounds a body or patch to its "
+                 "coarse cells",
+                 levels());
     std::shared_ptr<Grid> coarse;
     try
     {
@@ -244,7 +267,9 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
         // a wall or boundary face (2: the correction's ghost, with the
         // homogeneous form of the face's condition), or none (0)
         std::array<int, 3> side{0, 0, 0}, kind{0, 0, 0};
-        std::array<std::array<double, 4>, 3> mirror{};
+        // the mirror's map of (p, u): pressure sign and velocity matrix
+        std::array<double, 3> psign{};
+        std::array<Eigen::Matrix3d, 3> vmap;
         for (int d = 0; d < 3; ++d)
         {
           pc[d] = fn[d] == 1 ? fc[d] : fc[d] / 2;
@@ -265,16 +290,26 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
           }
           // a wall (of a body or the domain) or another boundary: the
           // velocity correction vanishes on a wall or inflow face (mirror
-          // -dq), the pressure correction on an outflow face; zero gradient
-          // otherwise
+          // -dq), its normal component on a symmetry plane (the velocity
+          // reflected across the face), the pressure correction on an
+          // outflow face; zero gradient otherwise
           kind[d] = 2;
-          mirror[d] = {1.0, 1.0, 1.0, 1.0};
+          psign[d] = 1.0;
+          vmap[d].setIdentity();
           const BoundaryType t
               = inside ? BoundaryType::Wall : c.bc(d, s < 0 ? 0 : 1, pc).type;
           if (t == BoundaryType::Wall || t == BoundaryType::Inflow)
-            mirror[d] = {1.0, -1.0, -1.0, -1.0};
+            vmap[d] = -Eigen::Matrix3d::Identity();
           else if (t == BoundaryType::Outflow)
-            mirror[d][0] = -1.0;
+            psign[d] = -1.0;
+          else if (t == BoundaryType::Symmetry)
+          {
+            Idx3 fi = pc;
+            fi[d] += s > 0 ? 1 : 0;
+            const Vec3& a = cg.face(d, fi[0], fi[1], fi[2]);
+            const ac::Vec3d nrm = ac::Vec3d(a[0], a[1], a[2]).normalized();
+            vmap[d] -= 2.0 * nrm * nrm.transpose();
+          }
         }
         // trilinear weights 3/4 and 1/4 per direction; a blanked corner
         // drops out and the rest renormalise
@@ -284,7 +319,8 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
         {
           Idx3 cc = pc;
           double w = 1.0;
-          std::array<double, 4> sign{1.0, 1.0, 1.0, 1.0};
+          double ps = 1.0;
+          Eigen::Matrix3d vm = Eigen::Matrix3d::Identity();
           bool use = true;
           for (int d = 0; d < 3; ++d)
           {
@@ -299,19 +335,27 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
             if (shift && kind[d] == 1)
               cc[d] += side[d];
             if (shift && kind[d] == 2)
-              for (int m = 0; m < 4; ++m)
-                sign[m] *= mirror[d][m];
+            {
+              ps *= psign[d];
+              vm = vmap[d] * vm;
+            }
           }
-          if (!use || (cc != pc && c.blanked(cc)))
+          // a blanked coarse cell (a body rounded outward, pc too) has
+          // no correction
+          if (!use || c.blanked(cc))
             continue;
           const auto ig = 4 * cgb(cc[0], cc[1], cc[2]);
           wsum += w;
-          for (int m = 0; m < 4; ++m)
-            corr[m] += w * sign[m] * dq[ig + m];
+          const ac::Vec3d du
+              = vm * ac::Vec3d(dq[ig + 1], dq[ig + 2], dq[ig + 3]);
+          corr[0] += w * ps * dq[ig];
+          for (int m = 1; m < 4; ++m)
+            corr[m] += w * du[m - 1];
         }
         const auto id = 4 * fo(i, j, k);
-        for (int m = 0; m < 4; ++m)
-          q[id + m] += corr[m] / wsum;
+        if (wsum > 0.0)
+          for (int m = 0; m < 4; ++m)
+            q[id + m] += corr[m] / wsum;
       }
   LCEFSI_PETSC_CHECK(VecRestoreArray(f._q, &q));
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(dq_local, &dq));
