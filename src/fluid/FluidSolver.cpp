@@ -467,10 +467,18 @@ ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
   // Eq. F24)
   const State qref(b.pressure / _p.density, b.velocity[0], b.velocity[1],
                    b.velocity[2]);
+  // The tangent waves (vorticity) leave where the normal velocity U^ > 0
+  // and enter where it is < 0. Switched at U^ = 0, a face whose normal
+  // velocity passes through zero with a tangential velocity flips between
+  // the two states, and the pseudo-iteration locks into a cycle (5
+  // iterations long on the heaving plate, where the far field's normal
+  // velocity changes sign every half period); blended linearly over
+  // |U^| < 1 % of the pseudo-sound speed sqrt(beta), the state is
+  // continuous and the switch outside the band as before.
   const ac::Spectrum sp = ac::spectrum(q1, s_out, kt_out, _p.beta);
-  Block p = sp.p_plus;
-  if (sp.u_hat > 0.0)
-    p += sp.p_tangent;
+  const double band = 1e-2 * std::sqrt(_p.beta);
+  const double out = std::clamp(0.5 + 0.5 * sp.u_hat / band, 0.0, 1.0);
+  Block p = sp.p_plus + out * sp.p_tangent;
   if (p_out)
     *p_out = p;
   return qref + p * (q1 - qref);

@@ -12,6 +12,43 @@ namespace lcefsi::scene
 using namespace detail;
 namespace
 {
+/// The fluid's pseudo-time iteration, as `lcefsi check` names it
+std::string solver_name(const Scene& scene)
+{
+  if (scene.fluid.solver == FluidSolverType::AfAdi)
+    return "AF-ADI";
+  const FluidMultigrid& mg = scene.fluid.multigrid;
+  return fmt::format("FAS multigrid ({} cycles, {} + {} AF-ADI smoothing, "
+                     "levels {})",
+                     mg.cycle == 1 ? "V" : "W", mg.pre_smoothing,
+                     mg.post_smoothing,
+                     mg.levels == 0 ? std::string("as the grid allows")
+                                    : std::to_string(mg.levels));
+}
+
+/// What a sub-iteration is: an AF-ADI pseudo-iteration or a multigrid cycle
+std::string sub_iteration_name(const Scene& scene, bool plural)
+{
+  if (scene.fluid.solver == FluidSolverType::AfAdi)
+    return plural ? "pseudo-iterations" : "pseudo-iteration";
+  return plural ? "multigrid cycles" : "multigrid cycle";
+}
+
+/// Estimated wall time of one [us per cell]: measured 1.8 (2-D) to 2.3
+/// (3-D) us per cell and AF-ADI pseudo-iteration; a V(1,1) cycle about 5
+/// of them in 2-D (the residual three times and two sweeps on the fine
+/// grid, a third more on the coarse levels: 5.6 us per cell on the 2-D
+/// flap, 3.3-4.2 on the cavity), a W cycle half as much again
+double sub_iteration_us(const Scene& scene)
+{
+  const double us = scene.fluid.grid.cells[1] == 1 ? 1.8 : 2.3;
+  if (scene.fluid.solver == FluidSolverType::AfAdi)
+    return us;
+  const FluidMultigrid& mg = scene.fluid.multigrid;
+  const double smoothing = mg.pre_smoothing + mg.post_smoothing;
+  return us * (1.0 + 2.0 * smoothing) * (mg.cycle == 1 ? 1.0 : 1.5);
+}
+
 /// The coupling lines of `lcefsi check`: scheme, acceleration, tolerances,
 /// interface size and estimated cost.
 std::string describe_coupling(const Scene& scene)
@@ -101,8 +138,7 @@ std::string describe_coupling(const Scene& scene)
             : "");
     break;
   }
-  // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
-  const double us = g.cells[1] == 1 ? 1.8 : 2.3;
+  const double us = sub_iteration_us(scene);
   const double cells
       = static_cast<double>(g.cells[0]) * g.cells[1] * g.cells[2];
   const long steps
@@ -110,10 +146,10 @@ std::string describe_coupling(const Scene& scene)
   const int iterations = scene.effects.coupling == Coupling::Strong ? 5 : 1;
   out += fmt::format(
       "  estimated cost         {:.3g} s: {} steps x {} coupling iterations "
-      "(an assumed mean) x {} fluid sub-iterations at most x {:.3g} ms a "
-      "sub-iteration\n",
+      "(an assumed mean) x {} fluid {} at most x {:.3g} ms each\n",
       1e-6 * us * cells * steps * iterations * scene.fluid.subiterations, steps,
-      iterations, scene.fluid.subiterations, 1e-3 * us * cells);
+      iterations, scene.fluid.subiterations, sub_iteration_name(scene, true),
+      1e-3 * us * cells);
   return out;
 }
 
@@ -225,14 +261,14 @@ std::string describe(const Scene& scene)
         scene.effects.rarefaction ? "on" : "off");
     out += fmt::format(
         "  fluid                  artificial-compressibility finite volumes, "
-        "{} x {} x {} cells ({}), AF-ADI\n"
+        "{} x {} x {} cells ({}), {}\n"
         "                         rho {:.6g} kg/m^3, mu {:.6g} Pa s, Re "
         "{:.6g}, "
         "beta {:.6g} m^2/s^2, CFL {}\n"
         "                         velocity scale {:.6g} m/s ({})\n",
         g.cells[0], g.cells[1], g.cells[2],
-        g.cells[1] == 1 ? "2-D, span y" : "3-D", fluid_density(scene),
-        fluid_viscosity(scene),
+        g.cells[1] == 1 ? "2-D, span y" : "3-D", solver_name(scene),
+        fluid_density(scene), fluid_viscosity(scene),
         u * l * fluid_density(scene) / fluid_viscosity(scene),
         fluid_beta(scene), scene.fluid.cfl, u, velocity_scale_source(scene));
     if (const FluidMotion& mo = scene.fluid.motion; !mo.wall.empty())
@@ -247,22 +283,23 @@ std::string describe(const Scene& scene)
           mo.direction[2], to_string(scene.effects.mesh_motion),
           rho * omega * l * l / (4.0 * mu));
     }
-    // measured 1.8 (2-D) to 2.3 (3-D) us per cell and pseudo-iteration
-    const double us = g.cells[1] == 1 ? 1.8 : 2.3;
+    const double us = sub_iteration_us(scene);
     const double cells
         = static_cast<double>(g.cells[0]) * g.cells[1] * g.cells[2];
     out += fmt::format("  estimated cost         {:.3g} s per 1000 "
-                       "pseudo-iterations ({} us per cell-iteration)\n",
-                       1e-3 * us * cells, us);
+                       "{} ({:.3g} us per cell and {})\n",
+                       1e-3 * us * cells, sub_iteration_name(scene, true), us,
+                       sub_iteration_name(scene, false));
     if (scene.fluid.mode == FluidMode::Unsteady)
     {
       const long steps
           = static_cast<long>(std::ceil(scene.time.end / scene.time.dt - 1e-9));
       out += fmt::format("  time                   dual time stepping (BDF2), "
                          "{} steps of {:.6g} s to {:.6g} s, at most {} "
-                         "sub-iterations each: at most {:.3g} s\n",
+                         "{} each: at most {:.3g} s\n",
                          steps, scene.time.dt, scene.time.end,
                          scene.fluid.subiterations,
+                         sub_iteration_name(scene, true),
                          1e-6 * us * cells * steps * scene.fluid.subiterations);
     }
   }

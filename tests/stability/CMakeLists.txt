@@ -12,3 +12,9 @@ set_tests_properties(stability_fluid_unconvergeable_step PROPERTIES
   LABELS stability ENVIRONMENT "${LCEFSI_MPI_ENV}")
 lcefsi_add_test(NAME stability_fluid_large_dt LABELS stability
   COMMAND $<TARGET_FILE:stability_tests> --gtest_filter=StabilityFluid.*)
+add_test(NAME stability_fluid_far_field_sign_change
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/far_field_sign_change.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/plate_heave.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/far_field_sign_change)
+set_tests_properties(stability_fluid_far_field_sign_change PROPERTIES
+  LABELS stability ENVIRONMENT "${LCEFSI_MPI_ENV}")
