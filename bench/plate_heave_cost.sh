@@ -13,11 +13,11 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 lcefsi=${1:-$root/build/lcefsi}; shift $(( $# > 0 ? 1 : 0 ))
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 variants=(
-  "reference: multigrid, CFL 5, drop 1e-6|--set fluid.subiteration_tolerance=1e-6 --set fluid.subiterations=300"
-  "multigrid V(1,1), CFL 5, drop 1e-4|"
-  "multigrid V(1,1), CFL 5, drop 1e-3|--set fluid.subiteration_tolerance=1e-3"
-  "multigrid V(2,1), CFL 5, drop 1e-3|--set fluid.subiteration_tolerance=1e-3 --set fluid.multigrid.pre_smoothing=2"
-  "AF-ADI, CFL 30, drop 1e-4|--set fluid.solver=\"af_adi\" --set fluid.cfl=30 --set fluid.subiterations=400"
+  "reference: multigrid V(1,1), CFL 5, drop 1e-6|--set fluid.subiteration_tolerance=1e-6 --set fluid.subiterations=300 --set fluid.multigrid.pre_smoothing=1"
+  "multigrid V(1,1), CFL 5, drop 1e-4|--set fluid.subiteration_tolerance=1e-4 --set fluid.multigrid.pre_smoothing=1"
+  "multigrid V(1,1), CFL 5, drop 1e-3|--set fluid.subiteration_tolerance=1e-3 --set fluid.multigrid.pre_smoothing=1"
+  "multigrid V(2,1), CFL 5, drop 1e-3 (the scene)|--set fluid.subiteration_tolerance=1e-3 --set fluid.multigrid.pre_smoothing=2"
+  "AF-ADI, CFL 30, drop 1e-4|--set fluid.solver=\"af_adi\" --set fluid.cfl=30 --set fluid.subiterations=400 --set fluid.subiteration_tolerance=1e-4"
   "AF-ADI, CFL 30, drop 1e-3|--set fluid.solver=\"af_adi\" --set fluid.cfl=30 --set fluid.subiterations=400 --set fluid.subiteration_tolerance=1e-3"
 )
 echo "| solver | force amplitude [N/m] | vs reference | phase [rad] | vs reference | sub-iterations a step (mean / max) | work units a step | wall [s] |"
