@@ -75,17 +75,20 @@ Harmonic harmonic(std::span<const double> t, std::span<const double> y,
 
 std::optional<double> crossing_period(std::span<const double> t,
                                       std::span<const double> y, double level,
-                                      double t0, double t1)
+                                      double t0, double t1, double band)
 {
   double first = 0.0, last = 0.0;
   int n = 0;
+  bool armed = band <= 0.0;
   for (std::size_t i = 1; i < t.size(); ++i)
   {
     if (t[i - 1] < t0 || t[i] > t1)
       continue;
     const double a = y[i - 1] - level, b = y[i] - level;
-    if (a < 0.0 && b >= 0.0)
+    armed |= a < -band;
+    if (armed && a < 0.0 && b >= 0.0)
     {
+      armed = band <= 0.0;
       const double tc = t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a);
       if (n == 0)
         first = tc;

@@ -34,11 +34,14 @@ Harmonic harmonic(std::span<const double> t, std::span<const double> y,
                   double omega, double phase_ref, double t0, double t1);
 
 /// @brief Mean spacing of the upward crossings of y = level in [t0, t1]
-/// (linear interpolation between samples).
+/// (linear interpolation between samples). With a `band` > 0 a crossing
+/// counts only once y has been below level - band since the last one (a
+/// Schmitt trigger): a ripple riding on the swing (the shedding on Wall's
+/// flap) that dips across the level and back is not a period.
 /// @return Period [s], or nullopt with fewer than two crossings
 std::optional<double> crossing_period(std::span<const double> t,
                                       std::span<const double> y, double level,
-                                      double t0, double t1);
+                                      double t0, double t1, double band = 0.0);
 
 /// @return (min, max) of y over t in [t0, t1]
 std::pair<double, double> range(std::span<const double> t,

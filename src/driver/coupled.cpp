@@ -492,8 +492,12 @@ CoupledRunResult run_coupled(const Scene& s)
     film.tip_half_swing_m = film.tip_amplitude_m = 0.5 * (hi - lo);
     film.tip_mean_m = 0.5 * (hi + lo);
     if (hi > lo)
+      // hysteresis of a fifth of the half swing: the shedding's ripple on
+      // the flap's tip crossed the mid-range once more in a period of the
+      // growing swing (0.238 s instead of the up-crossings' 0.298 s)
       film.period_s = signal::crossing_period(pr.time, pr.tip_displacement,
-                                              film.tip_mean_m, t0, t1);
+                                              film.tip_mean_m, t0, t1,
+                                              0.2 * (hi - lo) / 2);
     if (!film.period_s)
       film.not_computed["period_s"] = fmt::format(
           "the tip crosses its mean upwards fewer than twice in the window "

@@ -5,6 +5,7 @@
 #include "common/signal.h"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <vector>
@@ -30,6 +31,32 @@ TEST(Signal, HarmonicOfAKnownSine)
   const auto [lo, hi] = signal::range(t, y, 0.0, 0.04);
   EXPECT_NEAR(lo, -1.7, 1e-3);
   EXPECT_NEAR(hi, 2.3, 1e-3);
+}
+
+TEST(Signal, CrossingPeriodIgnoresARippleWithHysteresis)
+{
+  // A swing of period 0.3 s growing from 0.2 to 1 (Wall's flap locking in)
+  // with a ripple of 0.25 at 6 Hz (the square's shedding): near the start
+  // the ripple dips across the mean and back, extra up-crossings that
+  // shorten the mean spacing (to 0.264 s); a band of a tenth of the last
+  // half swing skips them.
+  const double T = 0.3, dt = 1e-3;
+  std::vector<double> t, y;
+  for (int i = 0; i <= 3000; ++i)
+  {
+    const double s = i * dt;
+    t.push_back(s);
+    y.push_back((0.2 + 0.8 * s / 3.0) * std::sin(2 * std::numbers::pi * s / T)
+                + 0.25 * std::sin(2 * std::numbers::pi * 6.0 * s + 2.0));
+  }
+  const auto plain = signal::crossing_period(t, y, 0.0, 0.0, 3.0);
+  const auto band = signal::crossing_period(t, y, 0.0, 0.0, 3.0, 0.1);
+  ASSERT_TRUE(plain.has_value());
+  ASSERT_TRUE(band.has_value());
+  std::printf("period: plain %.4f s, with the band %.4f s (true %.4f s)\n",
+              *plain, *band, T);
+  EXPECT_LT(*plain, 0.95 * T); // the ripple's crossings are counted
+  EXPECT_NEAR(*band, T, 0.01 * T);
 }
 
 TEST(Signal, HarmonicOnAWindowThatSamplesDoNotAlign)
