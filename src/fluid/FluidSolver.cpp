@@ -223,6 +223,18 @@ std::pair<ac::Vec3d, ac::Vec3d> FluidSolver::neighbour(const Idx3& c, int l,
   return {2.0 * body_velocity(w, l, face) - uc, 2.0 * xf - xc};
 }
 
+ac::Vec3d FluidSolver::neighbour_centre(const Idx3& c, int l, int dir) const
+{
+  const Idx nb = shifted(c, l, dir);
+  const Grid& gr = *_grid;
+  const Idx face = dir > 0 ? nb : c;
+  if (wall_at(l, face) < 0)
+    return v3(gr.centre(nb[0], nb[1], nb[2]));
+  const Vec3d xc = v3(gr.centre(c[0], c[1], c[2]));
+  const Vec3d xf = v3(gr.face_centre(l, face[0], face[1], face[2]));
+  return 2.0 * xf - xc;
+}
+
 Eigen::Matrix3d FluidSolver::wall_gradient(int d, const Idx3& cf, const Idx3& c,
                                            const Vec3d& uw) const
 {
@@ -484,50 +496,99 @@ ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
   return qref + p * (q1 - qref);
 }
 
-Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
-                                           std::int32_t j, std::int32_t k) const
+Eigen::Matrix3d FluidSolver::face_spacing(int d, const Idx3& cn) const
 {
-  // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u from
-  // the same differences of centres and velocities (docs/theory.md Eq. F12),
-  // exact for linear fields on any grid; flux nu S . grad u on the momentum
-  // rows.
-  const Idx cn = {i, j, k};
   const Idx cp = shifted(cn, d, -1);
   const Grid& gr = *_grid;
-  Eigen::Matrix3d x, du;
   auto centre = [&](const Idx& c) { return v3(gr.centre(c[0], c[1], c[2])); };
-  auto vel = [&](const Idx& c)
-  { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); };
+  Eigen::Matrix3d x;
   for (int l = 0; l < 3; ++l)
   {
-    Vec3d dx, dv;
+    Vec3d dx;
     if (l == d)
-    {
       dx = centre(cn) - centre(cp);
-      dv = vel(cn) - vel(cp);
-    }
     else if (_bodies)
     {
-      const auto [upp, xpp] = neighbour(cp, l, 1);
-      const auto [upm, xpm] = neighbour(cp, l, -1);
-      const auto [unp, xnp] = neighbour(cn, l, 1);
-      const auto [unm, xnm] = neighbour(cn, l, -1);
+      const Vec3d xpp = neighbour_centre(cp, l, 1);
+      const Vec3d xpm = neighbour_centre(cp, l, -1);
+      const Vec3d xnp = neighbour_centre(cn, l, 1);
+      const Vec3d xnm = neighbour_centre(cn, l, -1);
       dx = 0.25 * (xpp + xnp - xpm - xnm);
-      dv = 0.25 * (upp + unp - upm - unm);
     }
     else
     {
       const Idx pp = shifted(cp, l, 1), pm = shifted(cp, l, -1),
                 np = shifted(cn, l, 1), nm = shifted(cn, l, -1);
       dx = 0.25 * (centre(pp) + centre(np) - centre(pm) - centre(nm));
-      dv = 0.25 * (vel(pp) + vel(np) - vel(pm) - vel(nm));
     }
     x.row(l) = dx.transpose();
+  }
+  return x;
+}
+
+void FluidSolver::update_face_spacing()
+{
+  _face_revision = _grid->revision();
+  const Box& o = _grid->owned();
+  for (int d = 0; d < 3; ++d)
+  {
+    if (_skip[d])
+    {
+      _face_inverse[d].clear();
+      continue;
+    }
+    Box& fb = _face_box[d];
+    fb = o;
+    fb.n[d] += 1;
+    _face_inverse[d].resize(static_cast<std::size_t>(fb.size()));
+    for (std::int32_t k = fb.lo[2]; k < fb.lo[2] + fb.n[2]; ++k)
+      for (std::int32_t j = fb.lo[1]; j < fb.lo[1] + fb.n[1]; ++j)
+        for (std::int32_t i = fb.lo[0]; i < fb.lo[0] + fb.n[0]; ++i)
+          // closed-form 3 x 3 inverse: X is a well-conditioned cell-spacing
+          // matrix
+          _face_inverse[d][fb(i, j, k)] = face_spacing(d, {i, j, k}).inverse();
+  }
+}
+
+Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
+                                           std::int32_t j, std::int32_t k) const
+{
+  // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u from
+  // the same differences of centres and velocities (docs/theory.md Eq. F12),
+  // exact for linear fields on any grid; flux nu S . grad u on the momentum
+  // rows. The centres' part X^-1 is cached (update_face_spacing).
+  const Idx cn = {i, j, k};
+  const Idx cp = shifted(cn, d, -1);
+  Eigen::Matrix3d du;
+  auto vel = [&](const Idx& c)
+  { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); };
+  for (int l = 0; l < 3; ++l)
+  {
+    Vec3d dv;
+    if (l == d)
+      dv = vel(cn) - vel(cp);
+    else if (_bodies)
+    {
+      const Vec3d upp = neighbour(cp, l, 1).first;
+      const Vec3d upm = neighbour(cp, l, -1).first;
+      const Vec3d unp = neighbour(cn, l, 1).first;
+      const Vec3d unm = neighbour(cn, l, -1).first;
+      dv = 0.25 * (upp + unp - upm - unm);
+    }
+    else
+    {
+      const Idx pp = shifted(cp, l, 1), pm = shifted(cp, l, -1),
+                np = shifted(cn, l, 1), nm = shifted(cn, l, -1);
+      dv = 0.25 * (vel(pp) + vel(np) - vel(pm) - vel(nm));
+    }
     du.row(l) = dv.transpose();
   }
   // grad u (rows x_m, columns components) = X^-1 dU
-  // closed-form 3 x 3 inverse: X is a well-conditioned cell-spacing matrix
-  return x.inverse() * du;
+  const Box& fb = _face_box[d];
+  if (_face_revision == _grid->revision() && !_face_inverse[d].empty()
+      && fb.contains(i, j, k))
+    return _face_inverse[d][fb(i, j, k)] * du;
+  return face_spacing(d, cn).inverse() * du;
 }
 
 ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
@@ -792,6 +853,8 @@ void FluidSolver::move_grid(const NodeFunction& next)
 
 void FluidSolver::compute_residual()
 {
+  if (_face_revision != _grid->revision())
+    update_face_spacing();
   if (_source.empty())
     std::fill(_r.begin(), _r.end(), 0.0);
   else

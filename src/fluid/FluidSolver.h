@@ -453,6 +453,17 @@ private:
   /// grad u on face (i-1/2, j, k) of direction d: row m = d/dx_m
   Eigen::Matrix3d face_gradient(int d, std::int32_t i, std::int32_t j,
                                 std::int32_t k) const;
+  /// The spacing matrix X of face_gradient (rows: the centre differences
+  /// across the face and along the two other directions, mirrored at walls)
+  Eigen::Matrix3d face_spacing(int d, const Idx3& cn) const;
+  /// X^-1 of every face of direction d that compute_residual visits (the
+  /// owned cells' faces, Box _face_box[d]), built by compute_residual when
+  /// the grid's metrics changed (Grid::revision): a fifth of a residual's
+  /// work was the 3 x 3 inverse and its centres, the same on every iterate
+  void update_face_spacing();
+  std::array<Box, 3> _face_box{};
+  std::array<std::vector<Eigen::Matrix3d>, 3> _face_inverse;
+  std::uint64_t _face_revision = 0;
   // Bodies inside the grid (blanked blocks, internal walls)
   struct WallInfo
   {
@@ -543,6 +554,8 @@ private:
   }
   /// Velocity and centre of the neighbour of cell c along l (dir = +-1),
   /// mirrored across a wall face in between (u_g = 2 u_w - u_c)
+  /// The centre of neighbour(c, l, dir) alone (no state is read)
+  ac::Vec3d neighbour_centre(const Idx3& c, int l, int dir) const;
   std::pair<ac::Vec3d, ac::Vec3d> neighbour(const Idx3& c, int l,
                                             int dir) const;
   /// grad u on a wall face (c_face - 1/2) of direction d from its fluid

@@ -313,6 +313,7 @@ void Grid::load_nodes(const NodeFunction& node)
 
 void Grid::compute_metrics()
 {
+  ++_revision;
   const Box& nodes_box = _nodes_box;
   auto X = [&](std::int32_t i, std::int32_t j, std::int32_t k) -> Vec3
   { return _x[nodes_box(i, j, k)]; };

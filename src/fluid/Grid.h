@@ -176,6 +176,9 @@ public:
   void commit();
   /// @return True once move() has been called
   bool moving() const { return _moving; }
+  /// @return A number that changes whenever the metrics do (construction,
+  /// move()): caches of geometric quantities compare it
+  std::uint64_t revision() const { return _revision; }
   /// @return Volume [m^3] swept by face (i-1/2, j, k) of direction d from
   /// level n to n+1, positive along its area vector (0 on a fixed grid)
   double sweep(int d, std::int32_t i, std::int32_t j, std::int32_t k) const
@@ -226,6 +229,7 @@ private:
   std::vector<Vec3> _x, _x_n;
   // moving grids: face sweeps and face centres of the committed levels
   bool _moving = false;
+  std::uint64_t _revision = 0;
   std::array<std::vector<double>, 3> _sweep, _sweep_prev;
   std::array<std::vector<Vec3>, 3> _fc_n, _fc_nm1;
   std::vector<double> _aspect0;

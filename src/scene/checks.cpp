@@ -134,7 +134,10 @@ constexpr double max_time_steps = 1e9;
 ///   spline plate, run: 126 / 249 / 513 MB at 4355 / 16899 / 37635 unknowns
 ///     (the direct factorisation grows faster than n: exponent 1.25 fits
 ///     all three to 6 %);
-///   FE plate P3, run: 143 / 322 MB at 9409 / 37249 unknowns.
+///   FE plate P3, run: 143 / 322 MB at 9409 / 37249 unknowns;
+/// and since, for the fluid, the cached spacing inverses of the viscous
+/// faces (72 B a face: 144 B a cell in 2-D, 216 in 3-D; the 3-D figure
+/// added to both fits, not measured).
 struct MemoryModel
 {
   double base;     ///< [bytes]
@@ -147,8 +150,8 @@ struct MemoryModel
     return m > base ? std::pow((m - base) / c, 1.0 / exponent) : 0.0;
   }
 };
-constexpr MemoryModel fluid_steady_memory{90e6, 1650.0, 1.0};
-constexpr MemoryModel fluid_unsteady_memory{95e6, 4300.0, 1.0};
+constexpr MemoryModel fluid_steady_memory{90e6, 1866.0, 1.0};
+constexpr MemoryModel fluid_unsteady_memory{95e6, 4516.0, 1.0};
 constexpr MemoryModel spline_memory{90e6, 806.0, 1.25};
 constexpr MemoryModel fe_memory{104e6, 422.0, 1.25};
 
