@@ -82,3 +82,9 @@ add_test(NAME verification_fluid_rigid_flap
           ${CMAKE_CURRENT_BINARY_DIR}/rigid_flap)
 set_tests_properties(verification_fluid_rigid_flap PROPERTIES
   LABELS verification ENVIRONMENT "${LCEFSI_MPI_ENV}")
+add_test(NAME verification_fluid_heave_added_mass
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/heave_added_mass.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/plate_heave.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/heave_added_mass)
+set_tests_properties(verification_fluid_heave_added_mass PROPERTIES
+  LABELS verification ENVIRONMENT "${LCEFSI_MPI_ENV}")
