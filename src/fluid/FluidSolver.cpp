@@ -32,6 +32,37 @@ Idx shifted(Idx c, int d, int by)
   return c;
 }
 
+/// The rows of face_gradient's difference matrices for face (cn - 1/2) of
+/// direction d, of a vector field: across the face at(N) - at(P); along each
+/// other direction l the mean central difference over P and N, with
+/// beside(c, l, dir) for the neighbours when bodies may mirror them, at()
+/// of the neighbours otherwise
+template <class At, class Beside>
+Eigen::Matrix3d face_differences(int d, const Idx& cn, bool bodies, At at,
+                                 Beside beside)
+{
+  const Idx cp = shifted(cn, d, -1);
+  Eigen::Matrix3d m;
+  for (int l = 0; l < 3; ++l)
+  {
+    Vec3d r;
+    if (l == d)
+      r = at(cn) - at(cp);
+    else if (bodies)
+    {
+      const Vec3d pp = beside(cp, l, 1), pm = beside(cp, l, -1);
+      const Vec3d np = beside(cn, l, 1), nm = beside(cn, l, -1);
+      r = 0.25 * (pp + np - pm - nm);
+    }
+    else
+      r = 0.25
+          * (at(shifted(cp, l, 1)) + at(shifted(cn, l, 1))
+             - at(shifted(cp, l, -1)) - at(shifted(cn, l, -1)));
+    m.row(l) = r.transpose();
+  }
+  return m;
+}
+
 /// Line-solve block data of one face.
 struct FaceBlocks
 {
@@ -498,32 +529,12 @@ ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
 
 Eigen::Matrix3d FluidSolver::face_spacing(int d, const Idx3& cn) const
 {
-  const Idx cp = shifted(cn, d, -1);
   const Grid& gr = *_grid;
-  auto centre = [&](const Idx& c) { return v3(gr.centre(c[0], c[1], c[2])); };
-  Eigen::Matrix3d x;
-  for (int l = 0; l < 3; ++l)
-  {
-    Vec3d dx;
-    if (l == d)
-      dx = centre(cn) - centre(cp);
-    else if (_bodies)
-    {
-      const Vec3d xpp = neighbour_centre(cp, l, 1);
-      const Vec3d xpm = neighbour_centre(cp, l, -1);
-      const Vec3d xnp = neighbour_centre(cn, l, 1);
-      const Vec3d xnm = neighbour_centre(cn, l, -1);
-      dx = 0.25 * (xpp + xnp - xpm - xnm);
-    }
-    else
-    {
-      const Idx pp = shifted(cp, l, 1), pm = shifted(cp, l, -1),
-                np = shifted(cn, l, 1), nm = shifted(cn, l, -1);
-      dx = 0.25 * (centre(pp) + centre(np) - centre(pm) - centre(nm));
-    }
-    x.row(l) = dx.transpose();
-  }
-  return x;
+  return face_differences(
+      d, cn, _bodies,
+      [&](const Idx& c) { return v3(gr.centre(c[0], c[1], c[2])); },
+      [&](const Idx& c, int l, int dir)
+      { return neighbour_centre(c, l, dir); });
 }
 
 void FluidSolver::update_face_spacing()
@@ -558,31 +569,11 @@ Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
   // exact for linear fields on any grid; flux nu S . grad u on the momentum
   // rows. The centres' part X^-1 is cached (update_face_spacing).
   const Idx cn = {i, j, k};
-  const Idx cp = shifted(cn, d, -1);
-  Eigen::Matrix3d du;
-  auto vel = [&](const Idx& c)
-  { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); };
-  for (int l = 0; l < 3; ++l)
-  {
-    Vec3d dv;
-    if (l == d)
-      dv = vel(cn) - vel(cp);
-    else if (_bodies)
-    {
-      const Vec3d upp = neighbour(cp, l, 1).first;
-      const Vec3d upm = neighbour(cp, l, -1).first;
-      const Vec3d unp = neighbour(cn, l, 1).first;
-      const Vec3d unm = neighbour(cn, l, -1).first;
-      dv = 0.25 * (upp + unp - upm - unm);
-    }
-    else
-    {
-      const Idx pp = shifted(cp, l, 1), pm = shifted(cp, l, -1),
-                np = shifted(cn, l, 1), nm = shifted(cn, l, -1);
-      dv = 0.25 * (vel(pp) + vel(np) - vel(pm) - vel(nm));
-    }
-    du.row(l) = dv.transpose();
-  }
+  const Eigen::Matrix3d du = face_differences(
+      d, cn, _bodies,
+      [&](const Idx& c)
+      { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); },
+      [&](const Idx& c, int l, int dir) { return neighbour(c, l, dir).first; });
   // grad u (rows x_m, columns components) = X^-1 dU
   const Box& fb = _face_box[d];
   if (_face_revision == _grid->revision() && !_face_inverse[d].empty()
