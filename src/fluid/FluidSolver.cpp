@@ -36,9 +36,11 @@ Idx shifted(Idx c, int d, int by)
 /// direction d, of a vector field: across the face at(N) - at(P); along each
 /// other direction l the mean central difference over P and N, with
 /// beside(c, l, dir) for the neighbours when bodies may mirror them, at()
-/// of the neighbours otherwise
+/// of the neighbours otherwise; rows `zero` are zero (a velocity's along a
+/// skipped direction, whose mirror ghosts would give zero)
 template <class At, class Beside>
-Eigen::Matrix3d face_differences(int d, const Idx& cn, bool bodies, At at,
+Eigen::Matrix3d face_differences(int d, const Idx& cn, bool bodies,
+                                 const std::array<bool, 3>& zero, At at,
                                  Beside beside)
 {
   const Idx cp = shifted(cn, d, -1);
@@ -46,7 +48,9 @@ Eigen::Matrix3d face_differences(int d, const Idx& cn, bool bodies, At at,
   for (int l = 0; l < 3; ++l)
   {
     Vec3d r;
-    if (l == d)
+    if (zero[l])
+      r.setZero();
+    else if (l == d)
       r = at(cn) - at(cp);
     else if (bodies)
     {
@@ -121,6 +125,10 @@ FluidSolver::FluidSolver(std::shared_ptr<Grid> grid, const FluidParameters& p)
   build_bodies();
   LCEFSI_PETSC_CHECK(DMCreateGlobalVector(_grid->cell_dm(), &_q));
   LCEFSI_PETSC_CHECK(DMCreateLocalVector(_grid->cell_dm(), &_q_local));
+  // ghosts nothing fills (a skipped direction's) stay NaN, so that a stencil
+  // reading one fails at once instead of using a stale value
+  LCEFSI_PETSC_CHECK(
+      VecSet(_q_local, std::numeric_limits<double>::quiet_NaN()));
   const auto n = _grid->owned().size();
   _r.assign(4 * n, 0.0);
   _dtau.assign(n, 0.0);
@@ -364,14 +372,23 @@ void FluidSolver::update_ghosts()
   const auto& n = _grid->n_cells();
   for (int d = 0; d < 3; ++d)
   {
-    if (_grid->periodic()[d])
+    // A skipped direction (the span of a 2-D scene) has no ghosts: no flux
+    // crosses its faces and its differences are zero (face_differences);
+    // its four layers were four times the owned cells, a fifth of a 2-D
+    // run's time.
+    if (_grid->periodic()[d] || _skip[d])
       continue;
-    // the ghost layers beyond the boundary faces of direction d only (a
-    // loop over the whole ghosted box took a fifth of a 2-D run's time)
+    // the ghost layers beyond the boundary faces of direction d only
     for (int side = 0; side < 2; ++side)
     {
       Idx lo = g.lo,
           hi = {g.lo[0] + g.n[0], g.lo[1] + g.n[1], g.lo[2] + g.n[2]};
+      for (int e = 0; e < 3; ++e)
+        if (_skip[e])
+        {
+          lo[e] = o.lo[e];
+          hi[e] = o.lo[e] + o.n[e];
+        }
       if (side == 0)
         hi[d] = std::min(hi[d], 0);
       else
@@ -531,7 +548,7 @@ Eigen::Matrix3d FluidSolver::face_spacing(int d, const Idx3& cn) const
 {
   const Grid& gr = *_grid;
   return face_differences(
-      d, cn, _bodies,
+      d, cn, _bodies, {false, false, false},
       [&](const Idx& c) { return v3(gr.centre(c[0], c[1], c[2])); },
       [&](const Idx& c, int l, int dir)
       { return neighbour_centre(c, l, dir); });
@@ -570,7 +587,7 @@ Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
   // rows. The centres' part X^-1 is cached (update_face_spacing).
   const Idx cn = {i, j, k};
   const Eigen::Matrix3d du = face_differences(
-      d, cn, _bodies,
+      d, cn, _bodies, _skip,
       [&](const Idx& c)
       { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); },
       [&](const Idx& c, int l, int dir) { return neighbour(c, l, dir).first; });
@@ -1237,7 +1254,7 @@ FluidSolver::sample(const std::vector<Vec3>& points)
   MPI_Comm_rank(gr.comm(), &rank);
   // value of a cell of the 2x2x2 stencil: outside the domain, the linear
   // mirror of the boundary-face state, so the boundary value is exact
-  auto value = [&](const Idx& c) -> State
+  auto interior_or_boundary = [&](const Idx& c) -> State
   {
     for (int d = 0; d < 3; ++d)
     {
@@ -1255,6 +1272,31 @@ FluidSolver::sample(const std::vector<Vec3>& points)
       return 2.0 * qb - local_state(ci[0], ci[1], ci[2]);
     }
     return local_state(c[0], c[1], c[2]);
+  };
+  // across a skipped direction's symmetry plane (which has no ghosts): the
+  // cell's own value with the velocity reflected
+  auto value = [&](Idx c) -> State
+  {
+    std::array<int, 3> reflect{-1, -1, -1};
+    for (int d = 0; d < 3; ++d)
+      if (_skip[d] && (c[d] < 0 || c[d] >= n[d]))
+      {
+        reflect[d] = c[d] < 0 ? 0 : 1;
+        c[d] = 0;
+      }
+    State q = interior_or_boundary(c);
+    for (int d = 0; d < 3; ++d)
+      if (reflect[d] >= 0)
+      {
+        Idx f = c;
+        for (int e = 0; e < 3; ++e)
+          f[e] = std::clamp(f[e], o.lo[e], o.lo[e] + o.n[e] - 1);
+        f[d] = reflect[d];
+        const Vec3d nrm = v3(gr.face(d, f[0], f[1], f[2])).normalized();
+        const Vec3d u = q.tail<3>();
+        q.tail<3>() = u - 2.0 * nrm.dot(u) * nrm;
+      }
+    return q;
   };
   for (std::size_t pi = 0; pi < points.size(); ++pi)
   {
