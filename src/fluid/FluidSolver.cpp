@@ -538,7 +538,7 @@ ac::State FluidSolver::farfield_state(const BoundaryCondition& b,
   const ac::Spectrum sp = ac::spectrum(q1, s_out, kt_out, _p.beta);
   const double band = 1e-2 * std::sqrt(_p.beta);
   const double out = std::clamp(0.5 + 0.5 * sp.u_hat / band, 0.0, 1.0);
-  Block p = sp.p_plus + out * sp.p_tangent;
+  Block p = sp.p_plus() + out * sp.p_tangent();
   if (p_out)
     *p_out = p;
   return qref + p * (q1 - qref);

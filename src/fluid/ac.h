@@ -46,14 +46,31 @@ inline Block jacobian(const State& q, const Vec3d& s, double kt, double beta)
   return a;
 }
 
-/// Eigen-structure of A on a face, Eqs. F3-F5, in normalised variables.
+/// Eigen-structure of A on a face, Eqs. F3-F5, in normalised variables:
+/// the projectors are the rank-one P_+- = r_+- l_+- (kept as their vectors,
+/// so that a product with a state costs two dot products, not three 4 x 4
+/// matrices) and P_t = I - P_+ - P_-.
 struct Spectrum
 {
-  double area;                      ///< |S|
-  double u_hat;                     ///< U / |S|, the double eigenvalue
-  double l_plus;                    ///< (m + c') / |S|
-  double l_minus;                   ///< (m - c') / |S|
-  Block p_plus, p_minus, p_tangent; ///< spectral projectors
+  double area;                    ///< |S|
+  double u_hat;                   ///< U / |S|, the double eigenvalue
+  double l_plus;                  ///< (m + c') / |S|
+  double l_minus;                 ///< (m - c') / |S|
+  State r_plus;                   ///< right eigenvector of l_plus
+  State r_minus;                  ///< right eigenvector of l_minus
+  Eigen::RowVector4d l_plus_row;  ///< its left eigenvector, l r = 1
+  Eigen::RowVector4d l_minus_row; ///< likewise
+
+  Block p_plus() const { return r_plus * l_plus_row; }
+  Block p_minus() const { return r_minus * l_minus_row; }
+  Block p_tangent() const { return Block::Identity() - p_plus() - p_minus(); }
+  /// |S| (a I + b P_+ + c P_-)
+  Block combination(double a, double b, double c) const
+  {
+    Block m = b * p_plus() + c * p_minus();
+    m.diagonal().array() += a;
+    return area * m;
+  }
 };
 
 /// @brief Spectral projectors of A (Eq. F5): tangent-free, valid for
@@ -72,41 +89,44 @@ inline Spectrum spectrum(const State& q, const Vec3d& s, double kt, double beta)
   r.l_plus = mh + ch;
   r.l_minus = mh - ch;
   // right vectors r_+- = (l_+- - Uh, n + (l_+- / beta) u)
-  State rp, rm;
-  rp[0] = r.l_plus - r.u_hat;
-  rp.tail<3>() = n + (r.l_plus / beta) * u;
-  rm[0] = r.l_minus - r.u_hat;
-  rm.tail<3>() = n + (r.l_minus / beta) * u;
+  r.r_plus[0] = r.l_plus - r.u_hat;
+  r.r_plus.tail<3>() = n + (r.l_plus / beta) * u;
+  r.r_minus[0] = r.l_minus - r.u_hat;
+  r.r_minus.tail<3>() = n + (r.l_minus / beta) * u;
   // left vectors l_+ = (-l_-, beta n) / (2 ch (ch - dh)), l_- likewise
-  Eigen::RowVector4d lp, lm;
-  lp[0] = -r.l_minus;
-  lp.tail<3>() = beta * n.transpose();
-  lp /= 2.0 * ch * (ch - dh);
-  lm[0] = -r.l_plus;
-  lm.tail<3>() = beta * n.transpose();
-  lm /= 2.0 * ch * (ch + dh);
-  r.p_plus = rp * lp;
-  r.p_minus = rm * lm;
-  r.p_tangent = Block::Identity() - r.p_plus - r.p_minus;
+  const double wp = 1.0 / (2.0 * ch * (ch - dh));
+  const double wm = 1.0 / (2.0 * ch * (ch + dh));
+  r.l_plus_row[0] = -r.l_minus * wp;
+  r.l_plus_row.tail<3>() = (beta * wp) * n.transpose();
+  r.l_minus_row[0] = -r.l_plus * wm;
+  r.l_minus_row.tail<3>() = (beta * wm) * n.transpose();
   return r;
 }
 
 /// @return |A| = |S| (|Uh| P_t + l_+ P_+ - l_- P_-), Eq. F6
 inline Block abs_jacobian(const Spectrum& sp)
 {
-  return sp.area
-         * (std::abs(sp.u_hat) * sp.p_tangent + sp.l_plus * sp.p_plus
-            - sp.l_minus * sp.p_minus);
+  const double a = std::abs(sp.u_hat);
+  return sp.combination(a, sp.l_plus - a, -sp.l_minus - a);
 }
 
-/// @brief Split Jacobians A+ and A- of Eq. F6, for the implicit operator.
+/// @return |A| dq without forming |A|: |S| (|Uh| dq + (l_+ - |Uh|) r_+ (l_+
+/// dq) + (-l_- - |Uh|) r_- (l_- dq))
+inline State abs_jacobian_times(const Spectrum& sp, const State& dq)
+{
+  const double a = std::abs(sp.u_hat);
+  return sp.area
+         * (a * dq + ((sp.l_plus - a) * sp.l_plus_row.dot(dq)) * sp.r_plus
+            + ((-sp.l_minus - a) * sp.l_minus_row.dot(dq)) * sp.r_minus);
+}
+
+/// @brief Split Jacobians A+ and A- of Eq. F6, for the implicit operator:
+/// A+ = |S| (max(Uh, 0) P_t + l_+ P_+), A- = |S| (min(Uh, 0) P_t + l_- P_-).
 inline void split_jacobians(const Spectrum& sp, Block& a_plus, Block& a_minus)
 {
-  a_plus = sp.area
-           * (std::max(sp.u_hat, 0.0) * sp.p_tangent + sp.l_plus * sp.p_plus);
-  a_minus
-      = sp.area
-        * (std::min(sp.u_hat, 0.0) * sp.p_tangent + sp.l_minus * sp.p_minus);
+  const double up = std::max(sp.u_hat, 0.0), um = std::min(sp.u_hat, 0.0);
+  a_plus = sp.combination(up, sp.l_plus - up, -up);
+  a_minus = sp.combination(um, -um, sp.l_minus - um);
 }
 
 /// @brief Upwind face flux, Eq. F7: (E(QL) + E(QR))/2 - |A(Qm)| (QR - QL)/2
@@ -117,7 +137,7 @@ inline State roe_flux(const State& ql, const State& qr, const Vec3d& s,
   const State qm = 0.5 * (ql + qr);
   const Spectrum sp = spectrum(qm, s, kt, beta);
   return 0.5 * (flux(ql, s, kt, beta) + flux(qr, s, kt, beta))
-         - 0.5 * (abs_jacobian(sp) * (qr - ql));
+         - 0.5 * abs_jacobian_times(sp, qr - ql);
 }
 
 /// MUSCL reconstruction choices (docs/theory.md, "MUSCL reconstruction"):

@@ -118,10 +118,16 @@ TEST(FluidAc, ProjectorsRebuildTheJacobian)
     const double kt = 0.3 * u(rng), beta = 2.0 + u(rng);
     const auto sp = ac::spectrum(q, s, kt, beta);
     const ac::Block a = sp.area
-                        * (sp.u_hat * sp.p_tangent + sp.l_plus * sp.p_plus
-                           + sp.l_minus * sp.p_minus);
+                        * (sp.u_hat * sp.p_tangent() + sp.l_plus * sp.p_plus()
+                           + sp.l_minus * sp.p_minus());
     const ac::Block exact = ac::jacobian(q, s, kt, beta);
     EXPECT_LT((a - exact).norm(), 1e-12 * exact.norm()) << t;
+    // |A| as a matrix and as a product (the flux's form) agree
+    const ac::State dq(u(rng), u(rng), u(rng), u(rng));
+    const ac::State adq = ac::abs_jacobian(sp) * dq;
+    EXPECT_LT((ac::abs_jacobian_times(sp, dq) - adq).norm(),
+              1e-13 * exact.norm() * dq.norm())
+        << t;
     ac::Block ap, am;
     ac::split_jacobians(sp, ap, am);
     EXPECT_LT((ap + am - exact).norm(), 1e-12 * exact.norm()) << t;
