@@ -472,7 +472,8 @@ CoupledRunResult run_coupled(const Scene& s)
   res.film_energy_change_j
       = res.steps.empty() ? 0.0 : res.steps.back().film_energy - energy0;
 
-  // statistics over the second half of the run
+  // statistics over the analysis window (the second half of the run
+  // unless the scene starts it)
   if (!res.steps.empty())
   {
     double sum_it = 0.0, sum_sub = 0.0;
@@ -485,7 +486,8 @@ CoupledRunResult run_coupled(const Scene& s)
     }
     res.coupling_iterations_mean = sum_it / res.steps.size();
     res.fluid_subiterations_mean = sum_sub / res.steps.size();
-    const double t1 = pr.time.back(), t0 = 0.5 * t1;
+    const double t1 = pr.time.back(),
+                 t0 = std::min(s.output.analysis_start.value_or(0.5 * t1), t1);
     film.steady_window_s = {t0, t1};
     fr.analysis_window_s = {t0, t1};
     const auto [lo, hi] = signal::range(pr.time, pr.tip_displacement, t0, t1);

@@ -430,8 +430,10 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
     }
   }
   r.converged = unconverged == 0;
-  // statistics over the second half of the run
-  const double t1 = r.time.back(), t0 = 0.5 * t1;
+  // statistics over the analysis window (the second half of the run
+  // unless the scene starts it)
+  const double t1 = r.time.back(),
+               t0 = std::min(s.output.analysis_start.value_or(0.5 * t1), t1);
   r.analysis_window_s = {t0, t1};
   if (nodes_at)
   {

@@ -401,6 +401,10 @@ struct OutputParameters
   std::filesystem::path dir = "out";
   /// Line probes, written as line_<name>.csv
   std::vector<LineProbe> lines;
+  /// Start of the window of the results' statistics of coupled and fluid
+  /// runs (period, amplitude, force means) [s]; empty: the second half of
+  /// the run
+  std::optional<double> analysis_start;
 };
 
 /// Where a resolved key's value came from.

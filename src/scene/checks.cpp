@@ -306,6 +306,11 @@ void cross_checks(Draft& d, const std::string& where,
             "which derives beta and gamma from time.rho_infinity; allowed: "
             "one of the two",
             where, key));
+  if (s.output.analysis_start && *s.output.analysis_start >= s.time.end)
+    errors.push_back(fmt::format(
+        "{}: key 'output.analysis_start' = {} s is not below 'time.end' = {} "
+        "s; allowed: 0 <= analysis_start < end, or \"half\"",
+        where, *s.output.analysis_start, s.time.end));
   if (s.time.dt > s.time.end)
     errors.push_back(fmt::format(
         "{}: key 'time.dt' = {} exceeds 'time.end' = {}; allowed: dt <= end",

@@ -640,6 +640,31 @@ std::vector<KeySpec> make_specs()
                        "generalized_alpha: spectral radius at omega dt -> "
                        "infinity (1: none, 0: most)"));
   // [output]
+  k.push_back(
+      {"output.analysis_start", "s",
+       "a number >= 0 [s] below time.end, or \"half\"",
+       "start of the window of a coupled or fluid run's statistics (period, "
+       "amplitude, force means); \"half\" = the second half of the run",
+       [](const toml::node& n, Draft& d) -> std::string
+       {
+         if (n.is_string() && n.as_string()->get() == "half")
+         {
+           d.scene.output.analysis_start.reset();
+           return {};
+         }
+         auto v = as_real(n);
+         if (!v)
+           return "expected a number >= 0 [s] or \"half\"";
+         if (!std::isfinite(*v) || *v < 0.0)
+           return "must be a number >= 0 [s] or \"half\"";
+         d.scene.output.analysis_start = *v;
+         return {};
+       },
+       [](const Draft& d)
+       {
+         const auto& a = d.scene.output.analysis_start;
+         return a ? real_text(*a) : std::string("\"half\"");
+       }});
   k.push_back({"output.dir", "", "a non-empty path",
                "output folder (--out overrides it)",
                [](const toml::node& n, Draft& d) -> std::string

@@ -145,6 +145,19 @@ TEST(Scene, CrossKeyChecks)
   e = error_of(film, {"plate.model=fe", "plate.mesh=no_such.msh"});
   EXPECT_NE(e.find("plate.mesh"), std::string::npos) << e;
   EXPECT_NE(e.find("no such file"), std::string::npos) << e;
+  // the analysis window starts inside the run (time.end = 0.02 s here)
+  e = error_of(film, {"output.analysis_start=0.02"});
+  EXPECT_NE(e.find("'output.analysis_start' = 0.02"), std::string::npos) << e;
+  EXPECT_NE(e.find("time.end"), std::string::npos) << e;
+  e = error_of(film, {"output.analysis_start=-1"});
+  EXPECT_NE(e.find(">= 0"), std::string::npos) << e;
+  e = error_of(film, {"output.analysis_start=\"second half\""});
+  EXPECT_NE(e.find("\"half\""), std::string::npos) << e;
+  const Scene s
+      = load_from_string(film, "test.toml", {"output.analysis_start=0.01"});
+  EXPECT_DOUBLE_EQ(*s.output.analysis_start, 0.01);
+  EXPECT_FALSE(load_from_string(film, "test.toml")
+                   .output.analysis_start.has_value()); // "half"
 }
 
 TEST(Scene, OverridesAreAppliedAndValidated)
