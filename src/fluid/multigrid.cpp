@@ -154,21 +154,38 @@ void FluidSolver::cycle(int l, double& work, int done)
   const double share = static_cast<double>(f._grid->size())
                        / static_cast<double>(_grid->size());
   const MultigridParameters& mg = _p.multigrid;
-  if (l == levels() - 1)
+  const bool coarsest = l == levels() - 1;
+  if (coarsest)
   {
-    f.smooth(mg.coarsest_iterations);
-    work += share * mg.coarsest_iterations;
+    f.smooth(mg.coarsest_iterations - done);
+    work += share * (mg.coarsest_iterations - done);
     return;
   }
   f.smooth(mg.pre_smoothing - done);
   // the restriction's residual and the coarse residual: about half an
   // iteration each on their levels
   const std::vector<double> q0 = restrict_to(l);
-  const double coarse_share = static_cast<double>(level(l + 1)._grid->size())
+  FluidSolver& c = level(l + 1);
+  const double coarse_share = static_cast<double>(c._grid->size())
                               / static_cast<double>(_grid->size());
   work += share * (mg.pre_smoothing - done + 0.5) + 0.5 * coarse_share;
-  for (int c = 0; c < mg.cycle; ++c)
-    cycle(l + 1, work);
+  for (int it = 0; it < mg.cycle; ++it)
+  {
+    // the coarse level's first iteration of the first visit starts from
+    // the residual restrict_to left (its ghosts are current): the sweeps
+    // only, half an iteration
+    const int first
+        = l + 1 == levels() - 1 ? mg.coarsest_iterations : mg.pre_smoothing;
+    int taken = 0;
+    if (it == 0 && first > 0)
+    {
+      LCEFSI_PETSC_CHECK(VecGetArrayRead(c._q_local, &c._ql));
+      c.af_adi_update();
+      work += 0.5 * coarse_share;
+      taken = 1;
+    }
+    cycle(l + 1, work, taken);
+  }
   prolong_from(l, q0);
   f.smooth(mg.post_smoothing);
   work += share * mg.post_smoothing;
@@ -223,6 +240,15 @@ std::vector<double> FluidSolver::restrict_to(int l)
   c._forcing.resize(rr.size());
   for (std::size_t m = 0; m < rr.size(); ++m)
     c._forcing[m] = rr[m] - c._r[m];
+  // the coarse residual with its forcing at this state, as compute_residual
+  // would give it to round-off: rr, except in blanked cells (whose residual
+  // is set after the forcing, as it was without)
+  for (std::int32_t k = co.lo[2]; k < co.lo[2] + co.n[2]; ++k)
+    for (std::int32_t j = co.lo[1]; j < co.lo[1] + co.n[1]; ++j)
+      for (std::int32_t i = co.lo[0]; i < co.lo[0] + co.n[0]; ++i)
+        if (!c.blanked({i, j, k}))
+          for (int m = 0; m < 4; ++m)
+            c._r[4 * co(i, j, k) + m] = rr[4 * co(i, j, k) + m];
   return vq;
 }
 
