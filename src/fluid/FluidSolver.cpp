@@ -590,7 +590,8 @@ Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
       d, cn, _bodies, _skip,
       [&](const Idx& c)
       { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); },
-      [&](const Idx& c, int l, int dir) { return neighbour(c, l, dir).first; });
+      [&](const Idx& c, int l, int dir)
+      { return neighbour_velocity(c, l, dir); });
   // grad u (rows x_m, columns components) = X^-1 dU
   const Box& fb = _face_box[d];
   if (_face_revision == _grid->revision() && !_face_inverse[d].empty()

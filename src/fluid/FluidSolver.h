@@ -552,6 +552,19 @@ private:
     return _bodies && _grid->ghosted().contains(c[0], c[1], c[2])
            && _blank[_grid->ghosted()(c[0], c[1], c[2])];
   }
+  /// The velocity of neighbour(c, l, dir) alone (face_gradient's inner
+  /// loop: inline, no centre)
+  ac::Vec3d neighbour_velocity(const Idx3& c, int l, int dir) const
+  {
+    Idx3 nb = c;
+    nb[l] += dir;
+    const Idx3& face = dir > 0 ? nb : c;
+    const int w = wall_at(l, face);
+    const Idx3& from = w < 0 ? nb : c;
+    const auto id = 4 * _grid->ghosted()(from[0], from[1], from[2]);
+    const ac::Vec3d u(_ql[id + 1], _ql[id + 2], _ql[id + 3]);
+    return w < 0 ? u : ac::Vec3d(2.0 * body_velocity(w, l, face) - u);
+  }
   /// Velocity and centre of the neighbour of cell c along l (dir = +-1),
   /// mirrored across a wall face in between (u_g = 2 u_w - u_c)
   /// The centre of neighbour(c, l, dir) alone (no state is read)
