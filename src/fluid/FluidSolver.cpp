@@ -1967,10 +1967,13 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   // The step's residual drop is measured from the residual of Q^n at the
   // new level in both cases, so that a better first iterate ends the step
   // sooner instead of asking for a smaller residual.
-  double reference = 0.0;
+  // A warm trial (a coupling iteration after the first) keeps the first
+  // trial's reference: the interface has moved a little since, and its
+  // residual evaluation was 4 % of a coupled run's instructions.
+  double reference = warm ? _pending_reference : 0.0;
   const bool extrapolate
       = !warm && p.extrapolate && _step > 0 && _last_converged;
-  if (warm || extrapolate)
+  if ((warm && reference <= 0.0) || extrapolate)
   {
     update_ghosts();
     LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
@@ -2021,6 +2024,7 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   fix_pressure_level();
   _pending = true;
   _pending_converged = run.converged;
+  _pending_reference = reference > 0.0 ? reference : run.first;
   _pending_dt = dt;
   res.time = _time + dt;
   return res;

@@ -619,6 +619,8 @@ private:
   // a solved step not yet accepted or rejected
   bool _pending = false, _pending_converged = false;
   double _pending_dt = 0.0;
+  /// the residual of Q^n the pending step's trials drop from
+  double _pending_reference = 0.0;
 };
 
 } // namespace lcefsi::fluid
