@@ -11,7 +11,7 @@ lcefsi=$1 scene=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 out=$("$lcefsi" run "$scene" --out "$work/run" --set film.density=10 \
   --set 'coupling.acceleration="constant"' --set coupling.relaxation=1.0 \
-  --set time.end=0.05 2>&1); rc=$?
+  --set time.end=0.05 --set 'output.analysis_start="half"' 2>&1); rc=$?
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 [[ $rc == 1 ]] || fail "exit code $rc, expected 1"

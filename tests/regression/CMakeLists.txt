@@ -27,6 +27,7 @@ add_test(NAME regression_flap_mpi_same_answer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_answer.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/wall_flap.toml
           ${CMAKE_CURRENT_BINARY_DIR}/flap_mpi --set time.end=0.015
+          --set output.analysis_start=0.0075
           --set "fluid.grid.cells=[78,1,48]" --set time.dt=5e-3
           --set fluid.subiteration_tolerance=1e-5 --set coupling.tolerance=1e-7
           --set fluid.startup_subiterations=1000)

@@ -24,7 +24,9 @@ for scene in "$src"/scenes/*.toml "$src"/demos/*/*.toml; do
     set -- --set fluid.max_iterations=5
   else
     end=$(awk -v dt="$dt" 'BEGIN {printf "%.17g", 5 * dt}')
-    set -- --set time.end="$end"
+    # the statistics window of a shortened run: its second half (a scene's
+    # output.analysis_start lies beyond 5 steps)
+    set -- --set time.end="$end" --set output.analysis_start='"half"'
   fi
   t0=$(date +%s.%N)
   out=$("$lcefsi" run "$scene" --out "$work/$name" "$@" 2>&1); rc=$?
