@@ -26,20 +26,22 @@
 // ## Parameters (scenes/wall_flap.toml, SI units)
 //
 //   fluid.grid.cells [156, 1, 96] (1.25 mm cells), time.dt 2.5e-3 s,
-//   time.end 3 s (about 72 minutes on one core); coupling.acceleration
-//   "iqn-ils", coupling.tolerance 1e-4.
+//   time.end 4.5 s with the statistics over 3-4.5 s (output.analysis_start),
+//   the fluid's V(2,1) multigrid: 18 minutes on 2 cores, 30 on one;
+//   coupling.acceleration "iqn-ils", coupling.tolerance 1e-4.
 //
 // ## Sample runs
 //
-//   build/demos/demo_wall_flap                      # the scene as shipped
-//   build/demos/demo_wall_flap --set time.end=6     # long enough to saturate
-//   build/demos/demo_wall_flap --smoke              # 5 steps on 2.5 mm cells
+//   mpirun -np 2 build/demos/demo_wall_flap          # the scene as shipped
+//   build/demos/demo_wall_flap --set time.end=7      # a longer saturated swing
+//   build/demos/demo_wall_flap --smoke               # 5 steps on 2.5 mm cells
 //
 // ## Expected output
 //
 //   The published band (seed Table 1): period 0.31-0.36 s, tip amplitude
-//   1.10-1.34 cm. The shipped run: the tip swings -1.04 / +1.20 cm over
-//   2.5-3 s, still growing, period 0.298 s (README, "Wall's flap").
+//   1.10-1.34 cm. The shipped run: amplitude 1.293 cm, period 0.3045 s
+//   (0.3084 s with Poisson ratio 0, the beam of the published runs), 3.10
+//   coupling iterations a step (README, "Wall's flap").
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/rank0.h"
@@ -68,8 +70,8 @@ int main(int argc, char** argv)
   {
     // read_config
     if (smoke)
-      for (const char* o :
-           {"fluid.grid.cells=[78,1,48]", "time.dt=5e-3", "time.end=0.025"})
+      for (const char* o : {"fluid.grid.cells=[78,1,48]", "time.dt=5e-3",
+                            "time.end=0.025", "output.analysis_start=0.0125"})
         overrides.push_back(o);
     const auto scene = lcefsi::scene::load(scene_file, overrides);
     // the output folder before any work: never a user's file overwritten
