@@ -24,12 +24,14 @@ struct Cavity
 };
 
 /// Unit lid-driven cavity at Re 100 in the x-z plane (the set-up of
-/// test_fluid_cavity.cpp, unlimited MUSCL), solved to a residual drop rtol
-Cavity cavity(MPI_Comm comm, int n, PseudoSolver solver, double rtol)
+/// test_fluid_cavity.cpp, unlimited MUSCL), solved to a residual drop rtol;
+/// `cube`: the unit cube, walls on all six faces, n cells each way
+Cavity cavity(MPI_Comm comm, int n, PseudoSolver solver, double rtol,
+              bool cube = false)
 {
   BoxGridParameters g;
-  g.cells = {n, 1, n};
-  g.length = {1.0, 0.1, 1.0};
+  g.cells = {n, cube ? n : 1, n};
+  g.length = {1.0, cube ? 1.0 : 0.1, 1.0};
   auto grid = std::make_shared<Grid>(
       comm, g.cells, std::array<bool, 3>{false, false, false}, box_nodes(g));
   FluidParameters p;
@@ -46,7 +48,8 @@ Cavity cavity(MPI_Comm comm, int n, PseudoSolver solver, double rtol)
   p.reconstruction = ac::Reconstruction::Unlimited;
   for (auto& b : p.boundary)
     b.type = BoundaryType::Wall;
-  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  if (!cube)
+    p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
   p.boundary[5].velocity = {1.0, 0.0, 0.0};
   FluidSolver s(grid, p);
   Cavity c;
@@ -92,6 +95,35 @@ TEST(FluidMultigrid, CavityWorkDoesNotGrowWithTheGrid)
   std::printf("AF-ADI alone: %.0f and %.0f iterations on 32^2 and 64^2\n",
               a32.result.work_units, a64.result.work_units);
   EXPECT_GT(a64.result.work_units / a32.result.work_units, 1.8);
+}
+
+TEST(FluidMultigrid, CubeCavityWorkDoesNotGrowWithTheGrid)
+{
+  // The 3-D cavity (unit cube, lid z = 1 along x, Re 100, beta 4) to a
+  // drop of 1e-8: measured 389 and 269 work units on 16^3 and 32^3 (4 and 5
+  // levels), falling as in 2-D. The goal: growth of at most 1.3 a grid
+  // doubling. AF-ADI alone grows 1.76 times (311 -> 548 iterations; on
+  // 8^3 the flow is not resolved and it needs more, 455), so the test, at
+  // 1.5, tells the two apart.
+  std::vector<double> work;
+  for (int n : {16, 32})
+  {
+    const auto c
+        = cavity(MPI_COMM_WORLD, n, PseudoSolver::Multigrid, 1e-8, true);
+    ASSERT_TRUE(c.result.converged) << n;
+    std::printf("multigrid cube cavity Re 100, %d^3, %d levels: %d cycles, "
+                "%.1f work units, %.2f s\n",
+                n, c.levels, c.result.iterations, c.result.work_units,
+                c.result.wall_time_s);
+    EXPECT_GE(c.levels, 4) << n;
+    work.push_back(c.result.work_units);
+  }
+  EXPECT_LE(work[1] / work[0], 1.3);
+  const auto a16 = cavity(MPI_COMM_WORLD, 16, PseudoSolver::AfAdi, 1e-8, true);
+  const auto a32 = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-8, true);
+  std::printf("AF-ADI alone: %.0f and %.0f iterations on 16^3 and 32^3\n",
+              a16.result.work_units, a32.result.work_units);
+  EXPECT_GT(a32.result.work_units / a16.result.work_units, 1.5);
 }
 
 TEST(FluidMultigrid, SameConvergedAnswerAsAfAdi)
