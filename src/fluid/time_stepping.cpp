@@ -4,8 +4,8 @@
 // The pseudo-time iteration and its two uses: the steady solve and dual
 // time stepping (BDF1/BDF2, docs/theory.md Eq. F23) with transactional
 // steps (solve_step as often as asked, accept_step, reject_step).
-#include "common/error.h"
 #include "common/Timer.h"
+#include "common/error.h"
 #include "common/log.h"
 #include "common/petsc.h"
 #include "fluid/FluidSolver.h"

@@ -67,29 +67,37 @@ double max_difference(const std::vector<double>& a,
     d = std::max(d, std::abs(a[i] - b[i]));
   return d;
 }
-} // namespace
-
-TEST(FluidMultigrid, CavityWorkDoesNotGrowWithTheGrid)
+/// Multigrid work units to a drop of 1e-8 on each grid (every run
+/// converged, with at least 4 levels); each grid's growth over the last at
+/// most 1.3
+void expect_work_does_not_grow(std::initializer_list<int> grids, bool cube)
 {
-  // Work units (fine-grid AF-ADI iterations) to a drop of 1e-8 on 32^2,
-  // 64^2 and 128^2: measured 193, 165, 147 (it falls: the finer grids have
-  // more levels). The goal: growth of at most 1.3 a grid doubling. AF-ADI
-  // alone grows 2.1 times (523 -> 1090 iterations), so the test tells the
-  // two apart.
   std::vector<double> work;
-  for (int n : {32, 64, 128})
+  for (int n : grids)
   {
-    const auto c = cavity(MPI_COMM_WORLD, n, PseudoSolver::Multigrid, 1e-8);
+    const auto c
+        = cavity(MPI_COMM_WORLD, n, PseudoSolver::Multigrid, 1e-8, cube);
     ASSERT_TRUE(c.result.converged) << n;
-    std::printf("multigrid cavity Re 100, %d^2, %d levels: %d cycles, %.1f "
+    std::printf("multigrid %s Re 100, %d^%d, %d levels: %d cycles, %.1f "
                 "work units, %.2f s\n",
-                n, c.levels, c.result.iterations, c.result.work_units,
-                c.result.wall_time_s);
+                cube ? "cube cavity" : "cavity", n, cube ? 3 : 2, c.levels,
+                c.result.iterations, c.result.work_units, c.result.wall_time_s);
     EXPECT_GE(c.levels, 4) << n;
     work.push_back(c.result.work_units);
   }
   for (std::size_t i = 1; i < work.size(); ++i)
     EXPECT_LE(work[i] / work[i - 1], 1.3) << i;
+}
+} // namespace
+
+TEST(FluidMultigrid, CavityWorkDoesNotGrowWithTheGrid)
+{
+  // Work units (fine-grid AF-ADI iterations) to a drop of 1e-8 on 32^2,
+  // 64^2 and 128^2: measured 184, 157, 140 (it falls: the finer grids have
+  // more levels). The goal: growth of at most 1.3 a grid doubling. AF-ADI
+  // alone grows 2.1 times (523 -> 1090 iterations), so the test tells the
+  // two apart.
+  expect_work_does_not_grow({32, 64, 128}, false);
   const auto a32 = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-8);
   const auto a64 = cavity(MPI_COMM_WORLD, 64, PseudoSolver::AfAdi, 1e-8);
   std::printf("AF-ADI alone: %.0f and %.0f iterations on 32^2 and 64^2\n",
@@ -105,20 +113,7 @@ TEST(FluidMultigrid, CubeCavityWorkDoesNotGrowWithTheGrid)
   // doubling. AF-ADI alone grows 1.76 times (311 -> 548 iterations; on
   // 8^3 the flow is not resolved and it needs more, 455), so the test, at
   // 1.5, tells the two apart.
-  std::vector<double> work;
-  for (int n : {16, 32})
-  {
-    const auto c
-        = cavity(MPI_COMM_WORLD, n, PseudoSolver::Multigrid, 1e-8, true);
-    ASSERT_TRUE(c.result.converged) << n;
-    std::printf("multigrid cube cavity Re 100, %d^3, %d levels: %d cycles, "
-                "%.1f work units, %.2f s\n",
-                n, c.levels, c.result.iterations, c.result.work_units,
-                c.result.wall_time_s);
-    EXPECT_GE(c.levels, 4) << n;
-    work.push_back(c.result.work_units);
-  }
-  EXPECT_LE(work[1] / work[0], 1.3);
+  expect_work_does_not_grow({16, 32}, true);
   const auto a16 = cavity(MPI_COMM_WORLD, 16, PseudoSolver::AfAdi, 1e-8, true);
   const auto a32 = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-8, true);
   std::printf("AF-ADI alone: %.0f and %.0f iterations on 16^3 and 32^3\n",
