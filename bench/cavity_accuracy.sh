@@ -14,9 +14,9 @@ lcefsi=${3:-$root/build/lcefsi}
 work=$(mktemp -d)
 csv=${LCEFSI_BENCH_CSV:-$root/out/bench/cavity_accuracy.csv}
 mkdir -p "$(dirname "$csv")"
-[ -f "$csv" ] || echo "re,n,err_u,err_v,iterations,wall_s,us_per_cell_iteration" >"$csv"
-echo "| Re | grid | max err u | max err v | pseudo-iterations | wall [s] | us/cell-it |"
-echo "|---|---|---|---|---|---|---|"
+[ -f "$csv" ] || echo "re,n,err_u,err_v,iterations,work_units,wall_s,us_per_cell_iteration" >"$csv"
+echo "| Re | grid | max err u | max err v | pseudo-iterations | work units | wall [s] | us/cell-it |"
+echo "|---|---|---|---|---|---|---|---|"
 for n in $grids; do
   extra=()
   for kv in ${LCEFSI_SET:-}; do extra+=(--set "$kv"); done
@@ -42,9 +42,10 @@ ev = max(abs(interp(f"{out}/line_v_horizontal.csv", "x", float(r["x"]), "u3") - 
          for r in table(f"{data}/ghia1982_v_horizontal_centerline.csv") if (re, "v", float(r["x"])) not in flag)
 res = json.load(open(f"{out}/results.json"))
 conv = "" if res["converged"] else " (not converged)"
-print(f"| {re} | {n} x {n} | {eu:.4f} | {ev:.4f} | {res['iterations']}{conv} | {res['wall_time_s']['total']:.1f} | {res['us_per_cell_iteration']:.2f} |")
+wu = res.get("work_units", res["iterations"])
+print(f"| {re} | {n} x {n} | {eu:.4f} | {ev:.4f} | {res['iterations']}{conv} | {wu:.0f} | {res['wall_time_s']['total']:.1f} | {res['us_per_cell_iteration']:.2f} |")
 with open(sys.argv[5], "a") as f:
-    f.write(f"{re},{n},{eu:.6g},{ev:.6g},{res['iterations']},{res['wall_time_s']['total']:.6g},{res['us_per_cell_iteration']:.6g}\n")
+    f.write(f"{re},{n},{eu:.6g},{ev:.6g},{res['iterations']},{wu:.6g},{res['wall_time_s']['total']:.6g},{res['us_per_cell_iteration']:.6g}\n")
 PY
 done
 rm -rf "$work"

@@ -518,9 +518,21 @@ FluidSetup fluid_setup(const Scene& s)
   p.atol = s.fluid.absolute_tolerance;
   p.max_iterations = s.fluid.max_iterations;
   p.kappa = s.fluid.kappa;
-  p.solver = s.fluid.solver == FluidSolverType::Multigrid
-                 ? fluid::PseudoSolver::Multigrid
-                 : fluid::PseudoSolver::AfAdi;
+  switch (s.fluid.solver)
+  {
+  case FluidSolverType::AfAdi:
+    p.solver = fluid::PseudoSolver::AfAdi;
+    break;
+  case FluidSolverType::Multigrid:
+    p.solver = fluid::PseudoSolver::Multigrid;
+    break;
+  case FluidSolverType::NewtonKrylov:
+    p.solver = fluid::PseudoSolver::NewtonKrylov;
+    break;
+  }
+  p.newton_krylov.krylov_iterations = s.fluid.newton_krylov.krylov_iterations;
+  p.newton_krylov.linear_tolerance = s.fluid.newton_krylov.linear_tolerance;
+  p.newton_krylov.cfl_max = s.fluid.newton_krylov.cfl_max;
   p.multigrid.levels = s.fluid.multigrid.levels;
   p.multigrid.cycle = s.fluid.multigrid.cycle;
   p.multigrid.pre_smoothing = s.fluid.multigrid.pre_smoothing;

@@ -125,8 +125,10 @@ struct InternalWall
 /// The pseudo-time iteration (docs/theory.md, "Multigrid").
 enum class PseudoSolver
 {
-  AfAdi,    ///< the AF-ADI scheme alone, on the grid itself (the paper's)
-  Multigrid ///< FAS multigrid cycles with AF-ADI smoothing on every level
+  AfAdi,       ///< the AF-ADI scheme alone, on the grid itself (the paper's)
+  Multigrid,   ///< FAS multigrid cycles with AF-ADI smoothing on every level
+  NewtonKrylov ///< Jacobian-free Newton-Krylov: GMRES preconditioned by an
+               ///< AF-ADI sweep, pseudo-transient continuation
 };
 
 /// FAS multigrid cycle parameters.
@@ -147,12 +149,25 @@ struct MultigridParameters
   bool coarse_first_order = false;
 };
 
+/// Jacobian-free Newton-Krylov parameters (docs/theory.md, "Newton-Krylov").
+struct NewtonKrylovParameters
+{
+  /// GMRES iterations per Newton step at most (no restart)
+  int krylov_iterations = 20;
+  /// Relative drop of the linear residual that ends a Newton step [-]
+  double linear_tolerance = 0.1;
+  /// Largest pseudo-time CFL the continuation grows to [-]: the CFL is
+  /// fluid.cfl times the drop of the nonlinear residual so far
+  double cfl_max = 1e4;
+};
+
 /// Fluid solver parameters, SI units.
 struct FluidParameters
 {
   /// Pseudo-time iteration and its multigrid cycle
   PseudoSolver solver = PseudoSolver::AfAdi;
   MultigridParameters multigrid;
+  NewtonKrylovParameters newton_krylov;
   /// Density rho [kg/m^3]
   double density = 1.0;
   /// Dynamic viscosity mu [Pa s]
@@ -405,6 +420,28 @@ private:
   void af_adi_update();
   /// n AF-ADI iterations (residual, pseudo-time steps, sweeps, update)
   void smooth(int n);
+  /// The factored sweeps of an AF-ADI iteration, x = P^-1 rhs with
+  /// P = (D + L_xi) D^-1 (D + L_eta) D^-1 (D + L_zeta): rhs in _x2
+  /// (overwritten), x into _x1; the local array _ql held
+  void factored_solve();
+  // Newton-Krylov (fluid/newton_krylov.cpp)
+  /// One Newton step from the residual in _r (the local array _ql held;
+  /// released on return): GMRES on (V / dtau + dR/dQ) dQ = -R at the
+  /// pseudo-time CFL fluid.cfl times `growth` (at most cfl_max); returns its
+  /// work units
+  double newton_krylov_update(double growth);
+  /// PETSc's Krylov solver, its shell operator and preconditioner and their
+  /// vectors, made at the first Newton step
+  struct KrylovWork;
+  struct KrylovWorkDeleter
+  {
+    void operator()(KrylovWork* w) const;
+  };
+  std::unique_ptr<KrylovWork, KrylovWorkDeleter> _krylov;
+  /// y = (V / dtau + dR/dQ) v, the Jacobian by a finite difference
+  void jacobian_times(KrylovWork& w, Vec v, Vec y);
+  /// y = P^-1 v (factored_solve)
+  void precondition(Vec v, Vec y);
   // Multigrid (fluid/multigrid.cpp): the coarse levels, built once
   void build_levels();
   /// One FAS cycle from level l (0 = this grid) down, `done` of its

@@ -236,13 +236,10 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
     }
 }
 
-void FluidSolver::af_adi_update()
+void FluidSolver::factored_solve()
 {
+  // (D + L_xi) X1 = rhs, (D + L_eta) X2 = D X1, (D + L_zeta) x = D X2
   const Box& o = _grid->owned();
-  compute_pseudo_time_steps();
-  // (D + L_xi) X1 = -R, (D + L_eta) X2 = D X1, (D + L_zeta) dQ = D X2
-  for (std::size_t m = 0; m < _r.size(); ++m)
-    _x2[m] = -_r[m];
   int last = -1;
   for (int d = 0; d < 3; ++d)
   {
@@ -261,6 +258,14 @@ void FluidSolver::af_adi_update()
     sweep(d, _x2, _x1);
     last = d;
   }
+}
+
+void FluidSolver::af_adi_update()
+{
+  compute_pseudo_time_steps();
+  for (std::size_t m = 0; m < _r.size(); ++m)
+    _x2[m] = -_r[m];
+  factored_solve();
   LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
   _ql = nullptr;
   PetscScalar* q;

@@ -29,6 +29,10 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
                             double reference)
 {
   PseudoRun res;
+  // growth of the residual over its start that stops the iteration as
+  // diverged: far beyond any transient of a converging one (the impulsive
+  // starts grow it by at most 10 or so)
+  constexpr double divergence_growth = 1e6;
   std::array<double, 4> r0{};
   const Box& o = _grid->owned();
   auto last_report = std::chrono::steady_clock::now();
@@ -86,6 +90,21 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
                 "{:.0e}), {} iterations left at the mean rate",
                 it, worst, drop, rtol, left);
     }
+    // a residual grown this far above where it started is a diverging
+    // iteration: stop while the worst cell can still be told (a few
+    // iterations on, the whole field is NaN and every cell is the worst)
+    if (finite && worst > divergence_growth * worst0 && worst0 > 0.0)
+    {
+      LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+      _ql = nullptr;
+      const auto [cell, value] = worst_cell();
+      throw Divergence(fmt::format(
+          "fluid: the residual {}grew to {:.3e} m/s^2 at pseudo-iteration {}, "
+          "{:.1e} times the {:.3e} it dropped from: the iteration diverges "
+          "(lower fluid.cfl); worst cell ({}, {}, {}) with {:.3e}",
+          where, worst, it, worst / worst0, worst0, cell[0], cell[1], cell[2],
+          value));
+    }
     if (!finite)
     {
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
@@ -111,7 +130,10 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       _ql = nullptr;
       break;
     }
-    if (_coarse.empty())
+    if (_p.solver == PseudoSolver::NewtonKrylov)
+      res.work_units
+          += newton_krylov_update(worst > 0.0 ? res.first / worst : 1.0);
+    else if (_coarse.empty())
     {
       af_adi_update();
       res.work_units += 1.0;

@@ -181,6 +181,8 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["iterations"] = r.iterations;
   j["fluid_solver"] = s.fluid.solver == scene::FluidSolverType::Multigrid
                           ? "multigrid"
+                      : s.fluid.solver == scene::FluidSolverType::NewtonKrylov
+                          ? "newton_krylov"
                           : "af_adi";
   j["multigrid_levels"] = r.levels;
   j["work_units"] = r.work_units;

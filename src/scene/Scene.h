@@ -226,7 +226,17 @@ struct FluidBoundary
 enum class FluidSolverType
 {
   AfAdi,
-  Multigrid
+  Multigrid,
+  NewtonKrylov
+};
+
+/// Jacobian-free Newton-Krylov ([fluid.newton_krylov]; docs/theory.md,
+/// "Newton-Krylov")
+struct FluidNewtonKrylov
+{
+  int krylov_iterations = 20;
+  double linear_tolerance = 0.1;
+  double cfl_max = 1e4;
 };
 
 /// FAS multigrid cycle ([fluid.multigrid]; docs/theory.md, "Multigrid")
@@ -341,6 +351,7 @@ struct FluidSceneParameters
   /// The pseudo-time iteration: AF-ADI alone or FAS multigrid around it
   FluidSolverType solver = FluidSolverType::AfAdi;
   FluidMultigrid multigrid;
+  FluidNewtonKrylov newton_krylov;
   FluidGridParameters grid;
   /// Faces xmin, xmax, ymin, ymax, zmin, zmax: walls, except the span faces
   /// ymin and ymax of the default 2-D grid (one cell along y), symmetry

@@ -17,6 +17,14 @@ std::string solver_name(const Scene& scene)
 {
   if (scene.fluid.solver == FluidSolverType::AfAdi)
     return "AF-ADI";
+  if (scene.fluid.solver == FluidSolverType::NewtonKrylov)
+  {
+    const FluidNewtonKrylov& nk = scene.fluid.newton_krylov;
+    return fmt::format("Jacobian-free Newton-Krylov (GMRES, at most {} "
+                       "iterations a step to a drop of {:g}, AF-ADI "
+                       "preconditioner, CFL up to {:g})",
+                       nk.krylov_iterations, nk.linear_tolerance, nk.cfl_max);
+  }
   const FluidMultigrid& mg = scene.fluid.multigrid;
   return fmt::format("FAS multigrid ({} cycles, {} + {} AF-ADI smoothing, "
                      "levels {})",
@@ -31,6 +39,8 @@ std::string sub_iteration_name(const Scene& scene, bool plural)
 {
   if (scene.fluid.solver == FluidSolverType::AfAdi)
     return plural ? "pseudo-iterations" : "pseudo-iteration";
+  if (scene.fluid.solver == FluidSolverType::NewtonKrylov)
+    return plural ? "Newton steps" : "Newton step";
   return plural ? "multigrid cycles" : "multigrid cycle";
 }
 
@@ -44,6 +54,8 @@ double sub_iteration_us(const Scene& scene)
   const double us = scene.fluid.grid.cells[1] == 1 ? 1.8 : 2.3;
   if (scene.fluid.solver == FluidSolverType::AfAdi)
     return us;
+  if (scene.fluid.solver == FluidSolverType::NewtonKrylov)
+    return us * (1.0 + scene.fluid.newton_krylov.krylov_iterations);
   const FluidMultigrid& mg = scene.fluid.multigrid;
   const double smoothing = mg.pre_smoothing + mg.post_smoothing;
   return us * (1.0 + 2.0 * smoothing) * (mg.cycle == 1 ? 1.0 : 1.5);

@@ -214,8 +214,23 @@ std::vector<KeySpec> make_specs()
       "fluid.solver", fluid_solvers,
       [](Draft& d, FluidSolverType t) { d.scene.fluid.solver = t; },
       [](const Draft& d) { return d.scene.fluid.solver; },
-      "pseudo-time iteration: the AF-ADI scheme alone, or FAS multigrid "
-      "cycles with AF-ADI smoothing (same converged answer)"));
+      "pseudo-time iteration: the AF-ADI scheme alone, FAS multigrid "
+      "cycles with AF-ADI smoothing, or Jacobian-free Newton-Krylov with "
+      "an AF-ADI preconditioner (same converged answer)"));
+  k.push_back(int_key("fluid.newton_krylov.krylov_iterations",
+                      LCEFSI_REF(fluid.newton_krylov.krylov_iterations), 1,
+                      1000,
+                      "Newton-Krylov: GMRES iterations per Newton step at "
+                      "most"));
+  k.push_back(real_key("fluid.newton_krylov.linear_tolerance",
+                       LCEFSI_REF(fluid.newton_krylov.linear_tolerance), "",
+                       Bounds{Bounds::Kind::Open, 0.0, 1.0},
+                       "Newton-Krylov: drop of the linear residual that "
+                       "ends a Newton step"));
+  k.push_back(real_key("fluid.newton_krylov.cfl_max",
+                       LCEFSI_REF(fluid.newton_krylov.cfl_max), "", positive,
+                       "Newton-Krylov: largest pseudo-time CFL of the "
+                       "continuation (fluid.cfl times the residual's drop)"));
   k.push_back(int_key("fluid.multigrid.levels",
                       LCEFSI_REF(fluid.multigrid.levels), 0, 20,
                       "multigrid: grid levels including the given one (0 = "

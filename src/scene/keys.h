@@ -438,7 +438,8 @@ const Choices<FluidBoundaryType> boundary_types
        {"farfield", FluidBoundaryType::Farfield}};
 const Choices<FluidSolverType> fluid_solvers
     = {{"af_adi", FluidSolverType::AfAdi},
-       {"multigrid", FluidSolverType::Multigrid}};
+       {"multigrid", FluidSolverType::Multigrid},
+       {"newton_krylov", FluidSolverType::NewtonKrylov}};
 const Choices<int> multigrid_cycles = {{"V", 1}, {"W", 2}};
 const Choices<Reconstruction> reconstructions
     = {{"van_albada", Reconstruction::VanAlbada},

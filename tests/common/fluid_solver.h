@@ -10,7 +10,8 @@
 namespace lcefsi::test
 {
 /// @brief The pseudo-time solver a fluid verification test runs with:
-/// AF-ADI alone, or FAS multigrid when LCEFSI_TEST_FLUID_SOLVER=multigrid.
+/// AF-ADI alone, or FAS multigrid when LCEFSI_TEST_FLUID_SOLVER=multigrid,
+/// or Newton-Krylov when it is newton_krylov.
 /// ctest runs the fluid verification tests both ways: the solver changes
 /// the iteration's path, not the discretisation, so both must meet the same
 /// analytic and published answers.
@@ -19,6 +20,8 @@ inline fluid::FluidParameters with_test_solver(fluid::FluidParameters p)
   const char* s = std::getenv("LCEFSI_TEST_FLUID_SOLVER");
   if (s && std::string(s) == "multigrid")
     p.solver = fluid::PseudoSolver::Multigrid;
+  if (s && std::string(s) == "newton_krylov")
+    p.solver = fluid::PseudoSolver::NewtonKrylov;
   return p;
 }
 } // namespace lcefsi::test

@@ -2,13 +2,16 @@
 // SPDX-License-Identifier: MIT
 //
 // [fluid] Hard cases: the cylinder at Re = 1000 with a physical CFL above 10
-// stays bounded.
+// stays bounded; a diverging pseudo-iteration stops while it can name its
+// worst cell.
+#include "common/error.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
 #include <memory>
+#include <string>
 
 using namespace lcefsi;
 using namespace lcefsi::fluid;
@@ -69,4 +72,42 @@ TEST(StabilityFluid, CylinderAtRe1000WithPhysicalCflAbove10)
   std::printf("30 steps of dt = %.2f: max |u| %.3f, %d steps met the "
               "tolerance\n",
               dt, umax, converged);
+}
+
+// A pseudo-time CFL far beyond what the factored scheme tolerates (1e5 on
+// the 32^2 cavity at Re 100; it converges at 1e3): the iteration diverges.
+// It must stop while the residual is still finite, so that the worst cell
+// it names is where the divergence grows, not the first of a field of NaN.
+TEST(StabilityFluid, DivergingIterationStopsWhileFinite)
+{
+  BoxGridParameters g;
+  g.cells = {32, 1, 32};
+  g.length = {1.0, 0.1, 1.0};
+  auto grid = std::make_shared<Grid>(MPI_COMM_WORLD, g.cells,
+                                     std::array<bool, 3>{false, false, false},
+                                     box_nodes(g));
+  FluidParameters p;
+  p.viscosity = 1.0 / 100.0;
+  p.beta = 1.0;
+  p.cfl = 1e5;
+  p.rtol = 1e-8;
+  p.max_iterations = 20000;
+  for (auto& b : p.boundary)
+    b.type = BoundaryType::Wall;
+  p.boundary[2].type = p.boundary[3].type = BoundaryType::Symmetry;
+  p.boundary[5].velocity = {1.0, 0.0, 0.0};
+  FluidSolver s(grid, p);
+  try
+  {
+    s.solve_steady();
+    FAIL() << "the iteration at CFL 1e5 converged";
+  }
+  catch (const Divergence& e)
+  {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_NE(what.find("grew to"), std::string::npos) << what;
+    EXPECT_NE(what.find("worst cell"), std::string::npos) << what;
+    EXPECT_EQ(what.find("non-finite"), std::string::npos) << what;
+  }
 }

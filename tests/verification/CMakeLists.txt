@@ -55,9 +55,9 @@ lcefsi_add_test(NAME verification_fluid_oscillating_cylinder LABELS verification
 lcefsi_add_test(NAME verification_fluid_oscillating_cylinder_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Decomposed* NP 2)
 lcefsi_add_test(NAME verification_fluid_multigrid LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.*:FluidNewtonKrylov.*)
 lcefsi_add_test(NAME verification_fluid_multigrid_mpi LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.Decomposed* NP 2)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.Decomposed*:FluidNewtonKrylov.Decomposed* NP 2)
 # The fluid verification tests again with the multigrid solver
 # (tests/common/fluid_solver.h): the same discretisation, so the same answers
 foreach(t Poiseuille Cavity Manufactured Bodies)

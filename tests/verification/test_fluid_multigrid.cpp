@@ -138,6 +138,45 @@ TEST(FluidMultigrid, SameConvergedAnswerAsAfAdi)
   }
 }
 
+TEST(FluidNewtonKrylov, SameConvergedAnswerAsAfAdi)
+{
+  // Both to a drop of 1e-11, as the multigrid above
+  const auto m = cavity(MPI_COMM_WORLD, 32, PseudoSolver::NewtonKrylov, 1e-11);
+  const auto a = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-11);
+  ASSERT_TRUE(m.result.converged && a.result.converged);
+  std::printf("Newton-Krylov: %d Newton steps, %.0f work units; AF-ADI %d "
+              "iterations\n",
+              m.result.iterations, m.result.work_units, a.result.iterations);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+  {
+    const double d = max_difference(m.field, a.field);
+    std::printf("max |Newton-Krylov - AF-ADI| = %.3e (lid speed 1)\n", d);
+    EXPECT_LT(d, 1e-7);
+  }
+}
+
+TEST(FluidNewtonKrylov, DecomposedAnswerIsTheSerialOne)
+{
+  // The preconditioner's lines are cut at the ranks' boundaries: the path
+  // changes with the ranks, the answer does not
+  const auto all
+      = cavity(MPI_COMM_WORLD, 32, PseudoSolver::NewtonKrylov, 1e-10);
+  ASSERT_TRUE(all.result.converged);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+  {
+    const auto one
+        = cavity(MPI_COMM_SELF, 32, PseudoSolver::NewtonKrylov, 1e-10);
+    ASSERT_TRUE(one.result.converged);
+    const double d = max_difference(all.field, one.field);
+    std::printf("max |ranks - serial| = %.3e\n", d);
+    EXPECT_LT(d, 1e-7);
+  }
+}
+
 TEST(FluidMultigrid, DecomposedAnswerIsTheSerialOne)
 {
   // The coarse levels follow the fine decomposition and their lines are cut
