@@ -44,21 +44,27 @@ std::string sub_iteration_name(const Scene& scene, bool plural)
   return plural ? "multigrid cycles" : "multigrid cycle";
 }
 
-/// Estimated wall time of one [us per cell]: measured 1.8 (2-D) to 2.3
-/// (3-D) us per cell and AF-ADI pseudo-iteration; a V(1,1) cycle about 5
-/// of them in 2-D (the residual three times and two sweeps on the fine
-/// grid, a third more on the coarse levels: 5.6 us per cell on the 2-D
-/// flap, 3.3-4.2 on the cavity), a W cycle half as much again
+/// Estimated wall time of one [us per cell]: an AF-ADI pseudo-iteration
+/// measured at 0.9 (2-D, the 129^2 cavity) and 1.3 (3-D, the 32^3 cube)
+/// us per cell; a multigrid cycle is its smoothing iterations plus half an
+/// iteration for the restriction's residual, on every level by the level's
+/// share of the cells: 4/3 of the given grid's in 2-D (a V cycle), 8/7 in
+/// 3-D, 2 and 4/3 for a W cycle (measured: 3.0 and 3.9 us per cell and
+/// V(1,1) cycle on the 129^2 cavity and the 64^3 cube); a Newton step at
+/// most its Krylov iterations and its own residual
 double sub_iteration_us(const Scene& scene)
 {
-  const double us = scene.fluid.grid.cells[1] == 1 ? 1.8 : 2.3;
+  const bool two_d = scene.fluid.grid.cells[1] == 1;
+  const double us = two_d ? 0.9 : 1.3;
   if (scene.fluid.solver == FluidSolverType::AfAdi)
     return us;
   if (scene.fluid.solver == FluidSolverType::NewtonKrylov)
     return us * (1.0 + scene.fluid.newton_krylov.krylov_iterations);
   const FluidMultigrid& mg = scene.fluid.multigrid;
-  const double smoothing = mg.pre_smoothing + mg.post_smoothing;
-  return us * (1.0 + 2.0 * smoothing) * (mg.cycle == 1 ? 1.0 : 1.5);
+  const double smoothing = mg.pre_smoothing + mg.post_smoothing + 0.5;
+  const double levels = mg.cycle == 1 ? (two_d ? 4.0 / 3.0 : 8.0 / 7.0)
+                                      : (two_d ? 2.0 : 4.0 / 3.0);
+  return us * smoothing * levels;
 }
 
 /// The coupling lines of `lcefsi check`: scheme, acceleration, tolerances,
