@@ -88,6 +88,46 @@ void expect_work_does_not_grow(std::initializer_list<int> grids, bool cube)
   for (std::size_t i = 1; i < work.size(); ++i)
     EXPECT_LE(work[i] / work[i - 1], 1.3) << i;
 }
+/// The cavity on 32^2 cells to a drop of 1e-11 with `solver` and with AF-ADI
+/// alone: the fields agree to the residual left (1e-7 of the lid speed),
+/// not to the discretisation error (which is 1e-3 here)
+void expect_same_answer_as_af_adi(PseudoSolver solver, const char* name)
+{
+  const auto m = cavity(MPI_COMM_WORLD, 32, solver, 1e-11);
+  const auto a = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-11);
+  ASSERT_TRUE(m.result.converged && a.result.converged);
+  std::printf("%s: %d iterations, %.0f work units; AF-ADI %d iterations\n",
+              name, m.result.iterations, m.result.work_units,
+              a.result.iterations);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+  {
+    const double d = max_difference(m.field, a.field);
+    std::printf("max |%s - AF-ADI| = %.3e (lid speed 1)\n", name, d);
+    EXPECT_LT(d, 1e-7);
+  }
+}
+
+/// The cavity on n^2 cells to a drop of 1e-10 on all ranks and on one: the
+/// path changes with the ranks (the AF-ADI lines are cut at their
+/// boundaries), the answer, set by the fine residual alone, does not
+void expect_decomposed_answer_is_serial(PseudoSolver solver, int n)
+{
+  const auto all = cavity(MPI_COMM_WORLD, n, solver, 1e-10);
+  ASSERT_TRUE(all.result.converged);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+  {
+    const auto one = cavity(MPI_COMM_SELF, n, solver, 1e-10);
+    ASSERT_TRUE(one.result.converged);
+    const double d = max_difference(all.field, one.field);
+    std::printf("%d and %d levels: max |ranks - serial| = %.3e\n", all.levels,
+                one.levels, d);
+    EXPECT_LT(d, 1e-7);
+  }
+}
 } // namespace
 
 TEST(FluidMultigrid, CavityWorkDoesNotGrowWithTheGrid)
@@ -123,76 +163,21 @@ TEST(FluidMultigrid, CubeCavityWorkDoesNotGrowWithTheGrid)
 
 TEST(FluidMultigrid, SameConvergedAnswerAsAfAdi)
 {
-  // Both to a drop of 1e-11: the fields agree to the residual left, not to
-  // the discretisation error (which is 1e-3 here)
-  const auto m = cavity(MPI_COMM_WORLD, 32, PseudoSolver::Multigrid, 1e-11);
-  const auto a = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-11);
-  ASSERT_TRUE(m.result.converged && a.result.converged);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0)
-  {
-    const double d = max_difference(m.field, a.field);
-    std::printf("max |multigrid - AF-ADI| = %.3e (lid speed 1)\n", d);
-    EXPECT_LT(d, 1e-7);
-  }
+  expect_same_answer_as_af_adi(PseudoSolver::Multigrid, "multigrid");
 }
 
 TEST(FluidNewtonKrylov, SameConvergedAnswerAsAfAdi)
 {
-  // Both to a drop of 1e-11, as the multigrid above
-  const auto m = cavity(MPI_COMM_WORLD, 32, PseudoSolver::NewtonKrylov, 1e-11);
-  const auto a = cavity(MPI_COMM_WORLD, 32, PseudoSolver::AfAdi, 1e-11);
-  ASSERT_TRUE(m.result.converged && a.result.converged);
-  std::printf("Newton-Krylov: %d Newton steps, %.0f work units; AF-ADI %d "
-              "iterations\n",
-              m.result.iterations, m.result.work_units, a.result.iterations);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0)
-  {
-    const double d = max_difference(m.field, a.field);
-    std::printf("max |Newton-Krylov - AF-ADI| = %.3e (lid speed 1)\n", d);
-    EXPECT_LT(d, 1e-7);
-  }
+  expect_same_answer_as_af_adi(PseudoSolver::NewtonKrylov, "Newton-Krylov");
 }
 
 TEST(FluidNewtonKrylov, DecomposedAnswerIsTheSerialOne)
 {
-  // The preconditioner's lines are cut at the ranks' boundaries: the path
-  // changes with the ranks, the answer does not
-  const auto all
-      = cavity(MPI_COMM_WORLD, 32, PseudoSolver::NewtonKrylov, 1e-10);
-  ASSERT_TRUE(all.result.converged);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0)
-  {
-    const auto one
-        = cavity(MPI_COMM_SELF, 32, PseudoSolver::NewtonKrylov, 1e-10);
-    ASSERT_TRUE(one.result.converged);
-    const double d = max_difference(all.field, one.field);
-    std::printf("max |ranks - serial| = %.3e\n", d);
-    EXPECT_LT(d, 1e-7);
-  }
+  expect_decomposed_answer_is_serial(PseudoSolver::NewtonKrylov, 32);
 }
 
 TEST(FluidMultigrid, DecomposedAnswerIsTheSerialOne)
 {
-  // The coarse levels follow the fine decomposition and their lines are cut
-  // at the ranks' boundaries: the path changes with the ranks, the answer
-  // (set by the fine residual alone) does not
-  const auto all = cavity(MPI_COMM_WORLD, 64, PseudoSolver::Multigrid, 1e-10);
-  ASSERT_TRUE(all.result.converged);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0)
-  {
-    const auto one = cavity(MPI_COMM_SELF, 64, PseudoSolver::Multigrid, 1e-10);
-    ASSERT_TRUE(one.result.converged);
-    const double d = max_difference(all.field, one.field);
-    std::printf("%d and %d levels: max |ranks - serial| = %.3e\n", all.levels,
-                one.levels, d);
-    EXPECT_LT(d, 1e-7);
-  }
+  // the coarse levels follow the fine decomposition
+  expect_decomposed_answer_is_serial(PseudoSolver::Multigrid, 64);
 }
