@@ -158,7 +158,10 @@ CoupledRunResult run_coupled(const Scene& s)
   Vector f_photo = wrap(plate->create_vector());
   const auto moment = full_light_moment(s);
   if (s.effects.light)
+  {
     plate->photo_moment_load(moment, f_photo.vec());
+    film.tip_static_m = static_tip(*plate, f_photo.vec(), tip);
+  }
   const auto modes = plate::natural_modes(*plate, s.plate.modes);
   for (const auto& m : modes)
     film.modes_hz.push_back(m.frequency);
@@ -292,6 +295,7 @@ CoupledRunResult run_coupled(const Scene& s)
         = coupling::make_acceleration(s.coupling.iteration, MPI_COMM_SELF);
   std::deque<Eigen::VectorXd> history = {Eigen::VectorXd::Zero(map.nodes())};
   auto last_report = std::chrono::steady_clock::now();
+  const auto loop_start = last_report;
   solver.start_unsteady(0.0);
   try
   {
@@ -445,11 +449,15 @@ CoupledRunResult run_coupled(const Scene& s)
           > std::chrono::seconds(5))
       {
         last_report = std::chrono::steady_clock::now();
+        // the time left at the mean cost of the steps so far
+        const double elapsed
+            = std::chrono::duration<double>(last_report - loop_start).count();
+        const double left = elapsed / n * (n_steps - n);
         log::info("coupled: step {} of {}, t = {:.6g} s, {} coupling "
                   "iterations (residual {:.2e}), {} fluid sub-iterations, tip "
-                  "{:.4e} m",
+                  "{:.4e} m; {:.0f} s so far, about {:.0f} s left",
                   n, n_steps, t_next, cs.iterations, cs.relative_residual,
-                  subiterations, pr.tip_displacement.back());
+                  subiterations, pr.tip_displacement.back(), elapsed, left);
       }
     }
   }
@@ -486,29 +494,11 @@ CoupledRunResult run_coupled(const Scene& s)
     }
     res.coupling_iterations_mean = sum_it / res.steps.size();
     res.fluid_subiterations_mean = sum_sub / res.steps.size();
-    const double t1 = pr.time.back(),
-                 t0 = std::min(s.output.analysis_start.value_or(0.5 * t1), t1);
-    film.steady_window_s = {t0, t1};
+    film_statistics(s, light, pr, film);
+    const auto [t0, t1] = film.steady_window_s;
     fr.analysis_window_s = {t0, t1};
-    const auto [lo, hi] = signal::range(pr.time, pr.tip_displacement, t0, t1);
-    film.tip_half_swing_m = film.tip_amplitude_m = 0.5 * (hi - lo);
-    film.tip_mean_m = 0.5 * (hi + lo);
-    if (hi > lo)
-      // hysteresis of a fifth of the half swing: the shedding's ripple on
-      // the flap's tip crossed the mid-range once more in a period of the
-      // growing swing (0.238 s instead of the up-crossings' 0.298 s)
-      film.period_s = signal::crossing_period(pr.time, pr.tip_displacement,
-                                              film.tip_mean_m, t0, t1,
-                                              0.2 * (hi - lo) / 2);
-    if (!film.period_s)
-      film.not_computed["period_s"] = fmt::format(
-          "the tip crosses its mean upwards fewer than twice in the window "
-          "[{:.4g}, {:.4g}] s",
-          t0, t1);
     wall_statistics(fr, t0, t1);
   }
-  for (const char* k : {"phase_lag_rad", "photo_work_per_cycle_j"})
-    film.not_computed[k] = "not computed for a film in a fluid in this version";
   fr.grid = grid;
   fr.field = solver.gather();
   total.stop();

@@ -92,20 +92,19 @@ double PointProbe::operator()(Vec w) const
   return static_cast<double>(value);
 }
 
-namespace
-{
-using dolfinx::la::petsc::Vector;
-
-/// Static tip deflection under the load f: K u = f.
 double static_tip(const plate::Plate& p, Vec f, plate::Point tip)
 {
-  Vector u = wrap(p.create_vector());
+  dolfinx::la::petsc::Vector u = wrap(p.create_vector());
   dolfinx::la::petsc::KrylovSolver lu(p.comm());
   petsc::make_direct(lu.ksp(), "plate_static_");
   LCEFSI_PETSC_CHECK(KSPSetOperators(lu.ksp(), p.stiffness(), p.stiffness()));
   petsc::solve_checked(lu.ksp(), f, u.vec(), "static photo-bending K u = f");
   return p.evaluate(u.vec(), tip);
 }
+
+namespace
+{
+using dolfinx::la::petsc::Vector;
 
 /// Progress on rank 0, about every 10 % of the run and at most every 5 s.
 class Progress
@@ -753,6 +752,95 @@ FluidRunResult run_fluid(const Scene& s)
   return r;
 }
 
+void film_statistics(const Scene& s, const photo::LightSchedule& light,
+                     const Probes& pr, RunResult& r)
+{
+  // Steady window: the whole light periods from output.analysis_start (the
+  // second half of the run by default) to the end; with no periodic light,
+  // all of that span.
+  const double t_end = pr.time.back();
+  const double t_start
+      = std::min(s.output.analysis_start.value_or(0.5 * t_end), t_end);
+  const double period = 1.0 / r.light_frequency_hz;
+  const bool periodic = s.effects.light
+                        && (light.kind == photo::ScheduleKind::Sine
+                            || light.kind == photo::ScheduleKind::Pulse);
+  double t0 = t_start;
+  bool have_window = false;
+  if (periodic)
+  {
+    const double k = std::floor((t_end - t_start) / period + 1e-9);
+    have_window = k >= 1;
+    if (have_window)
+      t0 = t_end - k * period;
+    else
+    {
+      const std::string why = fmt::format(
+          "the window [{:.4g}, {:.4g}] s holds no whole light period "
+          "({:.4g} s)",
+          t_start, t_end, period);
+      log::warn("{}: no steady period, phase or work per cycle (the tip "
+                "history is in probes.csv)",
+                why);
+      for (const char* k :
+           {"period_s", "phase_lag_rad", "photo_work_per_cycle_j"})
+        r.not_computed[k] = why;
+    }
+  }
+  r.steady_window_s = {t0, t_end};
+  const auto [lo, hi] = signal::range(pr.time, pr.tip_displacement, t0, t_end);
+  r.tip_half_swing_m = 0.5 * (hi - lo);
+  r.tip_amplitude_m = r.tip_half_swing_m;
+  r.tip_mean_m = 0.5 * (hi + lo);
+  if (!have_window)
+  {
+    if (!periodic)
+    {
+      // hysteresis of a fifth of the half swing: the shedding's ripple on
+      // the flap's tip crossed the mid-range once more in a period of the
+      // growing swing (0.238 s instead of the up-crossings' 0.298 s)
+      if (hi > lo)
+        r.period_s = signal::crossing_period(pr.time, pr.tip_displacement,
+                                             r.tip_mean_m, t0, t_end,
+                                             0.2 * (hi - lo) / 2);
+      if (!r.period_s)
+        r.not_computed["period_s"] = fmt::format(
+            "the tip crosses its mean upwards fewer than twice in the window "
+            "[{:.4g}, {:.4g}] s",
+            t0, t_end);
+      for (const char* k : {"phase_lag_rad", "photo_work_per_cycle_j"})
+        r.not_computed[k] = "no periodic light";
+    }
+    return;
+  }
+  const double omega = 2 * std::numbers::pi * r.light_frequency_hz;
+  const auto h = signal::harmonic(pr.time, pr.tip_displacement, omega,
+                                  s.light.phase, t0, t_end);
+  r.tip_mean_m = h.mean;
+  if (light.kind == photo::ScheduleKind::Sine)
+  {
+    r.tip_amplitude_m = h.amplitude;
+    // Response along the static bending direction, relative to the light.
+    double phase = h.phase + (r.tip_static_m < 0.0 ? std::numbers::pi : 0.0);
+    double lag = -phase;
+    while (lag <= -std::numbers::pi)
+      lag += 2 * std::numbers::pi;
+    while (lag > std::numbers::pi)
+      lag -= 2 * std::numbers::pi;
+    r.phase_lag_rad = lag;
+  }
+  r.period_s = signal::crossing_period(pr.time, pr.tip_displacement, h.mean, t0,
+                                       t_end);
+  // Cumulative work at the window ends (sampled at the steps).
+  auto work_at = [&](double t)
+  {
+    const auto i = static_cast<std::size_t>(std::llround(t / s.time.dt));
+    return pr.photo_work[std::min(i, pr.photo_work.size() - 1)];
+  };
+  r.photo_work_per_cycle_j
+      = (work_at(t_end) - work_at(t0)) / std::round((t_end - t0) / period);
+}
+
 RunResult run(const Scene& s)
 {
   LCEFSI_CHECK(s.effects.structure && !s.effects.fluid,
@@ -839,67 +927,7 @@ RunResult run(const Scene& s)
   r.steps = n_steps;
   t_time.stop();
 
-  // Steady window: the whole light periods in the second half of the run.
-  const double t_end = pr.time.back();
-  const double period = 1.0 / r.light_frequency_hz;
-  const bool periodic = s.effects.light
-                        && (light.kind == photo::ScheduleKind::Sine
-                            || light.kind == photo::ScheduleKind::Pulse);
-  double t0 = 0.5 * t_end;
-  bool have_window = false;
-  if (periodic)
-  {
-    const double k = std::floor(0.5 * t_end / period + 1e-9);
-    have_window = k >= 1;
-    if (have_window)
-      t0 = t_end - k * period;
-    else
-    {
-      const std::string why = fmt::format(
-          "the run ({:.4g} s) is shorter than two light periods ({:.4g} s)",
-          t_end, 2 * period);
-      log::warn("{}: no steady period, phase or work per cycle (the tip "
-                "history is in probes.csv)",
-                why);
-      for (const char* k :
-           {"period_s", "phase_lag_rad", "photo_work_per_cycle_j"})
-        r.not_computed[k] = why;
-    }
-  }
-  r.steady_window_s = {t0, t_end};
-  const auto [lo, hi] = signal::range(pr.time, pr.tip_displacement, t0, t_end);
-  r.tip_half_swing_m = 0.5 * (hi - lo);
-  r.tip_amplitude_m = r.tip_half_swing_m;
-  r.tip_mean_m = 0.5 * (hi + lo);
-  if (have_window)
-  {
-    const double omega = 2 * std::numbers::pi * r.light_frequency_hz;
-    const auto h = signal::harmonic(pr.time, pr.tip_displacement, omega,
-                                    s.light.phase, t0, t_end);
-    r.tip_mean_m = h.mean;
-    if (light.kind == photo::ScheduleKind::Sine)
-    {
-      r.tip_amplitude_m = h.amplitude;
-      // Response along the static bending direction, relative to the light.
-      double phase = h.phase + (r.tip_static_m < 0.0 ? std::numbers::pi : 0.0);
-      double lag = -phase;
-      while (lag <= -std::numbers::pi)
-        lag += 2 * std::numbers::pi;
-      while (lag > std::numbers::pi)
-        lag -= 2 * std::numbers::pi;
-      r.phase_lag_rad = lag;
-    }
-    r.period_s = signal::crossing_period(pr.time, pr.tip_displacement, h.mean,
-                                         t0, t_end);
-    // Cumulative work at the window ends (sampled at the steps).
-    auto work_at = [&](double t)
-    {
-      const auto i = static_cast<std::size_t>(std::llround(t / dt));
-      return pr.photo_work[std::min(i, pr.photo_work.size() - 1)];
-    };
-    r.photo_work_per_cycle_j
-        = (work_at(t_end) - work_at(t0)) / std::round((t_end - t0) / period);
-  }
+  film_statistics(s, light, pr, r);
   total.stop();
   r.wall_time_s = {{"assembly", t_assembly.seconds()},
                    {"modes", t_modes.seconds()},

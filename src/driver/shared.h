@@ -5,6 +5,7 @@
 #include "driver/run.h"
 #include "fluid/FluidSolver.h"
 #include "mesh_motion/MeshMover.h"
+#include "photo/schedule.h"
 #include "plate/Plate.h"
 #include "time/Newmark.h"
 
@@ -47,6 +48,20 @@ void record_wall_forces(const Scene& scene, fluid::FluidSolver& solver,
 /// coefficients, the lift's half swing, and its frequency and Strouhal
 /// number when it oscillates (a swing above 1e-6 of the dynamic pressure).
 void wall_statistics(FluidRunResult& r, double t0, double t1);
+
+/// @return The tip deflection of the static film under the load f (K u = f)
+/// [m]
+double static_tip(const plate::Plate& p, Vec f, plate::Point tip);
+
+/// @brief The film's steady numbers from its tip history: the window of
+/// whole light periods from output.analysis_start (default: the second half)
+/// to the end, the tip's first harmonic (amplitude, mean, phase lag behind
+/// the light along the static bending direction), its period and the photo
+/// work per light cycle; with no periodic light the half swing and the
+/// period of the mean crossings. What cannot be computed goes to
+/// r.not_computed with the reason.
+void film_statistics(const Scene& scene, const photo::LightSchedule& light,
+                     const Probes& probes, RunResult& r);
 
 /// A PETSc vector the caller owns, destroyed with it
 inline dolfinx::la::petsc::Vector wrap(Vec v)
