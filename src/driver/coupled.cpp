@@ -196,7 +196,7 @@ CoupledRunResult run_coupled(const Scene& s)
   };
   const double energy0 = energy();
   Probes& pr = film.probes;
-  double photo_work = 0.0, fluid_work = 0.0;
+  double photo_work = 0.0, fluid_work = 0.0, dissipation = 0.0;
   auto record = [&](double t)
   {
     pr.time.push_back(t);
@@ -429,8 +429,15 @@ CoupledRunResult run_coupled(const Scene& s)
       const double photo_after = dot(f_photo.vec(), integrator.u());
       photo_work += 0.5 * (light_at(t_next - dt) + light_at(t_next))
                     * (photo_after - photo_before);
+      // the damping's dissipation, dt v_(n+1/2) . C v_(n+1/2) with
+      // v_(n+1/2) = (u_(n+1) - u_n) / dt (average acceleration)
+      if (s.effects.structural_damping)
+        dissipation
+            += form(plate->damping(), u_prev.vec(), u_prev.vec(), work.vec())
+               / dt;
       cs.fluid_work = fluid_work;
       cs.film_energy = energy();
+      cs.dissipation = dissipation;
       res.steps.push_back(cs);
       record(t_next);
       fr.time.push_back(t_next);
@@ -477,6 +484,7 @@ CoupledRunResult run_coupled(const Scene& s)
   fr.converged = res.fluid_unconverged_steps == 0;
   res.fluid_work_j = fluid_work;
   res.photo_work_j = photo_work;
+  res.structural_dissipation_j = dissipation;
   res.film_energy_change_j
       = res.steps.empty() ? 0.0 : res.steps.back().film_energy - energy0;
 
@@ -497,6 +505,33 @@ CoupledRunResult run_coupled(const Scene& s)
     film_statistics(s, light, pr, film);
     const auto [t0, t1] = film.steady_window_s;
     fr.analysis_window_s = {t0, t1};
+    // where the photo work of the window's whole light periods went
+    if (film.photo_work_per_cycle_j)
+    {
+      const double cycles = std::round((t1 - t0) * film.light_frequency_hz);
+      const auto i0 = static_cast<std::size_t>(std::llround(t0 / dt));
+      auto at = [&](std::size_t i, auto member, double initial)
+      { return i == 0 ? initial : res.steps[i - 1].*member; };
+      const std::size_t i1 = res.steps.size();
+      const double on_gas = -(at(i1, &CouplingStep::fluid_work, 0.0)
+                              - at(i0, &CouplingStep::fluid_work, 0.0));
+      const double damped = at(i1, &CouplingStep::dissipation, 0.0)
+                            - at(i0, &CouplingStep::dissipation, 0.0);
+      const double change = at(i1, &CouplingStep::film_energy, energy0)
+                            - at(i0, &CouplingStep::film_energy, energy0);
+      const double photo = *film.photo_work_per_cycle_j * cycles;
+      res.fluid_work_per_cycle_j = on_gas / cycles;
+      res.structural_dissipation_per_cycle_j = damped / cycles;
+      res.efficiency = on_gas / photo;
+      res.energy_balance_error = (change - (photo - on_gas - damped)) / photo;
+    }
+    else
+      for (const char* k :
+           {"fluid_work_per_cycle_j", "structural_dissipation_per_cycle_j",
+            "efficiency", "energy_balance_error"})
+        film.not_computed[k] = film.not_computed.count("photo_work_per_cycle_j")
+                                   ? film.not_computed["photo_work_per_cycle_j"]
+                                   : "no photo work in the window";
     wall_statistics(fr, t0, t1);
   }
   fr.grid = grid;

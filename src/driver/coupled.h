@@ -4,6 +4,7 @@
 
 #include "driver/run.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct CouplingStep
   double fluid_work = 0.0;
   /// The film's energy (kinetic + strain) at the end of the step [J]
   double film_energy = 0.0;
+  /// Energy the structural damping dissipated up to the end of the step [J]
+  double dissipation = 0.0;
 };
 
 /// Outcome of a coupled run: a film in a fluid.
@@ -52,6 +55,17 @@ struct CoupledRunResult
   /// the film's energy change; with Newmark's average acceleration and no
   /// structural damping the change is their sum to round-off
   double fluid_work_j = 0.0, photo_work_j = 0.0, film_energy_change_j = 0.0;
+  /// Energy the structural damping dissipated over the run [J]
+  double structural_dissipation_j = 0.0;
+  /// Per light period over the steady window (whole periods; empty without
+  /// a periodic light, the reason in film.not_computed): the work the film
+  /// does on the gas, the structural dissipation [J], their efficiency
+  /// fluid work / photo work [-], and the energy balance's error: the
+  /// film's energy change over the window minus (photo work - work on the
+  /// gas - dissipation), over the photo work [-] (round-off with Newmark's
+  /// average acceleration, which conserves the discrete energy exactly)
+  std::optional<double> fluid_work_per_cycle_j,
+      structural_dissipation_per_cycle_j, efficiency, energy_balance_error;
   /// false when the run stopped early (diverged, or a step short of a
   /// tolerance with on_unconverged_step = "stop"); `failure` says why. The
   /// histories up to the failure are kept

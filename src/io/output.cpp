@@ -354,6 +354,14 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["fluid_work_j"] = r.fluid_work_j;
   j["photo_work_j"] = r.photo_work_j;
   j["film_energy_change_j"] = r.film_energy_change_j;
+  j["structural_dissipation_j"] = r.structural_dissipation_j;
+  auto optional_value = [](const std::optional<double>& v)
+  { return v ? json(*v) : json(nullptr); };
+  j["fluid_work_per_cycle_j"] = optional_value(r.fluid_work_per_cycle_j);
+  j["structural_dissipation_per_cycle_j"]
+      = optional_value(r.structural_dissipation_per_cycle_j);
+  j["efficiency"] = optional_value(r.efficiency);
+  j["energy_balance_error"] = optional_value(r.energy_balance_error);
   fluid_properties_json(j, fr);
   grid_motion_json(j, s, fr);
   j["walls"] = walls_json(fr);
@@ -369,10 +377,11 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
     for (std::size_t i = 0; i < r.steps.size(); ++i)
     {
       const auto& c = r.steps[i];
-      csv.print("{},{:.9e},{},{:.6e},{:.6e},{},{},{},{:.9e},{:.9e}\n", i + 1,
-                c.time, c.iterations, c.residual, c.relative_residual,
+      csv.print("{},{:.9e},{},{:.6e},{:.6e},{},{},{},{:.9e},{:.9e},{:.9e}\n",
+                i + 1, c.time, c.iterations, c.residual, c.relative_residual,
                 c.converged ? 1 : 0, c.fluid_subiterations,
-                c.fluid_converged ? 1 : 0, c.fluid_work, c.film_energy);
+                c.fluid_converged ? 1 : 0, c.fluid_work, c.film_energy,
+                c.dissipation);
     }
   }
   if (fr.grid && !fr.field.empty())

@@ -238,3 +238,37 @@ TEST(CoupledRun, LightFlapDivergesUnderGaussSeidelNotUnderIqnIls)
       scene::load_from_string(flap, "flap.toml", heavier));
   EXPECT_TRUE(h.completed) << h.failure;
 }
+
+// The lit, damped film in air, strongly coupled, over two light periods:
+// the photo work of the window's whole period goes into the film's energy,
+// the gas and the structural damping, and the balance closes to round-off:
+// with Newmark's average acceleration the discrete energy identity is
+// exact, dE = (f_n + f_(n+1)) / 2 . du - du . C du / dt a step, and the
+// run sums exactly those terms (1e-9 of the photo work allows for the
+// summation's round-off over 250 steps). The gas and the damping both take
+// a positive share, and together less than the light gives.
+TEST(CoupledRun, LitFilmEnergyBalanceCloses)
+{
+  const auto r = driver::run_coupled(scene::load_from_string(
+      lit_film + air_box, "film_air.toml",
+      {"effects.coupling=\"strong\"", "time.end=5e-3",
+       "fluid.solver=\"multigrid\"", "fluid.reconstruction=\"unlimited\"",
+       "fluid.cfl=5", "fluid.beta=100", "fluid.subiteration_tolerance=1e-2"}));
+  ASSERT_TRUE(r.completed) << r.failure;
+  ASSERT_TRUE(r.energy_balance_error && r.efficiency);
+  std::printf("per light cycle: photo %.4e J, on the gas %.4e J, damping "
+              "%.4e J; efficiency %.4f, balance error %.2e\n",
+              *r.film.photo_work_per_cycle_j, *r.fluid_work_per_cycle_j,
+              *r.structural_dissipation_per_cycle_j, *r.efficiency,
+              *r.energy_balance_error);
+  EXPECT_LT(std::abs(*r.energy_balance_error), 1e-9);
+  EXPECT_GT(*r.fluid_work_per_cycle_j, 0.0);
+  EXPECT_GT(*r.structural_dissipation_per_cycle_j, 0.0);
+  EXPECT_GT(*r.efficiency, 0.0);
+  EXPECT_LT(*r.efficiency, 1.0);
+  // over the whole run as well: the energy change is the works less the
+  // dissipation
+  EXPECT_NEAR(r.film_energy_change_j,
+              r.fluid_work_j + r.photo_work_j - r.structural_dissipation_j,
+              1e-9 * r.photo_work_j);
+}
