@@ -30,8 +30,9 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
 {
   PseudoRun res;
   // growth of the residual over its start that stops the iteration as
-  // diverged: far beyond any transient of a converging one (the impulsive
-  // starts grow it by at most 10 or so)
+  // diverged: no shipped scene or test comes near it (the whole suite and
+  // the smoke runs of every scene pass with it), the 32^2 cavity at CFL 1e5
+  // crosses it while still finite (stability_fluid_large_dt)
   constexpr double divergence_growth = 1e6;
   std::array<double, 4> r0{};
   const Box& o = _grid->owned();
