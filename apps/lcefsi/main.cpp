@@ -11,6 +11,7 @@
 #include "driver/run.h"
 #include "io/output.h"
 #include "scene/Scene.h"
+#include "sweep.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -309,8 +310,34 @@ int main(int argc, char** argv)
   add_scene_options(modes, o);
   modes->add_flag("--json", o.json, "Print {\"modes_hz\": [...]} as JSON");
 
+  lcefsi::sweep::Options so;
+  auto* sweep = app.add_subcommand(
+      "sweep", "Run a scene over the Cartesian product of varied keys, each "
+               "case a normal run in its own folder below --out, as many at "
+               "once as --jobs; cases already finished are skipped (a "
+               "stopped sweep resumes). Writes sweep.csv (a row per case: the "
+               "varied keys, then the results.json scalars) and sweep.png.");
+  sweep->add_option("scene", so.scene_file, "Scene file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep
+      ->add_option("--vary", so.vary,
+                   "KEY=v1,v2,... (repeatable: the cases are the product); "
+                   "keys that change together: KEY1:KEY2=a1:a2,b1:b2")
+      ->required()
+      ->take_all()
+      ->allow_extra_args(false);
+  sweep
+      ->add_option("--set", so.overrides,
+                   "Override a scene key in every case (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  sweep->add_option("--out", so.out_dir, "Sweep folder")->required();
+  sweep->add_option("--jobs", so.jobs,
+                    "Cases run at once (default: the cores)");
+
   // a mistyped command: name it and the commands there are
-  const std::vector<std::string> commands = {"check", "run", "modes"};
+  const std::vector<std::string> commands = {"check", "run", "modes", "sweep"};
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -343,6 +370,22 @@ int main(int argc, char** argv)
   catch (const CLI::ParseError& e)
   {
     return app.exit(e);
+  }
+
+  if (*sweep)
+  {
+    // the cases are child processes with their own MPI: the sweep itself
+    // starts none
+    so.verbosity = o.verbosity;
+    try
+    {
+      return lcefsi::sweep::run(so);
+    }
+    catch (const std::exception& e)
+    {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return 1;
+    }
   }
 
   lcefsi::Runtime runtime(argc, argv, o.verbosity);

@@ -143,6 +143,8 @@ std::string results_json(const scene::Scene& s, const driver::RunResult& r)
 {
   using nlohmann::json;
   json j;
+  // a run in vacuum that returns has reached time.end (a failure throws)
+  j["completed"] = true;
   j["effects"] = effects_json(s);
   j["modes_hz"] = r.modes_hz;
   j["light_frequency_hz"] = r.light_frequency_hz;
@@ -176,6 +178,9 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
   LCEFSI_CHECK(!ec, "cannot create output folder {}: {}", dir.string(),
                ec.message());
   json j;
+  // the run reached its end (steady: converged or out of iterations, as
+  // "converged" says; a numerical failure throws)
+  j["completed"] = true;
   j["effects"] = effects_json(s);
   fluid_properties_json(j, r);
   j["iterations"] = r.iterations;

@@ -125,6 +125,14 @@ add_test(NAME cli_output_folder
 set_tests_properties(cli_output_folder PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# lcefsi sweep: bad cases refused before any runs, the product's rows are
+# their cases' results, a stopped sweep resumes without rerunning cases.
+add_test(NAME cli_sweep
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/sweep.sh $<TARGET_FILE:lcefsi>
+          ${_film} ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+set_tests_properties(cli_sweep PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # A coupled run that diverges keeps its histories and says completed: false.
 add_test(NAME cli_coupled_failure_keeps_histories
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/coupled_failure.sh $<TARGET_FILE:lcefsi>

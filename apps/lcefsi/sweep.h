@@ -1,0 +1,46 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+/// `lcefsi sweep`: a scene run over the Cartesian product of varied keys,
+/// each case a normal `lcefsi run` in its own folder.
+namespace lcefsi::sweep
+{
+
+/// One --vary: keys that change together (KEY1:KEY2=a1:a2,b1:b2) and their
+/// values, values[case][key] in TOML spelling.
+struct Axis
+{
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;
+};
+
+/// @brief Parse one --vary argument: KEY=v1,v2,... or, for keys that
+/// change together, KEY1:KEY2=a1:a2,b1:b2. Commas and colons inside
+/// brackets or quotes belong to a value (--vary plate.elements=[8,2],[16,4]).
+/// @throws lcefsi::Error naming the argument and what is allowed
+Axis parse_axis(const std::string& spec);
+
+struct Options
+{
+  std::filesystem::path scene_file;
+  std::vector<std::string> overrides; ///< --set, applied to every case
+  std::vector<std::string> vary;      ///< --vary, one axis each
+  std::filesystem::path out_dir;
+  int jobs = 0; ///< cases run at once; 0 = the cores
+  int verbosity = 0;
+};
+
+/// @brief Validate every case, run the unfinished ones (at most `jobs` at
+/// once, each `lcefsi run` in out_dir/<case>), then write sweep.csv and
+/// sweep.png.
+/// @return 0 if every case completed, 2 if some missed a tolerance, 1 if
+/// some failed
+/// @throws lcefsi::Error before any case runs on a bad key, value or folder
+int run(const Options& o);
+
+} // namespace lcefsi::sweep

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Usage: sweep.sh LCEFSI FILM_SCENE WORKDIR
+# lcefsi sweep, each rule a check that fails on a regression:
+#  1. a bad key or a bad value in any case is refused before any case runs,
+#     and the sweep folder is not even created;
+#  2. the Cartesian product runs, one folder per case, and sweep.csv has a
+#     row per case whose results are that case's: the static tip deflection
+#     of the linear plate is proportional to the photostrain, so the cases
+#     at strain 0.01 have twice the deflection of those at 0.005 (to 1e-9,
+#     round-off of the plate solve), thickness by thickness;
+#  3. a second sweep runs nothing and leaves the finished cases alone; a case
+#     whose results are gone is run again, and only it;
+#  4. keys that change together (KEY1:KEY2=a1:a2,...) give one case per pair;
+#  5. a folder holding a sweep.csv no sweep wrote is refused.
+set -u
+lcefsi=$1 film=$2 work=$3
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+rm -rf "$work" && mkdir -p "$work"
+short=(--set time.end=1e-3)
+
+# 1
+out=$("$lcefsi" sweep "$film" "${short[@]}" --vary film.thicknes=40e-6,50e-6 --out "$work/bad" 2>&1) \
+  && fail "a misspelt key was accepted"
+echo "$out" | grep -q "unknown key 'film.thicknes'" || fail "the refusal does not name the key: $out"
+out=$("$lcefsi" sweep "$film" "${short[@]}" --vary film.thickness=40e-6,-5e-6 --out "$work/bad" 2>&1) \
+  && fail "a negative thickness was accepted"
+echo "$out" | grep -q "case thickness=-5e-6" && echo "$out" | grep -q "'film.thickness' = -5e-06: must be a number > 0" \
+  || fail "the refusal does not name the case and value: $out"
+[ -e "$work/bad" ] && fail "a refused sweep created its folder"
+
+# 2
+s="$work/product"
+"$lcefsi" sweep "$film" "${short[@]}" --vary film.thickness=40e-6,50e-6 \
+  --vary light.surface_strain=0.005,0.01 --out "$s" --jobs 2 >"$work/first.log" 2>&1 \
+  || fail "the sweep failed: $(cat "$work/first.log")"
+[ "$(($(wc -l <"$s/sweep.csv") - 1))" == 4 ] || fail "sweep.csv has not 4 rows"
+head -1 "$s/sweep.csv" | grep -q "^case,film.thickness,light.surface_strain,exit_status," \
+  || fail "sweep.csv header: $(head -1 "$s/sweep.csv")"
+/usr/bin/python3 - "$s" <<'PY' || fail "sweep.csv rows are not their cases' results"
+import csv, json, os, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(d, "sweep.csv"))))
+by = {}
+for r in rows:
+    j = json.load(open(os.path.join(d, r["case"], "results.json")))
+    assert abs(float(r["tip_static_m"]) - j["tip_static_m"]) <= 1e-9 * abs(j["tip_static_m"]), r["case"]
+    assert float(j["scene"]["keys"]["film.thickness"]["value"]) == float(r["film.thickness"]), r["case"]
+    by[(r["film.thickness"], r["light.surface_strain"])] = float(r["tip_static_m"])
+for h in ("40e-6", "50e-6"):
+    ratio = by[(h, "0.01")] / by[(h, "0.005")]
+    assert abs(ratio - 2.0) < 1e-9, (h, ratio)
+assert by[("40e-6", "0.01")] != by[("50e-6", "0.01")]
+PY
+[ -f "$s/sweep.png" ] || fail "no sweep.png"
+
+# 3
+keep="$s/thickness=40e-6_surface_strain=0.005/results.json"
+before=$(stat -c %Y.%s "$keep")
+sleep 1
+out=$("$lcefsi" sweep "$film" "${short[@]}" --vary film.thickness=40e-6,50e-6 \
+  --vary light.surface_strain=0.005,0.01 --out "$s" 2>&1) || fail "the resumed sweep failed"
+echo "$out" | grep -q "4 finished earlier, 0 to run" || fail "a finished sweep ran again: $out"
+[ "$(stat -c %Y.%s "$keep")" == "$before" ] || fail "a finished case was rewritten"
+rm "$s/thickness=50e-6_surface_strain=0.01/results.json"
+out=$("$lcefsi" sweep "$film" "${short[@]}" --vary film.thickness=40e-6,50e-6 \
+  --vary light.surface_strain=0.005,0.01 --out "$s" 2>&1) || fail "the resumed sweep failed"
+echo "$out" | grep -q "3 finished earlier, 1 to run" || fail "the resume did not run the one case: $out"
+[ -f "$s/thickness=50e-6_surface_strain=0.01/results.json" ] || fail "the case was not run again"
+[ "$(stat -c %Y.%s "$keep")" == "$before" ] || fail "a finished case was rewritten by the resume"
+
+# 4
+"$lcefsi" sweep "$film" "${short[@]}" --vary film.length:film.width=5e-3:1e-3,2.5e-3:0.5e-3 \
+  --out "$work/linked" >/dev/null 2>&1 || fail "the linked sweep failed"
+[ "$(($(wc -l <"$work/linked/sweep.csv") - 1))" == 2 ] || fail "linked keys did not give 2 cases"
+grep -q "^length=2.5e-3_width=0.5e-3,2.5e-3,0.5e-3," "$work/linked/sweep.csv" \
+  || fail "the linked case row: $(cat "$work/linked/sweep.csv" | cut -c1-80)"
+
+# 5
+mkdir "$work/user" && echo "mine" >"$work/user/sweep.csv"
+out=$("$lcefsi" sweep "$film" "${short[@]}" --vary film.thickness=40e-6 --out "$work/user" 2>&1) \
+  && fail "a user's sweep.csv was not refused"
+grep -q mine "$work/user/sweep.csv" || fail "the user's sweep.csv was overwritten"
+
+echo "$fails check(s) failed"
+exit $((fails > 0))
