@@ -453,6 +453,10 @@ struct Scene
   MeshMotionParameters mesh_motion;
   CouplingSceneParameters coupling;
   OutputParameters output;
+  /// Geometric similarity ([scale] factor): every length of the scene and
+  /// every time of the run is the file's times this factor (applied: the
+  /// members above are scaled); materials and the gas are unchanged
+  double scale = 1.0;
   /// Every key in table order, with its value and where it came from
   std::vector<ResolvedKey> resolved;
 };

@@ -38,6 +38,7 @@ void resolve_effects(Draft& d, const std::string& where,
   const bool has_fluid = any_given("fluid.");
   const bool has_film = any_given("film.") || any_given("plate.");
   e.fluid = g.fluid.value_or(has_fluid);
+  d.gas_off = has_fluid && !e.fluid;
   e.structure = g.structure.value_or(!(has_fluid && !has_film));
   const bool light_possible = s.light.schedule != photo::ScheduleKind::Off
                               && s.light.surface_strain != 0.0;
@@ -60,7 +61,8 @@ void resolve_effects(Draft& d, const std::string& where,
         where));
 
   // Veijola's correction applies to a gas viscosity, not to a given one.
-  e.rarefaction = g.rarefaction.value_or(e.fluid && !s.fluid.viscosity);
+  e.rarefaction = !d.gas_off
+                  && g.rarefaction.value_or(e.fluid && !s.fluid.viscosity);
   if (e.rarefaction && !e.fluid)
     errors.push_back(fmt::format(
         "{}: key 'effects.rarefaction' = true needs effects.fluid = true",
@@ -77,9 +79,11 @@ void resolve_effects(Draft& d, const std::string& where,
 
   const bool fsi = e.fluid && e.structure;
   const bool prescribed = e.fluid && !s.fluid.motion.wall.empty();
-  e.mesh_motion = g.mesh_motion.value_or(
-      fsi ? MeshMotion::Asmrm
-          : (prescribed ? MeshMotion::Algebraic : MeshMotion::None));
+  e.mesh_motion = d.gas_off ? MeshMotion::None
+                            : g.mesh_motion.value_or(
+                                fsi ? MeshMotion::Asmrm
+                                    : (prescribed ? MeshMotion::Algebraic
+                                                  : MeshMotion::None));
   if (e.mesh_motion != MeshMotion::None && !fsi && !prescribed)
     errors.push_back(fmt::format(
         "{}: key 'effects.mesh_motion' = \"{}\" needs a moving wall (a "
@@ -92,7 +96,9 @@ void resolve_effects(Draft& d, const std::string& where,
         "\"asmrm\"",
         where, s.fluid.motion.wall));
 
-  e.coupling = g.coupling.value_or(fsi ? Coupling::Strong : Coupling::None);
+  e.coupling = d.gas_off ? Coupling::None
+                         : g.coupling.value_or(fsi ? Coupling::Strong
+                                                   : Coupling::None);
   if (e.coupling != Coupling::None && !fsi)
     errors.push_back(fmt::format(
         "{}: key 'effects.coupling' = \"{}\" needs a fluid and a flexible "

@@ -188,6 +188,8 @@ std::string describe(const Scene& scene)
       return fx.structure;
     if (t == "fluid" || t == "gas")
       return fx.fluid;
+    if (t == "scale")
+      return scene.scale != 1.0;
     return true;
   };
   std::set<std::string> unused;
@@ -229,6 +231,13 @@ std::string describe(const Scene& scene)
   out += fmt::format("  structural_damping     {}\n", on(e.structural_damping));
   out += fmt::format("  mesh_motion            {}\n", to_string(e.mesh_motion));
   out += fmt::format("  coupling               {}\n", to_string(e.coupling));
+  if (scene.scale != 1.0)
+    out += fmt::format(
+        "scaled by {} (geometric similarity; the keys above are as given)\n"
+        "  film                   {:.6g} x {:.6g} x {:.6g} m\n"
+        "  time                   dt {:.6g} s to {:.6g} s\n",
+        scene.scale, scene.film.length, scene.film.width, scene.film.thickness,
+        scene.time.dt, scene.time.end);
 
   // Derived film quantities.
   const FilmParameters& f = scene.film;

@@ -17,6 +17,16 @@ namespace
 std::vector<KeySpec> make_specs()
 {
   std::vector<KeySpec> k;
+  // [scale]
+  k.push_back(real_key(
+      "scale.factor", LCEFSI_REF(scale), "", positive,
+      "geometric similarity: every length of the scene (film, absorption "
+      "depth, grid, bodies, probes, reference and Knudsen lengths, motion "
+      "amplitude) and every time of the run (dt, end, analysis_start, the "
+      "period of a given light or motion frequency) times this factor; "
+      "materials (film.damping included) and the gas unchanged. A film "
+      "twice as long at the same aspect and thickness ratios has its first "
+      "mode at half the frequency and the same tip speed"));
   // [film]
   k.push_back(real_key("film.length", LCEFSI_REF(film.length), "m", positive,
                        "film length along x (clamped edge at x = 0)"));

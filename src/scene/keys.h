@@ -40,6 +40,10 @@ struct Draft
 {
   Scene scene;
   GivenEffects given;
+  /// effects.fluid = false in a scene with a fluid: the same scene in
+  /// vacuum, the effects that need the gas (coupling, mesh motion,
+  /// rarefaction) off whatever the scene gives for them
+  bool gas_off = false;
 };
 
 /// A reader returns an empty string on success, else what went wrong.

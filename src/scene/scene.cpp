@@ -138,6 +138,52 @@ void leaves(const toml::table& t, const std::string& prefix,
   }
 }
 
+/// Geometric similarity: lengths and times times scale.factor, frequencies
+/// over it (see the key's description).
+void apply_scale(Scene& s)
+{
+  const double f = s.scale;
+  if (f == 1.0)
+    return;
+  s.film.length *= f;
+  s.film.width *= f;
+  s.film.thickness *= f;
+  s.light.absorption_depth *= f;
+  if (s.light.frequency)
+    *s.light.frequency /= f;
+  if (s.gas.knudsen_length)
+    *s.gas.knudsen_length *= f;
+  auto& g = s.fluid.grid;
+  for (int i = 0; i < 3; ++i)
+  {
+    g.origin[i] *= f;
+    g.length[i] *= f;
+  }
+  g.radius *= f;
+  g.outer_radius *= f;
+  g.first_spacing *= f;
+  for (auto& b : s.fluid.bodies)
+    for (int i = 0; i < 3; ++i)
+    {
+      b.min[i] *= f;
+      b.max[i] *= f;
+    }
+  if (s.fluid.reference_length)
+    *s.fluid.reference_length *= f;
+  s.fluid.motion.amplitude *= f;
+  s.fluid.motion.frequency /= f;
+  for (auto& l : s.output.lines)
+    for (int i = 0; i < 3; ++i)
+    {
+      l.from[i] *= f;
+      l.to[i] *= f;
+    }
+  s.time.dt *= f;
+  s.time.end *= f;
+  if (s.output.analysis_start)
+    *s.output.analysis_start *= f;
+}
+
 Scene load_table(toml::table root, const std::string& name,
                  const std::filesystem::path& base,
                  const std::vector<std::string>& overrides)
@@ -219,6 +265,15 @@ Scene load_table(toml::table root, const std::string& name,
   std::set<std::string> given;
   for (auto& [k, src] : source)
     given.insert(k);
+  // the resolved view prints the keys as given; the scene is scaled
+  Draft as_given = d;
+  if (d.scene.scale != 1.0 && !d.scene.plate.mesh.empty())
+    errors.push_back(fmt::format(
+        "{}: key 'scale.factor' = {} with plate.mesh = '{}': a mesh file's "
+        "coordinates are not scaled; allowed: scale.factor = 1 with a mesh "
+        "file, or the generated rectangle",
+        name, d.scene.scale, d.scene.plate.mesh.string()));
+  apply_scale(d.scene);
   cross_checks(d, name, given, base, errors);
   resolve_effects(d, name, given, errors);
 
@@ -231,7 +286,12 @@ Scene load_table(toml::table root, const std::string& name,
     throw Error(msg);
   }
 
-  // The resolved view: effects print their derived values.
+  // The resolved view: the keys as given (unscaled), the effects with their
+  // derived values.
+  as_given.scene.effects = d.scene.effects;
+  as_given.gas_off = d.gas_off;
+  const Scene scaled = d.scene;
+  d = as_given;
   d.given.light = d.scene.effects.light;
   d.given.fluid = d.scene.effects.fluid;
   d.given.structure = d.scene.effects.structure;
@@ -246,10 +306,21 @@ Scene load_table(toml::table root, const std::string& name,
       src = it->second;
     else if (spec.key.rfind("effects.", 0) == 0)
       src = Source::Derived;
+    std::string doc = spec.doc;
+    if (d.gas_off
+        && (spec.key == "effects.coupling" || spec.key == "effects.mesh_motion"
+            || spec.key == "effects.rarefaction"))
+    {
+      // off with the gas, whatever the scene gives
+      src = Source::Derived;
+      doc += " (off: effects.fluid = false, the scene in vacuum)";
+    }
     d.scene.resolved.push_back(
-        {spec.key, spec.print(d), spec.unit, spec.allowed, spec.doc, src});
+        {spec.key, spec.print(d), spec.unit, spec.allowed, doc, src});
   }
-  return d.scene;
+  Scene out = scaled;
+  out.resolved = std::move(d.scene.resolved);
+  return out;
 }
 
 } // namespace

@@ -224,6 +224,50 @@ TEST(Scene, ResolvedSceneRoundTrips)
   EXPECT_DOUBLE_EQ(b.film.thickness, 25e-6);
 }
 
+// scale.factor: lengths and times times the factor, a given frequency over
+// it, materials unchanged; applied once (the resolved scene keeps the keys
+// as given, so that loading it again gives the same scaled scene).
+TEST(Scene, ScaleFactorIsGeometricSimilarity)
+{
+  const Scene one = load_from_string(film, "test.toml", {"light.frequency=400"});
+  const Scene a = load_from_string(film, "test.toml",
+                                   {"light.frequency=400", "scale.factor=2"});
+  EXPECT_DOUBLE_EQ(a.film.length, 2.0 * one.film.length);
+  EXPECT_DOUBLE_EQ(a.film.width, 2.0 * one.film.width);
+  EXPECT_DOUBLE_EQ(a.film.thickness, 2.0 * one.film.thickness);
+  EXPECT_DOUBLE_EQ(a.light.absorption_depth, 2.0 * one.light.absorption_depth);
+  EXPECT_DOUBLE_EQ(*a.light.frequency, 200.0);
+  EXPECT_DOUBLE_EQ(a.time.dt, 2.0 * one.time.dt);
+  EXPECT_DOUBLE_EQ(a.time.end, 2.0 * one.time.end);
+  EXPECT_DOUBLE_EQ(a.film.damping, one.film.damping);
+  EXPECT_DOUBLE_EQ(a.film.youngs_modulus, one.film.youngs_modulus);
+  EXPECT_EQ(key(a, "film.length").value, key(one, "film.length").value);
+  const Scene b = load_from_string(to_toml(a), "resolved.toml");
+  EXPECT_DOUBLE_EQ(b.film.length, a.film.length);
+  EXPECT_DOUBLE_EQ(b.time.dt, a.time.dt);
+  EXPECT_NE(describe(a).find("scaled by 2"), std::string::npos);
+  auto e = error_of(film, {"scale.factor=0"});
+  EXPECT_NE(e.find("scale.factor"), std::string::npos) << e;
+}
+
+// effects.fluid = false in a scene of a film in a gas is the same film in
+// vacuum: the effects that need the gas are off, and say why.
+TEST(Scene, FluidOffIsTheSceneInVacuum)
+{
+  const Scene s = load(std::string(LCEFSI_SOURCE_DIR) + "/scenes/film_air.toml",
+                       {"effects.fluid=false"});
+  EXPECT_FALSE(s.effects.fluid);
+  EXPECT_EQ(s.effects.coupling, Coupling::None);
+  EXPECT_EQ(s.effects.mesh_motion, MeshMotion::None);
+  EXPECT_FALSE(s.effects.rarefaction);
+  EXPECT_EQ(key(s, "effects.coupling").source, Source::Derived);
+  EXPECT_NE(key(s, "effects.coupling").doc.find("effects.fluid = false"),
+            std::string::npos);
+  // a film scene with no fluid at all asking for a coupling is a mistake
+  const auto e = error_of(film, {"effects.coupling=strong"});
+  EXPECT_NE(e.find("needs a fluid"), std::string::npos) << e;
+}
+
 TEST(Scene, DescribeNamesEveryKey)
 {
   const Scene s = load_from_string(film, "test.toml");
@@ -231,7 +275,8 @@ TEST(Scene, DescribeNamesEveryKey)
   // every key of the tables a film in vacuum uses; the fluid's are listed
   // as unused
   for (auto& k : s.resolved)
-    if (k.key.rfind("fluid.", 0) != 0 && k.key.rfind("gas.", 0) != 0)
+    if (k.key.rfind("fluid.", 0) != 0 && k.key.rfind("gas.", 0) != 0
+        && k.key.rfind("scale.", 0) != 0)
       EXPECT_NE(d.find(k.key.substr(k.key.find('.') + 1)), std::string::npos)
           << k.key;
   EXPECT_NE(d.find("not used by this scene (defaults not shown): [fluid], "
