@@ -19,7 +19,6 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 scene="$root/scenes/film_air.toml"
 # the vacuum run first: a second, no fluid, and its folder is checked before
 # the long run starts
-"$build/lcefsi" run "$scene" --out "${out}_vacuum" --set effects.fluid=false \
-  --set 'effects.mesh_motion="none"' --set 'effects.coupling="none"' "$@" >/dev/null
+"$build/lcefsi" run "$scene" --out "${out}_vacuum" --set effects.fluid=false "$@" >/dev/null
 mpirun -np "$ranks" "$build/lcefsi" run "$scene" --out "$out" "$@"
 /usr/bin/python3 "$root/scripts/plot_tip.py" "$out" "${out}_vacuum"

@@ -200,6 +200,7 @@ int cmd_run(const Options& o)
         "steps short of the tolerance\n"
         "energy                fluid work {:.6g} J, photo work {:.6g} J, film "
         "energy change {:.6g} J\n"
+        "gas load              {}\n"
         "cost                  {} steps, {:.3f} s wall (fluid {:.3f} s, plate "
         "{:.3f} s, mesh {:.3f} s)\n"
         "written               {}/results.json, probes.csv, coupling.csv, "
@@ -211,9 +212,22 @@ int cmd_run(const Options& o)
         c.coupling_iterations_mean, c.coupling_iterations_max,
         c.coupling_unconverged_steps, c.fluid.cells, c.fluid_subiterations_mean,
         c.fluid_unconverged_steps, c.fluid_work_j, c.photo_work_j,
-        c.film_energy_change_j, r.steps, r.wall_time_s.at("total"),
-        r.wall_time_s.at("fluid"), r.wall_time_s.at("plate"),
-        r.wall_time_s.at("mesh_motion"), out.string()));
+        c.film_energy_change_j,
+        c.fluid_resonance_hz ? fmt::format(
+            "added mass {:.4g} of the modal mass, fluid-loaded "
+            "resonance {:.6g} Hz, Q {:.4g} (gas alone {}); clamp force "
+            "mean ({:.4g}, {:.4g}) N, swing ({:.4g}, {:.4g}) N",
+            *c.added_mass_ratio, *c.fluid_resonance_hz,
+            c.quality_factor.value_or(0.0),
+            c.gas_quality_factor ? fmt::format("{:.4g}", *c.gas_quality_factor)
+                                 : std::string("-"),
+            *c.clamp_force_x_mean_n, *c.clamp_force_z_mean_n,
+            *c.clamp_force_x_amplitude_n, *c.clamp_force_z_amplitude_n)
+                             : std::string(
+                                 "- (no whole light period in the window)"),
+        r.steps, r.wall_time_s.at("total"), r.wall_time_s.at("fluid"),
+        r.wall_time_s.at("plate"), r.wall_time_s.at("mesh_motion"),
+        out.string()));
     if (!c.completed)
       throw CollectiveError(
           fmt::format("the run stopped at t = {:.6g} s (completed: false in "

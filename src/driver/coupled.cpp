@@ -19,8 +19,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <deque>
 #include <numbers>
+#include <span>
 
 namespace lcefsi::driver
 {
@@ -64,6 +66,55 @@ fluid::InternalWall& film_wall(const Scene& s, fluid::FluidParameters& p)
         return w;
   throw Error(fmt::format("{}: no plate body is the film", s.file.string()));
 }
+/// The clamp force's statistics and the gas load on the first mode over the
+/// window's whole light periods (CoupledRunResult documents them). The
+/// series hold one value a step; `time` has the initial sample first.
+void gas_load_statistics(const Scene& s, const RunResult& film,
+                         const plate::Mode& mode,
+                         const std::vector<double>& time,
+                         const std::vector<double>& modal_q,
+                         const std::vector<double>& modal_g,
+                         CoupledRunResult& res)
+{
+  const auto [t0, t1] = film.steady_window_s;
+  const std::span<const double> t(time.data() + 1, modal_q.size());
+  const double omega = 2.0 * std::numbers::pi * film.light_frequency_hz;
+  for (int c = 0; c < 2; ++c)
+  {
+    std::vector<double> f(res.clamp_force.size());
+    for (std::size_t i = 0; i < f.size(); ++i)
+      f[i] = res.clamp_force[i][c];
+    const double mean = signal::harmonic(t, f, omega, 0.0, t0, t1).mean;
+    const auto [lo, hi] = signal::range(t, f, t0, t1);
+    (c == 0 ? res.clamp_force_x_mean_n : res.clamp_force_z_mean_n) = mean;
+    (c == 0 ? res.clamp_force_x_amplitude_n : res.clamp_force_z_amplitude_n)
+        = 0.5 * (hi - lo);
+  }
+  // G / q = omega^2 m_a - i omega c_a, from the first harmonics (both
+  // against the same sine, so their ratio is amplitude ratio and phase
+  // difference)
+  const auto hq = signal::harmonic(t, modal_q, omega, 0.0, t0, t1);
+  const auto hg = signal::harmonic(t, modal_g, omega, 0.0, t0, t1);
+  if (hq.amplitude <= 0.0)
+    return;
+  const std::complex<double> z
+      = std::polar(hg.amplitude / hq.amplitude, hg.phase - hq.phase);
+  const double m_a = z.real() / (omega * omega);
+  const double c_a = -z.imag() / omega;
+  res.added_mass_ratio = m_a;
+  const double omega_r = mode.omega / std::sqrt(1.0 + m_a);
+  res.fluid_resonance_hz = omega_r / (2.0 * std::numbers::pi);
+  const double modal_mass = 1.0 + m_a; // phi^T M phi = 1
+  res.gas_damping_ratio = c_a / (2.0 * omega_r * modal_mass);
+  // Kelvin-Voigt C = damping K: phi^T C phi = damping omega_1^2
+  const double c_s = s.effects.structural_damping
+                         ? s.film.damping * mode.omega * mode.omega
+                         : 0.0;
+  if (c_a > 0.0)
+    res.gas_quality_factor = omega_r * modal_mass / c_a;
+  if (c_a + c_s > 0.0)
+    res.quality_factor = omega_r * modal_mass / (c_a + c_s);
+}
 } // namespace
 
 CoupledRunResult run_coupled(const Scene& s)
@@ -73,6 +124,42 @@ CoupledRunResult run_coupled(const Scene& s)
                "{}: run_coupled needs a fluid, a flexible film and a "
                "coupling",
                s.file.string());
+  if (s.light.fluid_resonance)
+  {
+    // the fluid-loaded resonance, measured at the vacuum resonance over
+    // three light periods (the last two whole ones), then the run lit there
+    const double f1 = film_modes_hz(s).at(0);
+    Scene m = s;
+    m.light.fluid_resonance = false;
+    m.light.frequency.reset();
+    m.time.end = std::ceil(3.0 / f1 / s.time.dt - 1e-9) * s.time.dt;
+    m.output.analysis_start = m.time.end - 2.0 / f1;
+    log::info("light.frequency = \"fluid_resonance\": measuring it over three "
+              "periods at the vacuum resonance {:.6g} Hz ({} steps)",
+              f1, std::llround(m.time.end / s.time.dt));
+    Timer measure;
+    measure.start();
+    const CoupledRunResult pre = run_coupled(m);
+    measure.stop();
+    if (!pre.completed || !pre.fluid_resonance_hz)
+      throw Error(fmt::format(
+          "light.frequency = \"fluid_resonance\": the measuring run at {:.6g} "
+          "Hz {}",
+          f1,
+          pre.completed ? "gave no gas load (no whole light period)"
+                        : "failed: " + pre.failure));
+    log::info("fluid-loaded resonance {:.6g} Hz (added mass {:.4g} of the "
+              "modal mass); the run is lit there",
+              *pre.fluid_resonance_hz, pre.added_mass_ratio.value_or(0.0));
+    Scene r = s;
+    r.light.fluid_resonance = false;
+    r.light.frequency = *pre.fluid_resonance_hz;
+    CoupledRunResult res = run_coupled(r);
+    res.film.wall_time_s["fluid_resonance_measurement"] = measure.seconds();
+    res.film.wall_time_s["total"] += measure.seconds();
+    res.fluid.wall_time_s = res.film.wall_time_s;
+    return res;
+  }
   CoupledRunResult res;
   RunResult& film = res.film;
   FluidRunResult& fr = res.fluid;
@@ -168,6 +255,15 @@ CoupledRunResult run_coupled(const Scene& s)
   film.damping_ratio_mode1 = s.effects.structural_damping
                                  ? 0.5 * s.film.damping * modes[0].omega
                                  : 0.0;
+  // the first mode's modal mass weights M phi, and int rho h N_i dA: the
+  // film's inertia force int rho h w'' dA = r^T a
+  Vector m_phi = wrap(plate->create_vector()),
+         inertia_weights = wrap(plate->create_vector());
+  LCEFSI_PETSC_CHECK(MatMult(plate->mass(), modes[0].shape.vec(), m_phi.vec()));
+  plate->pressure_load([](plate::Point) { return 1.0; }, inertia_weights.vec());
+  LCEFSI_PETSC_CHECK(
+      VecScale(inertia_weights.vec(), s.film.density * s.film.thickness));
+  std::vector<double> modal_q, modal_g;
   film.light_frequency_hz = s.light.frequency.value_or(modes[0].frequency);
   const photo::LightSchedule light = light_schedule(s, film.light_frequency_hz);
   auto light_at
@@ -447,6 +543,13 @@ CoupledRunResult run_coupled(const Scene& s)
       fr.iterations += subiterations;
       fr.residual = last_fluid.residual;
       record_wall_forces(s, solver, fr);
+      {
+        const auto gas = solver.wall_force(wall.name).total();
+        const double inertia = dot(inertia_weights.vec(), integrator.a());
+        res.clamp_force.push_back({gas[0], gas[2] - inertia});
+        modal_q.push_back(dot(m_phi.vec(), integrator.u()));
+        modal_g.push_back(dot(modes[0].shape.vec(), f_fluid.vec()));
+      }
       const fluid::GridQuality q = solver.grid().quality();
       auto& w = fr.grid_quality_worst;
       w.min_volume = std::min(w.min_volume, q.min_volume);
@@ -524,11 +627,16 @@ CoupledRunResult run_coupled(const Scene& s)
       res.structural_dissipation_per_cycle_j = damped / cycles;
       res.efficiency = on_gas / photo;
       res.energy_balance_error = (change - (photo - on_gas - damped)) / photo;
+      gas_load_statistics(s, film, modes[0], pr.time, modal_q, modal_g, res);
     }
     else
       for (const char* k :
            {"fluid_work_per_cycle_j", "structural_dissipation_per_cycle_j",
-            "efficiency", "energy_balance_error"})
+            "efficiency", "energy_balance_error", "clamp_force_x_mean_n",
+            "clamp_force_x_amplitude_n", "clamp_force_z_mean_n",
+            "clamp_force_z_amplitude_n", "added_mass_ratio",
+            "gas_damping_ratio", "fluid_resonance_hz", "quality_factor",
+            "gas_quality_factor"})
         film.not_computed[k] = film.not_computed.count("photo_work_per_cycle_j")
                                    ? film.not_computed["photo_work_per_cycle_j"]
                                    : "no photo work in the window";

@@ -4,6 +4,7 @@
 
 #include "driver/run.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,27 @@ struct CoupledRunResult
   /// average acceleration, which conserves the discrete energy exactly)
   std::optional<double> fluid_work_per_cycle_j,
       structural_dissipation_per_cycle_j, efficiency, energy_balance_error;
+  /// Per step: the force of the film on its clamp [N] along x and z, the
+  /// gas's force on the film less the film's inertia int rho h w'' dA (the
+  /// photo-moments and the damping are internal; a Kirchhoff film has no
+  /// in-plane inertia, so along x it is the gas's force)
+  std::vector<std::array<double, 2>> clamp_force;
+  /// Over the window's whole light periods: the clamp force's mean (along
+  /// x, the thrust a flapper feels, positive along +x, away from the wall)
+  /// and half its peak-to-peak swing [N]
+  std::optional<double> clamp_force_x_mean_n, clamp_force_x_amplitude_n,
+      clamp_force_z_mean_n, clamp_force_z_amplitude_n;
+  /// The gas load on the first mode, from the window's first harmonics of
+  /// the modal displacement q = phi^T M u and the modal gas force G =
+  /// phi^T f_gas (phi mass-normalised) at the light's omega: G/q = omega^2
+  /// m_a - i omega c_a. added_mass_ratio m_a [-] (over the film's modal
+  /// mass), gas_damping_ratio c_a / (2 omega_R (1 + m_a)) [-], the
+  /// fluid-loaded resonance f_R = f_1 / sqrt(1 + m_a) [Hz], the quality
+  /// factor of the film as run (gas and structural damping) and of the gas
+  /// alone [-]. Measured at the run's amplitude (tip_amplitude_m): the
+  /// equivalent linear load of the gas at that swing
+  std::optional<double> added_mass_ratio, gas_damping_ratio, fluid_resonance_hz,
+      quality_factor, gas_quality_factor;
   /// false when the run stopped early (diverged, or a step short of a
   /// tolerance with on_unconverged_step = "stop"); `failure` says why. The
   /// histories up to the failure are kept

@@ -367,6 +367,15 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
       = optional_value(r.structural_dissipation_per_cycle_j);
   j["efficiency"] = optional_value(r.efficiency);
   j["energy_balance_error"] = optional_value(r.energy_balance_error);
+  j["clamp_force_x_mean_n"] = optional_value(r.clamp_force_x_mean_n);
+  j["clamp_force_x_amplitude_n"] = optional_value(r.clamp_force_x_amplitude_n);
+  j["clamp_force_z_mean_n"] = optional_value(r.clamp_force_z_mean_n);
+  j["clamp_force_z_amplitude_n"] = optional_value(r.clamp_force_z_amplitude_n);
+  j["added_mass_ratio"] = optional_value(r.added_mass_ratio);
+  j["gas_damping_ratio"] = optional_value(r.gas_damping_ratio);
+  j["fluid_resonance_hz"] = optional_value(r.fluid_resonance_hz);
+  j["quality_factor"] = optional_value(r.quality_factor);
+  j["gas_quality_factor"] = optional_value(r.gas_quality_factor);
   fluid_properties_json(j, fr);
   grid_motion_json(j, s, fr);
   j["walls"] = walls_json(fr);
@@ -382,11 +391,15 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
     for (std::size_t i = 0; i < r.steps.size(); ++i)
     {
       const auto& c = r.steps[i];
-      csv.print("{},{:.9e},{},{:.6e},{:.6e},{},{},{},{:.9e},{:.9e},{:.9e}\n",
+      const std::array<double, 2> clamp = i < r.clamp_force.size()
+                                              ? r.clamp_force[i]
+                                              : std::array<double, 2>{};
+      csv.print("{},{:.9e},{},{:.6e},{:.6e},{},{},{},{:.9e},{:.9e},{:.9e},{:."
+                "9e},{:.9e}\n",
                 i + 1, c.time, c.iterations, c.residual, c.relative_residual,
                 c.converged ? 1 : 0, c.fluid_subiterations,
                 c.fluid_converged ? 1 : 0, c.fluid_work, c.film_energy,
-                c.dissipation);
+                c.dissipation, clamp[0], clamp[1]);
     }
   }
   if (fr.grid && !fr.field.empty())

@@ -35,7 +35,8 @@ void write_coupled_run(const std::filesystem::path& dir,
 inline constexpr const char* coupling_header
     = "step,time_s,coupling_iterations,residual_m,relative_residual,"
       "converged,fluid_subiterations,fluid_converged,fluid_work_j,"
-      "film_energy_j,structural_dissipation_j";
+      "film_energy_j,structural_dissipation_j,clamp_force_x_n,"
+      "clamp_force_z_n";
 /// @return results.json text of a run
 std::string results_json(const scene::Scene& scene,
                          const driver::RunResult& result);

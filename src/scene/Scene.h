@@ -64,6 +64,10 @@ struct LightParameters
   photo::ScheduleKind schedule = photo::ScheduleKind::Sine;
   /// Light frequency [Hz]; nullopt = the film's first bending mode
   std::optional<double> frequency;
+  /// With frequency nullopt: the first mode with the gas's added mass, as
+  /// a first coupled run of three light periods at the vacuum resonance
+  /// measures it (the vacuum resonance when there is no gas)
+  bool fluid_resonance = false;
   /// Phase of the sine or pulse [rad]
   double phase = 0.0;
   /// Sine mean [-]

@@ -87,28 +87,46 @@ std::vector<KeySpec> make_specs()
       [](Draft& d, photo::ScheduleKind s) { d.scene.light.schedule = s; },
       [](const Draft& d) { return d.scene.light.schedule; },
       "time dependence of the light intensity"));
-  k.push_back({"light.frequency", "Hz", "a number > 0 [Hz] or \"resonance\"",
-               "light frequency; \"resonance\" = first bending mode",
-               [](const toml::node& n, Draft& d) -> std::string
-               {
-                 if (n.is_string() && n.as_string()->get() == "resonance")
-                 {
-                   d.scene.light.frequency.reset();
-                   return {};
-                 }
-                 auto v = as_real(n);
-                 if (!v)
-                   return "expected a number > 0 [Hz] or \"resonance\"";
-                 if (!std::isfinite(*v) || *v <= 0.0)
-                   return "must be a number > 0 [Hz] or \"resonance\"";
-                 d.scene.light.frequency = *v;
-                 return {};
-               },
-               [](const Draft& d)
-               {
-                 const auto& f = d.scene.light.frequency;
-                 return f ? real_text(*f) : std::string("\"resonance\"");
-               }});
+  k.push_back(
+      {"light.frequency", "Hz",
+       "a number > 0 [Hz], \"resonance\" or \"fluid_resonance\"",
+       "light frequency; \"resonance\" = the first bending mode in vacuum; "
+       "\"fluid_resonance\" = the first mode with the gas's added mass, "
+       "measured by a first run of three light periods at the vacuum "
+       "resonance (results.json: fluid_resonance_hz; in vacuum the same as "
+       "\"resonance\")",
+       [](const toml::node& n, Draft& d) -> std::string
+       {
+         const char* allowed
+             = "a number > 0 [Hz], \"resonance\" or \"fluid_resonance\"";
+         d.scene.light.fluid_resonance = false;
+         if (n.is_string() && n.as_string()->get() == "resonance")
+         {
+           d.scene.light.frequency.reset();
+           return {};
+         }
+         if (n.is_string() && n.as_string()->get() == "fluid_resonance")
+         {
+           d.scene.light.frequency.reset();
+           d.scene.light.fluid_resonance = true;
+           return {};
+         }
+         auto v = as_real(n);
+         if (!v)
+           return fmt::format("expected {}", allowed);
+         if (!std::isfinite(*v) || *v <= 0.0)
+           return fmt::format("must be {}", allowed);
+         d.scene.light.frequency = *v;
+         return {};
+       },
+       [](const Draft& d)
+       {
+         const auto& f = d.scene.light.frequency;
+         return f ? real_text(*f)
+                  : std::string(d.scene.light.fluid_resonance
+                                    ? "\"fluid_resonance\""
+                                    : "\"resonance\"");
+       }});
   k.push_back(real_key("light.phase", LCEFSI_REF(light.phase), "rad", any_real,
                        "phase of the sine or pulse"));
   k.push_back(real_key("light.mean", LCEFSI_REF(light.mean), "", non_negative,
