@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 using namespace lcefsi;
@@ -271,4 +272,51 @@ TEST(CoupledRun, LitFilmEnergyBalanceCloses)
   EXPECT_NEAR(r.film_energy_change_j,
               r.fluid_work_j + r.photo_work_j - r.structural_dissipation_j,
               1e-9 * r.photo_work_j);
+}
+
+// Near vacuum: the damped lit film in air at 1 Pa, rarefied (Kn = 1.3 on
+// the film length: Veijola's viscosity is 1/14 of the continuum one, 1.3e-6
+// Pa s; density 1.2e-5 kg/m^3). The gas's load there is viscous (the Stokes
+// layer, 8 mm, is wider than the film): a strip's oscillatory Stokes drag,
+// about 4 pi mu U per unit width at the tip speed U = 3 m/s, is 5e-5 N/m,
+// against the structural damping's 2 zeta_s m omega^2 A = 1.6 N/m a unit
+// width: a damping ratio some 3e-5 of the structure's. So the amplitude and
+// phase equal the vacuum film's to within that and the coupling tolerance
+// (1e-4 of the displacement): the test allows 1e-3. The measured gas
+// damping is positive, far below the structure's, and the amplitude's
+// change is what it predicts at resonance (1 - A / A_vac = zeta_g / zeta_s to
+// first order; allowed twice that plus the coupling tolerance). At 1 atm
+// the same film loses 12 % of its swing (README, "The film in air").
+TEST(CoupledRun, FilmAtOnePascalIsTheFilmInVacuum)
+{
+  const std::vector<std::string> window
+      = {"time.end=4.4e-3", "output.analysis_start=2.0e-3"};
+  const auto vacuum
+      = driver::run(scene::load_from_string(lit_film, "film.toml", window));
+  auto set = window;
+  set.insert(set.end(), {"effects.coupling=\"strong\"", "gas.pressure=1",
+                         "fluid.solver=\"multigrid\"",
+                         "fluid.reconstruction=\"unlimited\"", "fluid.cfl=5",
+                         "fluid.beta=1e5", "fluid.subiteration_tolerance=1e-2",
+                         "coupling.tolerance=1e-4"});
+  const auto s
+      = scene::load_from_string(lit_film + air_box, "film_air.toml", set);
+  ASSERT_TRUE(s.effects.rarefaction);
+  const auto c = driver::run_coupled(s);
+  ASSERT_TRUE(c.completed) << c.failure;
+  ASSERT_TRUE(c.film.phase_lag_rad && vacuum.phase_lag_rad);
+  ASSERT_TRUE(c.gas_damping_ratio);
+  const double ratio = c.film.tip_amplitude_m / vacuum.tip_amplitude_m;
+  std::printf("1 Pa: amplitude %.6e m (vacuum %.6e m, ratio - 1 = %.2e), "
+              "phase %.6f rad (vacuum %.6f), gas damping ratio %.3e "
+              "(structure %.3f)\n",
+              c.film.tip_amplitude_m, vacuum.tip_amplitude_m, ratio - 1.0,
+              *c.film.phase_lag_rad, *vacuum.phase_lag_rad,
+              *c.gas_damping_ratio, vacuum.damping_ratio_mode1);
+  EXPECT_NEAR(ratio, 1.0, 1e-3);
+  EXPECT_NEAR(*c.film.phase_lag_rad, *vacuum.phase_lag_rad, 1e-3);
+  EXPECT_GT(*c.gas_damping_ratio, 0.0);
+  EXPECT_LT(*c.gas_damping_ratio, 1e-3 * vacuum.damping_ratio_mode1);
+  EXPECT_LT(std::abs(1.0 - ratio),
+            2.0 * *c.gas_damping_ratio / vacuum.damping_ratio_mode1 + 1e-4);
 }
