@@ -287,7 +287,11 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
         const Idx3 fc = {i, j, k};
         if (f.blanked(fc))
           continue;
+        // the coarse parent, whole before any direction's neighbour or face
+        // is looked up through it
         Idx3 pc;
+        for (int d = 0; d < 3; ++d)
+          pc[d] = fn[d] == 1 ? fc[d] : fc[d] / 2;
         // per direction: the neighbour the fine cell lies towards (side),
         // and whether it is a coarse cell (1), the mirror of this one across
         // a wall or boundary face (2: the correction's ghost, with the
@@ -298,7 +302,6 @@ void FluidSolver::prolong_from(int l, const std::vector<double>& q0)
         std::array<Eigen::Matrix3d, 3> vmap;
         for (int d = 0; d < 3; ++d)
         {
-          pc[d] = fn[d] == 1 ? fc[d] : fc[d] / 2;
           // a coarse cell of two fine cells: child 0 lies towards pc - 1,
           // child 1 towards pc + 1, a quarter of the coarse cell from its
           // centre
