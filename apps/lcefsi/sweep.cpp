@@ -478,9 +478,20 @@ int run(const Options& o)
     while (next < todo.size() && int(running.size()) < jobs)
     {
       const std::size_t i = todo[next++];
-      const pid_t pid = spawn_case(exe, o, cases[i], o.out_dir / cases[i].name);
-      running[pid] = {i, clock::now()};
-      fmt::print("  started  {}\n", cases[i].name);
+      try
+      {
+        const pid_t pid
+            = spawn_case(exe, o, cases[i], o.out_dir / cases[i].name);
+        running[pid] = {i, clock::now()};
+        fmt::print("  started  {}\n", cases[i].name);
+      }
+      catch (const Error& e)
+      {
+        // the case fails, the sweep goes on (a resume retries it)
+        cases[i].status = 127;
+        ++done;
+        fmt::print("  FAILED   {}: {}\n", cases[i].name, e.what());
+      }
       std::fflush(stdout);
     }
     int wstatus = 0;

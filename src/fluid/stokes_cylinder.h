@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <initializer_list>
 #include <numbers>
 
 /// The force on a circular cylinder oscillating in a still viscous fluid
@@ -101,6 +102,55 @@ inline StokesForce stokes_cylinder_force(double rho, double mu, double b,
                                          double omega, double x)
 {
   const cplx g = hydrodynamic_function(rho * omega * b * b / (4.0 * mu));
+  const double scale
+      = 0.25 * std::numbers::pi * rho * omega * omega * b * b * x;
+  return {scale * std::abs(g), std::arg(g)};
+}
+
+/// @brief Sader's correction from a circular cylinder to a thin rectangular
+/// beam of width b (zero thickness), fitted to Tuck's (1969) numerical
+/// solution: Gamma_rect(Re) = Omega(Re) Gamma_circ(Re), Omega = N_r / D_r +
+/// i N_i / D_i, polynomials of tau = log10(Re) (Sader 1998, J. Appl. Phys.
+/// 84, 64, Eqs. 21a, 21b; the coefficients as tests/data/
+/// sader1998_omega_coefficients.csv gives them).
+inline cplx rectangle_correction(double re)
+{
+  const double t = std::log10(re);
+  auto poly = [t](std::initializer_list<double> c)
+  {
+    double v = 0.0, tp = 1.0;
+    for (double ci : c)
+    {
+      v += ci * tp;
+      tp *= t;
+    }
+    return v;
+  };
+  const double nr = poly(
+      {0.91324, -0.48274, 0.46842, -0.12886, 0.044055, -0.0035117, 0.00069085});
+  const double dr = poly(
+      {1.0, -0.56964, 0.48690, -0.13444, 0.045155, -0.0035862, 0.00069085});
+  const double ni = poly(
+      {-0.024134, -0.029256, 0.016294, -0.00010961, 0.000064577, -0.000045510});
+  const double di = poly(
+      {1.0, -0.59702, 0.55182, -0.18357, 0.079156, -0.014369, 0.0028361});
+  return {nr / dr, ni / di};
+}
+
+/// Sader's hydrodynamic function of a thin rectangular beam (a strip) of
+/// width b, Re = rho omega b^2 / (4 mu)
+inline cplx hydrodynamic_function_rectangle(double re)
+{
+  return rectangle_correction(re) * hydrodynamic_function(re);
+}
+
+/// Force per unit length on a strip of width b displaced by X cos(omega t)
+/// normal to itself: A e^{i phi} = (pi/4) rho omega^2 b^2 X Gamma_rect
+inline StokesForce stokes_strip_force(double rho, double mu, double b,
+                                      double omega, double x)
+{
+  const cplx g
+      = hydrodynamic_function_rectangle(rho * omega * b * b / (4.0 * mu));
   const double scale
       = 0.25 * std::numbers::pi * rho * omega * omega * b * b * x;
   return {scale * std::abs(g), std::arg(g)};

@@ -54,6 +54,8 @@ lcefsi_add_test(NAME verification_fluid_oscillating_cylinder LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Force*:FluidOscillatingCylinder.Stokes*:FluidOscillatingCylinder.Scene*)
 lcefsi_add_test(NAME verification_fluid_oscillating_cylinder_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidOscillatingCylinder.Decomposed* NP 2)
+lcefsi_add_test(NAME verification_fluid_heaving_strip LABELS verification
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidHeavingStrip.*)
 lcefsi_add_test(NAME verification_fluid_multigrid LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=FluidMultigrid.*:FluidNewtonKrylov.*)
 lcefsi_add_test(NAME verification_fluid_multigrid_mpi LABELS verification

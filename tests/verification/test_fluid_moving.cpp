@@ -18,9 +18,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <memory>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace lcefsi;
 using namespace lcefsi::fluid;
@@ -724,4 +729,96 @@ TEST(FluidGcl, InvertedCellStopsTheStep)
     EXPECT_NE(m.find("time step 1"), std::string::npos) << m;
     EXPECT_NE(m.find("cell (3,"), std::string::npos) << m;
   }
+}
+
+// ---------------------------------------------------------------------------
+// The gas load against an independent result: a strip heaving normal to
+// itself in still air (tests/data/scenes/heaving_strip.toml, Re 10.4), its
+// force per unit length against Sader's thin-rectangle hydrodynamic
+// function, the in-phase part (added mass) and the out-of-phase part
+// (damping) each. Measured on the shipped grid: in-phase -2.5 %,
+// out-of-phase +0.2 %, amplitude -1.9 %, phase +0.011 rad. The refinements
+// bound the discretisation error: half the cells -1.3 % on the amplitude,
+// half the step -1.0 % (BDF2's (omega dt)^2 error at 40 steps a period:
+// its discrete i omega is 1.0086 i omega), a box twice as large +0.3 % and
+// -0.006 rad; they add to about 3 %, so the test allows 5 % on each part
+// and 0.03 rad. Both refinements lower the force: the converged answer may
+// lie 3-4 % below the formula (the strip's edges, where the pressure is
+// singular, converge slowly) -- an open point (README, "The gas load").
+namespace
+{
+/// Sader's Omega polynomials as the data file gives them
+std::map<std::string, std::vector<double>> sader_coefficients()
+{
+  std::ifstream in(std::string(LCEFSI_TEST_DATA_DIR)
+                   + "/sader1998_omega_coefficients.csv");
+  std::map<std::string, std::vector<double>> c;
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#' || line.rfind("poly", 0) == 0)
+      continue;
+    std::stringstream ss(line);
+    std::string name, v;
+    std::getline(ss, name, ',');
+    while (std::getline(ss, v, ','))
+      c[name].push_back(std::stod(v));
+  }
+  return c;
+}
+} // namespace
+
+TEST(FluidHeavingStrip, SaderCorrectionIsTheTable)
+{
+  const auto c = sader_coefficients();
+  ASSERT_EQ(c.size(), 4u);
+  for (double re : {1e-3, 0.1, 1.0, 10.4, 1e3})
+  {
+    const double t = std::log10(re);
+    auto poly = [&](const std::string& n)
+    {
+      double v = 0.0, tp = 1.0;
+      for (double ci : c.at(n))
+      {
+        v += ci * tp;
+        tp *= t;
+      }
+      return v;
+    };
+    const stokes::cplx om = stokes::rectangle_correction(re);
+    EXPECT_NEAR(om.real(), poly("N_r") / poly("D_r"), 1e-14) << re;
+    EXPECT_NEAR(om.imag(), poly("N_i") / poly("D_i"), 1e-14) << re;
+  }
+  // at Re = 1 (tau = 0) Omega is the ratio of the leading coefficients
+  EXPECT_NEAR(stokes::rectangle_correction(1.0).real(), 0.91324, 1e-12);
+  EXPECT_NEAR(stokes::rectangle_correction(1.0).imag(), -0.024134, 1e-12);
+}
+
+TEST(FluidHeavingStrip, ForceAgainstSader)
+{
+  const scene::Scene s = scene::load(std::string(LCEFSI_TEST_DATA_DIR)
+                                     + "/scenes/heaving_strip.toml");
+  const driver::FluidRunResult r = driver::run_fluid(s);
+  ASSERT_TRUE(r.moving);
+  ASSERT_TRUE(r.motion_force_fitted);
+  const double b = 2.0 * s.fluid.bodies.at(0).max[0]; // half the strip
+  const double omega = 2.0 * std::numbers::pi * s.fluid.motion.frequency;
+  const stokes::StokesForce ref = stokes::stokes_strip_force(
+      r.density, r.viscosity, b, omega, s.fluid.motion.amplitude);
+  const double a = 2.0 * r.motion_force_amplitude;
+  const double in_phase = a * std::cos(r.motion_force_phase),
+               out_phase = a * std::sin(r.motion_force_phase);
+  const double ref_in = ref.amplitude * std::cos(ref.phase),
+               ref_out = ref.amplitude * std::sin(ref.phase);
+  std::printf("heaving strip, Re %.3f: A %.5e N/m (Sader %.5e, %+.2f %%), phi "
+              "%.4f rad (Sader %.4f); in phase %+.2f %%, out of phase %+.2f "
+              "%%\n",
+              r.density * omega * b * b / (4.0 * r.viscosity), a, ref.amplitude,
+              100.0 * (a / ref.amplitude - 1.0), r.motion_force_phase,
+              ref.phase, 100.0 * (in_phase / ref_in - 1.0),
+              100.0 * (out_phase / ref_out - 1.0));
+  EXPECT_NEAR(in_phase / ref_in, 1.0, 0.05);
+  EXPECT_NEAR(out_phase / ref_out, 1.0, 0.05);
+  EXPECT_NEAR(r.motion_force_phase, ref.phase, 0.03);
+  EXPECT_GT(r.grid_quality_worst.min_volume, 0.0);
 }
