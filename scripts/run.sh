@@ -2,9 +2,10 @@
 # The main job: build lcefsi if needed, then run scenes/film_air.toml (the
 # default 5 mm x 1 mm x 50 um LCE film lit at resonance, clamped in still air
 # at one atmosphere, coupled strongly to the gas) on all cores into
-# out/film_air, the same film in vacuum into out/film_air_vacuum, and plot
-# both tip histories into out/film_air/tip.png. Extra arguments go to both
-# lcefsi runs, e.g.
+# out/film_air, the same film in vacuum into out/film_air_vacuum, then plot
+# both tip histories into out/film_air/tip.png and six frames of the pressure
+# around the film over its last light period into out/film_air/frames.png.
+# Extra arguments go to both lcefsi runs, e.g.
 #   bash scripts/run.sh --set gas.pressure=1013.25
 # LCEFSI_OUT sets the output folder, LCEFSI_RANKS the MPI ranks (default: the
 # cores, at most 2: the 64 x 64 grid gains nothing beyond).
@@ -22,3 +23,6 @@ scene="$root/scenes/film_air.toml"
 "$build/lcefsi" run "$scene" --out "${out}_vacuum" --set effects.fluid=false "$@" >/dev/null
 mpirun -np "$ranks" "$build/lcefsi" run "$scene" --out "$out" "$@"
 /usr/bin/python3 "$root/scripts/plot_tip.py" "$out" "${out}_vacuum"
+if [ -f "$out/fields.h5" ]; then
+  /usr/bin/python3 "$root/scripts/plot_frames.py" "$out"
+fi

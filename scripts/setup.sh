@@ -11,7 +11,7 @@ packages=(
   libpetsc-real-dev libopenmpi-dev openmpi-bin
   libeigen3-dev gmsh libgmsh-dev
   libtomlplusplus-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev python3-matplotlib python3-numpy
+  libgtest-dev python3-matplotlib python3-numpy python3-h5py
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -204,7 +204,7 @@ int cmd_run(const Options& o)
         "cost                  {} steps, {:.3f} s wall (fluid {:.3f} s, plate "
         "{:.3f} s, mesh {:.3f} s)\n"
         "written               {}/results.json, probes.csv, coupling.csv, "
-        "forces.csv\n",
+        "forces.csv{}\n",
         fmt::join(r.modes_hz, ", "), r.tip_amplitude_m, r.tip_mean_m,
         r.period_s ? fmt::format("{:.6g}", *r.period_s) : std::string("-"),
         r.steady_window_s[0], r.steady_window_s[1],
@@ -227,7 +227,10 @@ int cmd_run(const Options& o)
                                  "- (no whole light period in the window)"),
         r.steps, r.wall_time_s.at("total"), r.wall_time_s.at("fluid"),
         r.wall_time_s.at("plate"), r.wall_time_s.at("mesh_motion"),
-        out.string()));
+        out.string(),
+        c.snapshots.empty()
+            ? std::string()
+            : fmt::format(", fields.xdmf ({} snapshots)", c.snapshots.size())));
     if (!c.completed)
       throw CollectiveError(
           fmt::format("the run stopped at t = {:.6g} s (completed: false in "

@@ -134,6 +134,7 @@ CoupledRunResult run_coupled(const Scene& s)
     m.light.frequency.reset();
     m.time.end = std::ceil(3.0 / f1 / s.time.dt - 1e-9) * s.time.dt;
     m.output.analysis_start = m.time.end - 2.0 / f1;
+    m.output.field_interval = 0;
     log::info("light.frequency = \"fluid_resonance\": measuring it over three "
               "periods at the vacuum resonance {:.6g} Hz ({} steps)",
               f1, std::llround(m.time.end / s.time.dt));
@@ -302,6 +303,46 @@ CoupledRunResult run_coupled(const Scene& s)
     pr.photo_moment_x.push_back(light_at(t) * moment[0]);
     pr.photo_work.push_back(photo_work);
   };
+  // snapshots for the XDMF series (output.field_interval)
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  auto snapshot = [&](double t)
+  {
+    std::vector<double> cells = solver.gather();
+    const Eigen::VectorXd d = map.node_displacements(integrator.u());
+    if (rank != 0)
+      return;
+    FieldSnapshot f;
+    f.time = t;
+    f.cells = std::move(cells);
+    const fluid::Grid& g = solver.grid();
+    const auto& n = g.n_cells();
+    f.nodes.reserve(3 * std::size_t(n[0] + 1) * (n[1] + 1) * (n[2] + 1));
+    for (std::int64_t k = 0; k <= n[2]; ++k)
+      for (std::int64_t j = 0; j <= n[1]; ++j)
+        for (std::int64_t i = 0; i <= n[0]; ++i)
+          for (double x : g.node(i, j, k))
+            f.nodes.push_back(x);
+    // the film's surface: the grid nodes the mover put on it
+    const int dir = wall.direction, a1 = (dir + 1) % 3, a2 = (dir + 2) % 3;
+    f.film_n = {wall.range[0][1] - wall.range[0][0] + 1,
+                wall.range[1][1] - wall.range[1][0] + 1};
+    for (std::int64_t q = 0; q < f.film_n[1]; ++q)
+      for (std::int64_t p = 0; p < f.film_n[0]; ++p)
+      {
+        std::array<std::int64_t, 3> c{};
+        c[dir] = wall.index;
+        c[a1] = wall.range[0][0] + p;
+        c[a2] = wall.range[1][0] + q;
+        for (double x : g.node(c[0], c[1], c[2]))
+          f.film_xyz.push_back(x);
+        f.film_w.push_back(d[map.node_row(c[0], c[1], c[2])]);
+      }
+    res.snapshots.push_back(std::move(f));
+  };
+  const int field_interval = s.output.field_interval;
+  if (field_interval > 0)
+    snapshot(0.0);
   record(0.0);
   t_setup.stop();
 
@@ -536,6 +577,8 @@ CoupledRunResult run_coupled(const Scene& s)
       cs.dissipation = dissipation;
       res.steps.push_back(cs);
       record(t_next);
+      if (field_interval > 0 && n % field_interval == 0)
+        snapshot(t_next);
       fr.time.push_back(t_next);
       fr.subiterations.push_back(subiterations);
       fr.step_residual.push_back(last_fluid.residual_max);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/FieldSnapshot.h"
 #include "driver/run.h"
 
 #include <array>
@@ -93,6 +94,9 @@ struct CoupledRunResult
   /// histories up to the failure are kept
   bool completed = true;
   std::string failure;
+  /// output.field_interval > 0: the fluid and the film at t = 0 and every
+  /// field_interval steps (rank 0 only; empty elsewhere)
+  std::vector<FieldSnapshot> snapshots;
 };
 
 /// @brief Run a film in a fluid: the scene's coupling (strong, weak or

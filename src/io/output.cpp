@@ -402,6 +402,11 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
                 c.dissipation, clamp[0], clamp[1]);
     }
   }
+  if (!r.snapshots.empty() && fr.grid)
+  {
+    const auto& nc = fr.grid->n_cells();
+    write_xdmf_series(dir, "fields", {nc[0], nc[1], nc[2]}, r.snapshots);
+  }
   if (fr.grid && !fr.field.empty())
   {
     write_xdmf(dir, "fluid", *fr.grid, fr.field);
@@ -435,11 +440,12 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
 std::vector<std::string> planned_outputs(const scene::Scene& s)
 {
   if (s.effects.fluid && s.effects.structure)
-    // tip.png and flap.png are drawn by scripts/plot_tip.py and
-    // scripts/plot_flap.py
+    // tip.png, flap.png and frames.png are drawn by scripts/plot_tip.py,
+    // scripts/plot_flap.py and scripts/plot_frames.py
     return {"results.json",    "probes.csv", "scene.toml", "coupling.csv",
             "forces.csv",      "fluid.xdmf", "fluid.h5",   "plane_nodes.csv",
-            "plane_cells.csv", "tip.png",    "flap.png"};
+            "plane_cells.csv", "tip.png",    "flap.png",   "fields.xdmf",
+            "fields.h5",       "frames.png"};
   if (!(s.effects.fluid && !s.effects.structure))
     // tip.png is drawn by scripts/plot_tip.py from probes.csv
     return {"results.json", "probes.csv", "scene.toml", "tip.png"};

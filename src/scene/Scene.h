@@ -420,6 +420,11 @@ struct OutputParameters
   /// runs (period, amplitude, force means) [s]; empty: the second half of
   /// the run
   std::optional<double> analysis_start;
+  /// Coupled runs: every field_interval steps a snapshot of the fluid (p,
+  /// u, vorticity on the moving grid) and the film's deflection into
+  /// fields.h5 / fields.xdmf (one XDMF temporal collection); 0 = none (the
+  /// last state only, fluid.xdmf)
+  int field_interval = 0;
 };
 
 /// Where a resolved key's value came from.

@@ -708,6 +708,13 @@ std::vector<KeySpec> make_specs()
          const auto& a = d.scene.output.analysis_start;
          return a ? real_text(*a) : std::string("\"half\"");
        }});
+  k.push_back(int_key("output.field_interval",
+                      LCEFSI_REF(output.field_interval), 0, 1000000000,
+                      "coupled runs: a snapshot of p, u and vorticity on the "
+                      "moving grid and of the film's deflection every this "
+                      "many steps, one XDMF temporal collection (fields.xdmf, "
+                      "fields.h5) for ParaView; 0 = the last state only "
+                      "(fluid.xdmf)"));
   k.push_back({"output.dir", "", "a non-empty path",
                "output folder (--out overrides it)",
                [](const toml::node& n, Draft& d) -> std::string

@@ -7,6 +7,7 @@
 #include "fluid/generators.h"
 #include "io/xdmf.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -70,4 +71,58 @@ TEST(IoXdmf, FieldRoundTrip)
   ss << in.rdbuf();
   EXPECT_NE(ss.str().find("Dimensions=\"5 3 4\""), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+// The vorticity of a linear velocity field u = A x is exact on any grid,
+// skewed or not: the index-space differences of u are A times those of the
+// cell centres, so the chain rule returns A. curl(A x) = (A32 - A23, A13 -
+// A31, A21 - A12); in a 2-D span (one cell along y) the y-derivatives
+// drop out, so a field that varies in x and z alone keeps its vorticity.
+TEST(IoXdmf, VorticityOfALinearFieldIsExact)
+{
+  for (const bool span : {false, true})
+  {
+    const std::array<std::int64_t, 3> n{6, span ? 1 : 5, 7};
+    std::vector<double> nodes;
+    for (std::int64_t k = 0; k <= n[2]; ++k)
+      for (std::int64_t j = 0; j <= n[1]; ++j)
+        for (std::int64_t i = 0; i <= n[0]; ++i)
+        {
+          // a smooth, skewed, non-uniform map of the unit cube
+          const double a = double(i) / n[0], b = double(j) / n[1],
+                       c = double(k) / n[2];
+          nodes.push_back(a + 0.1 * std::sin(3.0 * c) + 0.2 * a * a);
+          nodes.push_back(0.5 * b + (span ? 0.0 : 0.05 * a * c));
+          nodes.push_back(c + 0.15 * std::sin(2.0 * a) + 0.1 * c * c);
+        }
+    const double A[3][3] = {{0.3, span ? 0.0 : -1.2, 2.0},
+                            {span ? 0.0 : 0.7, -0.4, span ? 0.0 : 1.1},
+                            {-0.5, span ? 0.0 : 0.9, 0.1}};
+    std::vector<double> cells;
+    for (std::int64_t k = 0; k < n[2]; ++k)
+      for (std::int64_t j = 0; j < n[1]; ++j)
+        for (std::int64_t i = 0; i < n[0]; ++i)
+        {
+          double x[3] = {0, 0, 0};
+          for (int c = 0; c < 8; ++c)
+          {
+            const std::int64_t ii = i + (c & 1), jj = j + ((c >> 1) & 1),
+                               kk = k + (c >> 2);
+            const double* p
+                = &nodes[3 * (ii + (n[0] + 1) * (jj + (n[1] + 1) * kk))];
+            for (int q = 0; q < 3; ++q)
+              x[q] += 0.125 * p[q];
+          }
+          cells.push_back(0.0);
+          for (int m = 0; m < 3; ++m)
+            cells.push_back(A[m][0] * x[0] + A[m][1] * x[1] + A[m][2] * x[2]);
+        }
+    const auto w = io::cell_vorticity(n, nodes, cells);
+    const double expect[3] = {A[2][1] - A[1][2], A[0][2] - A[2][0],
+                              A[1][0] - A[0][1]};
+    for (std::size_t c = 0; c < w.size() / 3; ++c)
+      for (int q = 0; q < 3; ++q)
+        ASSERT_NEAR(w[3 * c + q], expect[q], 1e-12)
+            << "cell " << c << " component " << q << (span ? " (span)" : "");
+  }
 }
