@@ -97,6 +97,25 @@ struct Case
   double seconds = 0.0;
 };
 
+/// The key = value lines of a resolved scene, without the comments (the
+/// header naming the scene file as it was spelt, each key's source: a case
+/// run from its own resolved copy gives every key as "given")
+std::vector<std::string> key_values(const std::string& toml)
+{
+  std::vector<std::string> out;
+  std::stringstream in(toml);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#')
+      continue;
+    if (const auto c = line.find("  # "); c != std::string::npos)
+      line.resize(c);
+    out.push_back(line);
+  }
+  return out;
+}
+
 /// A case is finished if its folder holds results.json with completed true
 /// beside the scene.toml of exactly this case.
 bool finished(const fs::path& dir, const scene::Scene& s)
@@ -115,11 +134,9 @@ bool finished(const fs::path& dir, const scene::Scene& s)
   {
     return false;
   }
-  // the keys, not the header line naming the scene file as it was spelt
-  const auto body = [](const std::string& t) { return t.substr(t.find('\n')); };
   std::stringstream text;
   text << st.rdbuf();
-  return body(text.str()) == body(scene::to_toml(s));
+  return key_values(text.str()) == key_values(scene::to_toml(s));
 }
 
 /// The scalars of results.json: top-level numbers, booleans and strings,
@@ -166,22 +183,18 @@ std::string csv_value(const std::string& toml_value)
   return v;
 }
 
+/// The resolved scene of a case, in its folder
+constexpr const char* case_scene_name = "case.toml";
+
 pid_t spawn_case(const fs::path& exe, const Options& o, const Case& c,
                  const fs::path& dir)
 {
-  std::vector<std::string> args = {exe.string(), "run", o.scene_file.string()};
+  // the case's resolved scene, written when the sweep started: a scene file
+  // edited while the sweep runs changes no case
+  std::vector<std::string> args
+      = {exe.string(), "run", (dir / case_scene_name).string()};
   for (int v = 0; v < o.verbosity; ++v)
     args.insert(args.begin() + 1, "-v");
-  for (const auto& s : o.overrides)
-  {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  for (const auto& [k, v] : c.set)
-  {
-    args.push_back("--set");
-    args.push_back(k + "=" + v);
-  }
   args.push_back("--out");
   args.push_back(dir.string());
   std::vector<char*> argv;
@@ -453,8 +466,13 @@ int run(const Options& o)
     {
       // a case folder that would refuse its run is refused now, before any
       // case runs
-      io::prepare_output(o.out_dir / cases[i].name, "sweep case",
-                         cases[i].scene);
+      const fs::path dir = o.out_dir / cases[i].name;
+      io::prepare_output(dir, "sweep case", cases[i].scene);
+      std::ofstream f(dir / case_scene_name);
+      f << scene::to_toml(cases[i].scene);
+      if (!f.good())
+        throw Error(
+            fmt::format("cannot write {}", (dir / case_scene_name).string()));
       todo.push_back(i);
     }
   }
