@@ -182,15 +182,15 @@ void FluidSolver::compute_grid_fluxes()
 void FluidSolver::move_grid(const NodeFunction& next)
 {
   LCEFSI_CHECK(!_qn.empty(), "fluid: move_grid() before start_unsteady()");
-  _grid->move(next,
-              fmt::format(" at time step {} (t = {:.6g} s)", _step + 1, _time));
+  _grid->move(next, fmt::format(" at time step {} (from t = {:.6g} s)",
+                                _step + 1, _time));
   // the coarse levels' nodes are a subset of the fine ones
   NodeFunction f = next;
   for (int l = 1; l < levels(); ++l)
   {
     f = Grid::coarse_nodes(f, level(l - 1)._grid->n_cells());
     level(l)._grid->move(f, fmt::format(" (multigrid level {}) at time step "
-                                        "{} (t = {:.6g} s)",
+                                        "{} (from t = {:.6g} s)",
                                         l, _step + 1, _time));
   }
 }

@@ -546,10 +546,17 @@ void Grid::check_volumes(const std::string& context) const
   std::array<std::int64_t, 3> where = worst;
   MPI_Bcast(where.data(), 3, MPI_INT64_T, all.rank, _comm);
   if (!(all.v > 0.0))
-    throw Error(fmt::format(
+  {
+    const std::string msg = fmt::format(
         "fluid grid{}: cell ({}, {}, {}) has volume {:.3e} m^3; every cell "
         "must have a positive volume (an inverted or degenerate grid)",
-        context, where[0], where[1], where[2], all.v));
+        context, where[0], where[1], where[2], all.v);
+    // a grid the run moved there is a numerical failure (the run keeps its
+    // histories); a grid built so is bad input
+    if (_moving)
+      throw Divergence(msg);
+    throw Error(msg);
+  }
 }
 
 double Grid::min_volume() const

@@ -168,7 +168,8 @@ public:
   /// same step).
   /// @param[in] node Node positions at the new level
   /// @param[in] context Text for the error message (e.g. the time step)
-  /// @throws lcefsi::Error on a cell with non-positive volume, naming it
+  /// @throws lcefsi::Divergence on a cell with non-positive volume, naming
+  /// it (a numerical failure of the run, which keeps its histories)
   /// @note Collective
   void move(const NodeFunction& node, const std::string& context = "");
   /// @brief Make the current nodes level n (after a time step): the swept

@@ -133,6 +133,15 @@ add_test(NAME cli_sweep
 set_tests_properties(cli_sweep PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# A film driven so hard that its grid would fold stops at that step, names
+# it and the inverted cell, and leaves no NaN in any output.
+add_test(NAME cli_grid_fold_stops_the_run
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/grid_fold.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_air.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/grid_fold)
+set_tests_properties(cli_grid_fold_stops_the_run PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # A coupled run that diverges keeps its histories and says completed: false.
 add_test(NAME cli_coupled_failure_keeps_histories
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/coupled_failure.sh $<TARGET_FILE:lcefsi>
