@@ -20,6 +20,8 @@ endfunction()
 lcefsi_add_demo(film_vacuum)
 # Wall's elastic flap: the shipped scene itself (scenes/wall_flap.toml)
 lcefsi_add_demo(wall_flap SCENE ${PROJECT_SOURCE_DIR}/scenes/wall_flap.toml)
+# The main job's film in air, beside the same film in vacuum
+lcefsi_add_demo(film_air SCENE ${PROJECT_SOURCE_DIR}/scenes/film_air.toml)
 
 # Spline against FE plate: one executable per film outline, one source.
 foreach(geometry film square tapered)
