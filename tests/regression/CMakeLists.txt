@@ -35,6 +35,21 @@ set_tests_properties(regression_flap_mpi_same_answer PROPERTIES
   LABELS "regression;mpi" PROCESSORS 2
   ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-3;LCEFSI_KEYS=modes_hz tip_amplitude_m tip_mean_m fluid_work_j")
 
+# The film in air (the main job's scene) on 2 ranks: the tip, its phase,
+# the work on the gas and the gas load as on 1 rank, to the tolerances the
+# steps are solved to (a fluid drop of 1e-5, the coupling to 1e-6); two
+# light periods on 32 x 32 cells, compared at 1e-3.
+add_test(NAME regression_film_air_mpi_same_answer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_answer.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_air.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/film_air_mpi --set "fluid.grid.cells=[32,1,32]"
+          --set time.end=4.4e-3 --set output.analysis_start=2.2e-3
+          --set output.field_interval=0 --set fluid.subiteration_tolerance=1e-5
+          --set coupling.tolerance=1e-6)
+set_tests_properties(regression_film_air_mpi_same_answer PROPERTIES
+  LABELS "regression;mpi" PROCESSORS 2
+  ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-3;LCEFSI_KEYS=tip_amplitude_m phase_lag_rad fluid_work_j added_mass_ratio gas_damping_ratio")
+
 # The converged cavity on 2 ranks equals the 1-rank result: residual drop
 # 1e-12 so that both are converged far below the 1e-8 asked here.
 add_test(NAME regression_cavity_mpi_same_answer

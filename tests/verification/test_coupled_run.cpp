@@ -320,3 +320,39 @@ TEST(CoupledRun, FilmAtOnePascalIsTheFilmInVacuum)
   EXPECT_LT(std::abs(1.0 - ratio),
             2.0 * *c.gas_damping_ratio / vacuum.damping_ratio_mode1 + 1e-4);
 }
+
+// light.frequency = "fluid_resonance": a first run of three periods at the
+// vacuum resonance measures the fluid-loaded one, f_1 / sqrt(1 + m_a), and
+// the film is lit there. The gas's added mass lowers it (8 % of the modal
+// mass in air: f_R about 4 % below f_1), and lit at f_R the run measures
+// nearly the same f_R again (the added mass changes little between the two
+// frequencies: within 0.5 %, the fixed point's second pass). In vacuum
+// "fluid_resonance" is the vacuum resonance.
+TEST(CoupledRun, FluidResonanceLightsTheFilmThere)
+{
+  const std::vector<std::string> set = {"effects.coupling=\"strong\"",
+                                        "time.end=3.4e-3",
+                                        "output.analysis_start=1.0e-3",
+                                        "fluid.solver=\"multigrid\"",
+                                        "fluid.reconstruction=\"unlimited\"",
+                                        "fluid.cfl=5",
+                                        "fluid.beta=100",
+                                        "fluid.subiteration_tolerance=1e-2",
+                                        "light.frequency=\"fluid_resonance\""};
+  const auto r = driver::run_coupled(
+      scene::load_from_string(lit_film + air_box, "film_air.toml", set));
+  ASSERT_TRUE(r.completed) << r.failure;
+  ASSERT_TRUE(r.fluid_resonance_hz && r.added_mass_ratio);
+  const double f1 = r.film.modes_hz.at(0), f = r.film.light_frequency_hz;
+  std::printf("fluid_resonance: f_1 %.3f Hz, lit at %.3f Hz, measured there "
+              "%.3f Hz (added mass %.4f)\n",
+              f1, f, *r.fluid_resonance_hz, *r.added_mass_ratio);
+  EXPECT_LT(f, 0.99 * f1);
+  EXPECT_GT(f, 0.9 * f1);
+  EXPECT_NEAR(*r.fluid_resonance_hz / f, 1.0, 5e-3);
+  EXPECT_TRUE(r.film.wall_time_s.count("fluid_resonance_measurement"));
+  const auto v = driver::run(scene::load_from_string(
+      lit_film, "film.toml",
+      {"light.frequency=\"fluid_resonance\"", "time.end=1e-3"}));
+  EXPECT_DOUBLE_EQ(v.light_frequency_hz, v.modes_hz.at(0));
+}
