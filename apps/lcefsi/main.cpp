@@ -4,6 +4,7 @@
 // The lcefsi command line: check, run and analyse scenes.
 #include "common/Runtime.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "common/log.h"
 #include "common/rank0.h"
 #include "common/text.h"
@@ -186,7 +187,11 @@ int cmd_run(const Options& o)
                       scene.film.thickness,
                       lcefsi::scene::to_string(scene.effects.coupling),
                       scene.time.dt, scene.time.end, out.string());
+    // Ctrl-C or a queue's SIGTERM ends the run after its current step, with
+    // what it has written (a second signal stops it at once)
+    lcefsi::interrupt::install();
     const auto c = lcefsi::driver::run_coupled(scene);
+    lcefsi::interrupt::uninstall();
     if (lcefsi::Runtime::rank() == 0)
       lcefsi::io::write_coupled_run(out, scene, c);
     const auto& r = c.film;
@@ -231,6 +236,15 @@ int cmd_run(const Options& o)
         c.snapshots.empty()
             ? std::string()
             : fmt::format(", fields.xdmf ({} snapshots)", c.snapshots.size())));
+    if (c.interrupted_by != 0)
+    {
+      if (lcefsi::Runtime::rank() == 0)
+        fmt::print(stderr,
+                   "stopped: {} (completed: false in {}/results.json); exit "
+                   "status {}\n",
+                   c.failure, out.string(), 128 + c.interrupted_by);
+      return 128 + c.interrupted_by;
+    }
     if (!c.completed)
       throw CollectiveError(
           fmt::format("the run stopped at t = {:.6g} s (completed: false in "

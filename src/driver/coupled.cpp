@@ -3,6 +3,7 @@
 #include "driver/coupled.h"
 #include "common/Timer.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "common/log.h"
 #include "common/petsc.h"
 #include "common/signal.h"
@@ -142,6 +143,8 @@ CoupledRunResult run_coupled(const Scene& s)
     measure.start();
     const CoupledRunResult pre = run_coupled(m);
     measure.stop();
+    if (pre.interrupted_by != 0)
+      return pre; // stopped by the user while measuring: what it has
     if (!pre.completed || !pre.fluid_resonance_hz)
       throw Error(fmt::format(
           "light.frequency = \"fluid_resonance\": the measuring run at {:.6g} "
@@ -598,6 +601,19 @@ CoupledRunResult run_coupled(const Scene& s)
       w.min_volume = std::min(w.min_volume, q.min_volume);
       w.max_skewness = std::max(w.max_skewness, q.max_skewness);
       w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
+      // a user's SIGINT or SIGTERM (lcefsi run catches them): every rank
+      // stops after this step, which is kept
+      if (const int sig = interrupt::caught(MPI_COMM_WORLD); sig != 0)
+      {
+        res.completed = false;
+        res.interrupted_by = sig;
+        res.failure = fmt::format(
+            "interrupted by {} after time step {} of {} (t = {:.6g} s); the "
+            "histories up to it are kept",
+            interrupt::name(sig), n, n_steps, t_next);
+        log::warn("{}", res.failure);
+        break;
+      }
       if (std::chrono::steady_clock::now() - last_report
           > std::chrono::seconds(5))
       {

@@ -94,6 +94,8 @@ struct CoupledRunResult
   /// histories up to the failure are kept
   bool completed = true;
   std::string failure;
+  /// The signal (SIGINT, SIGTERM) that stopped the run after a step, or 0
+  int interrupted_by = 0;
   /// output.field_interval > 0: the fluid and the film at t = 0 and every
   /// field_interval steps (rank 0 only; empty elsewhere)
   std::vector<FieldSnapshot> snapshots;

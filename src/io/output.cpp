@@ -26,10 +26,23 @@ nlohmann::json optional(const std::optional<double>& v)
 
 void write_text(const std::filesystem::path& file, const std::string& text)
 {
-  std::ofstream out(file);
-  LCEFSI_CHECK(out.good(), "cannot write {}", file.string());
-  out << text;
-  LCEFSI_CHECK(out.good(), "error while writing {}", file.string());
+  // a temporary file, then a rename: a crash while writing never leaves a
+  // torn results.json or scene.toml
+  const std::filesystem::path tmp
+      = file.parent_path()
+        / fmt::format(".{}.lcefsi-{}.tmp", file.filename().string(),
+                      static_cast<long>(getpid()));
+  {
+    std::ofstream out(tmp);
+    LCEFSI_CHECK(out.good(), "cannot write {}", tmp.string());
+    out << text;
+    out.flush();
+    LCEFSI_CHECK(out.good(), "error while writing {}", tmp.string());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  LCEFSI_CHECK(!ec, "cannot rename {} to {}: {}", tmp.string(), file.string(),
+               ec.message());
 }
 
 /// forces.csv: the force history of every named wall

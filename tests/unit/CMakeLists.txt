@@ -142,6 +142,15 @@ add_test(NAME cli_grid_fold_stops_the_run
 set_tests_properties(cli_grid_fold_stops_the_run PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# A coupled run stopped by SIGINT or SIGTERM ends after its current step with
+# what it has and exit status 128 + the signal.
+add_test(NAME cli_interrupt_keeps_what_it_has
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/interrupt.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_air.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(cli_interrupt_keeps_what_it_has PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # A coupled run that diverges keeps its histories and says completed: false.
 add_test(NAME cli_coupled_failure_keeps_histories
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/coupled_failure.sh $<TARGET_FILE:lcefsi>

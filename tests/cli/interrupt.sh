@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Usage: interrupt.sh LCEFSI FILM_AIR_SCENE WORKDIR
+# A coupled run stopped by the user: SIGINT (Ctrl-C) or SIGTERM (a queue's
+# limit) a few seconds into the film in air (20 x 20 cells, 50 ms to go).
+# The run finishes its current step and stops: exit status 128 + the signal
+# (130, 143: distinct from an error's 1 and a missed tolerance's 2), and its
+# folder holds results.json with completed: false naming the signal and the
+# step, and histories up to that step, one row a step, all finite. No
+# temporary file is left behind.
+set -u
+lcefsi=$1 scene=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+for sig in INT TERM; do
+  d="$work/$sig"
+  "$lcefsi" run "$scene" --out "$d" --set "fluid.grid.cells=[20,1,20]" \
+    --set time.end=0.05 --set output.analysis_start=0 --set output.field_interval=0 \
+    >"$work/$sig.log" 2>&1 &
+  pid=$!
+  # until the time steps have begun
+  for _ in $(seq 1 100); do
+    grep -q "coupled: step" "$work/$sig.log" 2>/dev/null && break
+    sleep 0.2
+  done
+  kill -s "$sig" "$pid"
+  wait "$pid"; rc=$?
+  want=$([ "$sig" == INT ] && echo 130 || echo 143)
+  [[ $rc == "$want" ]] || fail "SIG$sig: exit status $rc, expected $want: $(tail -2 "$work/$sig.log")"
+  grep -q "interrupted by SIG$sig after time step" "$work/$sig.log" || fail "SIG$sig: the log does not say where it stopped"
+  /usr/bin/python3 - "$d" "SIG$sig" <<'PY' || fail "SIG$sig: results.json / histories"
+import csv, json, math, os, sys
+d, sig = sys.argv[1], sys.argv[2]
+r = json.load(open(f"{d}/results.json"))
+assert r["completed"] is False, r["completed"]
+assert f"interrupted by {sig} after time step" in r["failure"], r["failure"]
+probes = list(csv.DictReader(open(f"{d}/probes.csv")))
+steps = list(csv.DictReader(open(f"{d}/coupling.csv")))
+assert len(steps) >= 1 and len(probes) == len(steps) + 1, (len(probes), len(steps))
+assert len(steps) < 2500, "the run did not stop"
+for row in probes + steps:
+    for k, v in row.items():
+        assert math.isfinite(float(v)), (k, v)
+left = [f for f in os.listdir(d) if f.endswith(".tmp")]
+assert not left, left
+print(f"ok: {sig} stopped the run after {len(steps)} steps")
+PY
+done
+echo "$fails check(s) failed"
+exit $((fails > 0))
