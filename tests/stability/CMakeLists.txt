@@ -18,3 +18,13 @@ add_test(NAME stability_fluid_far_field_sign_change
           ${CMAKE_CURRENT_BINARY_DIR}/far_field_sign_change)
 set_tests_properties(stability_fluid_far_field_sign_change PROPERTIES
   LABELS stability ENVIRONMENT "${LCEFSI_MPI_ENV}")
+# Hard coupled cases of the film in air: 1 Pa, 10 atm, a 40 % swing, ten
+# times the time step, a film a hundred times lighter under each
+# acceleration: stable with finite outputs or a diagnosed stop, no NaN in
+# any output, never a hang.
+add_test(NAME stability_hard_film_cases
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hard_film_cases.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_air.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/hard_film_cases)
+set_tests_properties(stability_hard_film_cases PROPERTIES
+  LABELS stability ENVIRONMENT "${LCEFSI_MPI_ENV}")
