@@ -10,7 +10,8 @@
 #     steady flow's results);
 #  4. --out below a file is refused before any time step;
 #  5. a run too short for the harmonic fit keeps its histories and results
-#     and says what it could not compute (null values, "not_computed").
+#     and says what it could not compute (null values, "not_computed");
+#  6. a refused run (a bad scene, a missing mesh) writes nothing into --out.
 set -u
 lcefsi=$1 film=$2 cavity=$3 work=$4
 fails=0
@@ -70,6 +71,17 @@ assert r["force_amplitude_n_per_m"] is None, r["force_amplitude_n_per_m"]
 assert "shorter than two periods" in r["not_computed"]["force_amplitude_n_per_m"]
 assert r["cells"] > 0 and r["iterations"] > 0
 PY
+
+# 6: a refused run writes nothing into --out: a bad scene neither creates
+# a new folder nor leaves a file in an existing one
+bad="$(dirname "$film")" # tests/data/scenes, beside the bad scenes
+"$lcefsi" run "$bad/bad_negative_thickness.toml" --out "$work/refused/new" >/dev/null 2>&1 \
+  && fail "a bad scene was run"
+[ -e "$work/refused" ] && fail "a refused run created its output folder"
+mkdir -p "$work/refused_existing"
+"$lcefsi" run "$bad/bad_missing_mesh.toml" --out "$work/refused_existing" >/dev/null 2>&1 \
+  && fail "a scene with a missing mesh was run"
+[ -z "$(ls -A "$work/refused_existing")" ] || fail "a refused run wrote into --out: $(ls -A "$work/refused_existing")"
 
 [ $fails -eq 0 ] && echo "ok: output folder rules hold"
 exit $((fails > 0))
