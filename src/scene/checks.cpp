@@ -61,8 +61,8 @@ void resolve_effects(Draft& d, const std::string& where,
         where));
 
   // Veijola's correction applies to a gas viscosity, not to a given one.
-  e.rarefaction = !d.gas_off
-                  && g.rarefaction.value_or(e.fluid && !s.fluid.viscosity);
+  e.rarefaction
+      = !d.gas_off && g.rarefaction.value_or(e.fluid && !s.fluid.viscosity);
   if (e.rarefaction && !e.fluid)
     errors.push_back(fmt::format(
         "{}: key 'effects.rarefaction' = true needs effects.fluid = true",
@@ -79,11 +79,12 @@ void resolve_effects(Draft& d, const std::string& where,
 
   const bool fsi = e.fluid && e.structure;
   const bool prescribed = e.fluid && !s.fluid.motion.wall.empty();
-  e.mesh_motion = d.gas_off ? MeshMotion::None
-                            : g.mesh_motion.value_or(
-                                fsi ? MeshMotion::Asmrm
-                                    : (prescribed ? MeshMotion::Algebraic
-                                                  : MeshMotion::None));
+  e.mesh_motion
+      = d.gas_off
+            ? MeshMotion::None
+            : g.mesh_motion.value_or(
+                fsi ? MeshMotion::Asmrm
+                    : (prescribed ? MeshMotion::Algebraic : MeshMotion::None));
   if (e.mesh_motion != MeshMotion::None && !fsi && !prescribed)
     errors.push_back(fmt::format(
         "{}: key 'effects.mesh_motion' = \"{}\" needs a moving wall (a "

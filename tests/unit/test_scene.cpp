@@ -229,7 +229,8 @@ TEST(Scene, ResolvedSceneRoundTrips)
 // as given, so that loading it again gives the same scaled scene).
 TEST(Scene, ScaleFactorIsGeometricSimilarity)
 {
-  const Scene one = load_from_string(film, "test.toml", {"light.frequency=400"});
+  const Scene one
+      = load_from_string(film, "test.toml", {"light.frequency=400"});
   const Scene a = load_from_string(film, "test.toml",
                                    {"light.frequency=400", "scale.factor=2"});
   EXPECT_DOUBLE_EQ(a.film.length, 2.0 * one.film.length);

@@ -118,8 +118,8 @@ TEST(IoXdmf, VorticityOfALinearFieldIsExact)
             cells.push_back(A[m][0] * x[0] + A[m][1] * x[1] + A[m][2] * x[2]);
         }
     const auto w = io::cell_vorticity(n, nodes, cells);
-    const double expect[3] = {A[2][1] - A[1][2], A[0][2] - A[2][0],
-                              A[1][0] - A[0][1]};
+    const double expect[3]
+        = {A[2][1] - A[1][2], A[0][2] - A[2][0], A[1][0] - A[0][1]};
     for (std::size_t c = 0; c < w.size() / 3; ++c)
       for (int q = 0; q < 3; ++q)
         ASSERT_NEAR(w[3 * c + q], expect[q], 1e-12)
