@@ -19,38 +19,13 @@ fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 echo "$out" | grep -q "completed: false" || fail "the message does not say completed: false"
 echo "$out" | grep -qE "time step [0-9]+ .*cell \([0-9]+, [0-9]+, [0-9]+\) has volume -" \
   || fail "the message names no step and inverted cell: $(echo "$out" | tail -1)"
-/usr/bin/python3 - "$work/run" <<'PY' || fail "results.json / histories / fields"
-import csv, glob, json, math, os, sys
-import h5py
+/usr/bin/python3 "$(dirname "$0")/finite_outputs.py" "$work/run" || fail "a NaN or inf in an output"
+/usr/bin/python3 - "$work/run" <<'PY' || fail "results.json / histories"
+import csv, json, sys
 d = sys.argv[1]
 r = json.load(open(f"{d}/results.json"))
 assert r["completed"] is False, r["completed"]
 assert "inverted" in r["failure"], r["failure"]
-def numbers(v):
-    if isinstance(v, dict):
-        for x in v.values():
-            yield from numbers(x)
-    elif isinstance(v, list):
-        for x in v:
-            yield from numbers(x)
-    elif isinstance(v, float):
-        yield v
-assert all(math.isfinite(x) for x in numbers(r)), "a non-finite number in results.json"
-for f in glob.glob(f"{d}/*.csv"):
-    for row in csv.DictReader(open(f)):
-        for k, v in row.items():
-            assert v.strip().lower() not in ("nan", "-nan", "inf", "-inf"), (f, k, v)
-            try:
-                assert math.isfinite(float(v)), (f, k, v)
-            except ValueError:
-                pass
-for f in glob.glob(f"{d}/*.h5"):
-    with h5py.File(f, "r") as h:
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset):
-                import numpy as np
-                assert np.isfinite(obj[()]).all(), (f, name)
-        h.visititems(visit)
 steps = list(csv.DictReader(open(f"{d}/coupling.csv")))
 assert len(steps) >= 1, "no accepted step kept"
 print(f"ok: completed false after {len(steps)} accepted steps: {r['failure'][:100]}")

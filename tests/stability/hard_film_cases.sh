@@ -37,35 +37,12 @@ check() { # name expected(complete|stop|either) extra args...
   if [[ $rc == 1 ]]; then
     grep -qE "time step [0-9]+" "$work/$name.log" || fail "$name: the stop names no step: $(tail -1 "$work/$name.log")"
   fi
-  /usr/bin/python3 - "$d" "$rc" <<'PY' || fail "$name: outputs"
-import csv, glob, json, math, sys
-import h5py
-import numpy as np
+  /usr/bin/python3 "$(dirname "$0")/../cli/finite_outputs.py" "$d" || fail "$name: a NaN or inf in an output"
+  /usr/bin/python3 - "$d" "$rc" <<'PY' || fail "$name: results.json"
+import json, sys
 d, rc = sys.argv[1], int(sys.argv[2])
 r = json.load(open(f"{d}/results.json"))
 assert r["completed"] is (rc in (0, 2)), (r["completed"], rc)
-def numbers(v):
-    if isinstance(v, dict):
-        for x in v.values():
-            yield from numbers(x)
-    elif isinstance(v, list):
-        for x in v:
-            yield from numbers(x)
-    elif isinstance(v, float):
-        yield v
-assert all(math.isfinite(x) for x in numbers(r)), "non-finite in results.json"
-for f in glob.glob(f"{d}/*.csv"):
-    for row in csv.DictReader(open(f)):
-        for k, v in row.items():
-            try:
-                assert math.isfinite(float(v)), (f, k, v)
-            except ValueError:
-                pass
-for f in glob.glob(f"{d}/*.h5"):
-    with h5py.File(f, "r") as h:
-        h.visititems(lambda n, o: None if not isinstance(o, h5py.Dataset)
-                     else (_ for _ in ()).throw(AssertionError((f, n)))
-                     if not np.isfinite(o[()]).all() else None)
 print(f"{d.split('/')[-1]}: exit {rc}, completed {r['completed']}, "
       f"tip amplitude {r.get('tip_amplitude_m')}, coupling its {r.get('coupling_iterations_mean')}"
       + (f"; {r['failure'][:90]}" if not r["completed"] else ""))
