@@ -3,6 +3,8 @@
 //
 // The lcefsi command line: check, run and analyse scenes.
 #include "common/Runtime.h"
+#include "common/archive.h"
+#include "common/checkpoint.h"
 #include "common/error.h"
 #include "common/interrupt.h"
 #include "common/log.h"
@@ -20,6 +22,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <string>
@@ -110,13 +115,70 @@ int cmd_check(const Options& o)
   return 0;
 }
 
-int cmd_run(const Options& o)
+} // namespace
+
+namespace lcefsi::scene
 {
-  const auto scene = load_scene(o);
-  const std::filesystem::path out
-      = o.out_dir.empty() ? scene.output.dir : std::filesystem::path(o.out_dir);
-  prepare_output(out, o.out_dir.empty() ? "output.dir" : "--out", scene);
-  test_failure_hook();
+template <class Archive>
+void serialize(Archive& ar, ResolvedKey& k)
+{
+  ar(k.key, k.value, k.unit, k.allowed, k.doc, k.source);
+}
+} // namespace lcefsi::scene
+
+namespace
+{
+/// The kind of run a scene is, as its checkpoints name it
+std::string run_kind(const lcefsi::scene::Scene& s)
+{
+  if (s.effects.fluid && s.effects.structure)
+    return "coupled";
+  return s.effects.fluid ? "fluid" : "film";
+}
+
+/// The checkpoints of a run of `scene` into `out`: its interval and keep,
+/// the scene as resolved (for lcefsi resume), and the test hook
+/// LCEFSI_TEST_KILL_AFTER_STEP=n (the process kills itself after step n)
+lcefsi::checkpoint::Control checkpoints(const lcefsi::scene::Scene& scene,
+                                        const std::filesystem::path& out)
+{
+  lcefsi::checkpoint::Control c;
+  const bool stepped = !(scene.effects.fluid && !scene.effects.structure
+                         && scene.fluid.mode != lcefsi::scene::FluidMode::Unsteady);
+  if (!stepped)
+    return c; // a steady flow has no time steps to continue from
+  c.dir = out;
+  c.interval = scene.output.checkpoint_interval;
+  c.keep = scene.output.checkpoint_keep;
+  lcefsi::archive::Writer w;
+  w(scene.file.string(), scene.resolved);
+  c.scene = w.bytes();
+  c.scene_toml = lcefsi::scene::to_toml(scene);
+  if (const char* k = std::getenv("LCEFSI_TEST_KILL_AFTER_STEP"))
+    c.kill_after_step = std::atol(k);
+  return c;
+}
+
+/// Run a scene into `out` (prepared) and print its summary.
+int execute(const lcefsi::scene::Scene& scene, const std::filesystem::path& out,
+            const lcefsi::checkpoint::Control& ck)
+{
+  // Ctrl-C or a queue's SIGTERM ends the run after its current step, with a
+  // checkpoint and what it has written (a second signal stops it at once)
+  struct Interrupts
+  {
+    Interrupts() { lcefsi::interrupt::install(); }
+    ~Interrupts() { lcefsi::interrupt::uninstall(); }
+  };
+  auto stopped = [&](int sig, const std::string& failure)
+  {
+    if (lcefsi::Runtime::rank() == 0)
+      fmt::print(stderr,
+                 "stopped: {} (completed: false in {}/results.json); exit "
+                 "status {}\n",
+                 failure, out.string(), 128 + sig);
+    return 128 + sig;
+  };
   if (scene.effects.fluid && !scene.effects.structure)
   {
     lcefsi::log::info("scene {}: {} flow, output {}", scene.file.string(),
@@ -125,7 +187,11 @@ int cmd_run(const Options& o)
                                         scene.time.dt, scene.time.end)
                           : std::string("steady"),
                       out.string());
-    const auto f = lcefsi::driver::run_fluid(scene);
+    const auto f = [&]
+    {
+      Interrupts guard;
+      return lcefsi::driver::run_fluid(scene, &ck);
+    }();
     if (lcefsi::Runtime::rank() == 0)
       lcefsi::io::write_fluid_run(out, scene, f);
     if (f.unsteady)
@@ -160,6 +226,8 @@ int cmd_run(const Options& o)
           f.converged ? "" : ", some steps NOT converged", walls,
           f.wall_time_s.at("total"), out.string(),
           f.walls.empty() ? "" : ", forces.csv"));
+      if (f.interrupted_by != 0)
+        return stopped(f.interrupted_by, f.failure);
       return f.converged ? 0 : 2;
     }
     print(fmt::format(
@@ -187,11 +255,11 @@ int cmd_run(const Options& o)
                       scene.film.thickness,
                       lcefsi::scene::to_string(scene.effects.coupling),
                       scene.time.dt, scene.time.end, out.string());
-    // Ctrl-C or a queue's SIGTERM ends the run after its current step, with
-    // what it has written (a second signal stops it at once)
-    lcefsi::interrupt::install();
-    const auto c = lcefsi::driver::run_coupled(scene);
-    lcefsi::interrupt::uninstall();
+    const auto c = [&]
+    {
+      Interrupts guard;
+      return lcefsi::driver::run_coupled(scene, &ck);
+    }();
     if (lcefsi::Runtime::rank() == 0)
       lcefsi::io::write_coupled_run(out, scene, c);
     const auto& r = c.film;
@@ -237,14 +305,7 @@ int cmd_run(const Options& o)
             ? std::string()
             : fmt::format(", fields.xdmf ({} snapshots)", c.snapshots.size())));
     if (c.interrupted_by != 0)
-    {
-      if (lcefsi::Runtime::rank() == 0)
-        fmt::print(stderr,
-                   "stopped: {} (completed: false in {}/results.json); exit "
-                   "status {}\n",
-                   c.failure, out.string(), 128 + c.interrupted_by);
-      return 128 + c.interrupted_by;
-    }
+      return stopped(c.interrupted_by, c.failure);
     if (!c.completed)
       throw CollectiveError(
           fmt::format("the run stopped at t = {:.6g} s (completed: false in "
@@ -260,7 +321,11 @@ int cmd_run(const Options& o)
                     lcefsi::scene::to_string(scene.plate.model),
                     scene.plate.elements[0], scene.plate.elements[1],
                     scene.time.dt, scene.time.end, out.string());
-  const auto r = lcefsi::driver::run(scene);
+  const auto r = [&]
+  {
+    Interrupts guard;
+    return lcefsi::driver::run(scene, &ck);
+  }();
   if (lcefsi::Runtime::rank() == 0)
     lcefsi::io::write_run(out, scene, r);
   std::string modes;
@@ -282,7 +347,108 @@ int cmd_run(const Options& o)
           ? fmt::format("{:.6g}", *r.photo_work_per_cycle_j)
           : "-",
       r.plate_unknowns, r.steps, r.wall_time_s.at("total"), out.string()));
+  if (r.interrupted_by != 0)
+    return stopped(r.interrupted_by, r.failure);
   return 0;
+}
+
+int cmd_run(const Options& o)
+{
+  const auto scene = load_scene(o);
+  const std::filesystem::path out
+      = o.out_dir.empty() ? scene.output.dir : std::filesystem::path(o.out_dir);
+  prepare_output(out, o.out_dir.empty() ? "output.dir" : "--out", scene);
+  test_failure_hook();
+  return execute(scene, out, checkpoints(scene, out));
+}
+
+/// lcefsi resume DIR: the run in DIR continued from its newest checkpoint,
+/// with the scene it started with (only time.end may change)
+int cmd_resume(const Options& o)
+{
+  namespace fs = std::filesystem;
+  const fs::path dir = o.out_dir;
+  using lcefsi::scene::ResolvedKey;
+  lcefsi::checkpoint::Info info;
+  std::string file;
+  std::vector<ResolvedKey> then;
+  lcefsi::scene::Scene scene;
+  try
+  {
+    LCEFSI_CHECK(fs::is_directory(dir), "lcefsi resume '{}': no such folder; "
+                 "allowed: the output folder of an lcefsi run",
+                 dir.string());
+    for (const auto& a : o.overrides)
+    {
+      const std::string key = a.substr(0, a.find('='));
+      LCEFSI_CHECK(key == "time.end",
+                   "lcefsi resume --set {}: only time.end may change when a "
+                   "run is resumed (the state was computed with the rest of "
+                   "its scene)",
+                   a);
+    }
+    info = lcefsi::checkpoint::newest(dir);
+    lcefsi::archive::Reader r(
+        [&]
+        {
+          std::ifstream in(info.path / "scene.bin", std::ios::binary);
+          LCEFSI_CHECK(in.good(), "checkpoint {} has no scene.bin: it is "
+                       "damaged",
+                       info.path.string());
+          return std::string(std::istreambuf_iterator<char>(in), {});
+        }(),
+        (info.path / "scene.bin").string());
+    r(file, then);
+    // the run's scene from the checkpoint; the one in the folder (written
+    // when a run ends or stops) must still be it
+    scene = lcefsi::scene::load(info.path / "scene.toml", o.overrides);
+    const fs::path in_folder = dir / "scene.toml";
+    std::map<std::string, std::string> now;
+    for (const auto& k : fs::exists(in_folder)
+                             ? lcefsi::scene::load(in_folder).resolved
+                             : scene.resolved)
+      now[k.key] = k.value;
+    std::vector<std::string> changed;
+    for (const auto& k : then)
+      if (k.key != "time.end" && now.count(k.key) && now[k.key] != k.value)
+        changed.push_back(fmt::format("{} (the run's {}, now {})", k.key,
+                                      k.value, now[k.key]));
+    LCEFSI_CHECK(changed.empty(),
+                 "lcefsi resume '{}': {} differs from the scene the run "
+                 "started with in {}; allowed: the run's own scene, with "
+                 "only time.end changed (--set time.end=...)",
+                 dir.string(), in_folder.string(), fmt::join(changed, ", "));
+    LCEFSI_CHECK(run_kind(scene) == info.kind,
+                 "lcefsi resume '{}': the newest checkpoint {} is of a {} run, "
+                 "the scene of a {} run",
+                 dir.string(), info.path.string(), info.kind, run_kind(scene));
+    LCEFSI_CHECK(info.ranks == lcefsi::Runtime::size(),
+                 "lcefsi resume '{}': checkpoint {} was written on {} MPI "
+                 "ranks; resume it on as many (mpirun -np {}), not on {}",
+                 dir.string(), info.path.string(), info.ranks, info.ranks,
+                 lcefsi::Runtime::size());
+    LCEFSI_CHECK(scene.time.end >= info.time,
+                 "lcefsi resume --set time.end={}: the checkpoint is at t = {} "
+                 "s; allowed: time.end >= {} s",
+                 scene.time.end, info.time, info.time);
+  }
+  catch (const lcefsi::Error& e)
+  {
+    throw CollectiveError(e.what(), e.where());
+  }
+  // the run's scene as it started (keys, sources, file), time.end as asked
+  for (auto& k : then)
+    if (k.key == "time.end")
+      for (const auto& n : scene.resolved)
+        if (n.key == "time.end" && n.value != k.value)
+          k = n;
+  scene.resolved = then;
+  scene.file = file;
+  lcefsi::log::info("resuming {} from {} (step {}, t = {:.6g} s)",
+                    dir.string(), info.path.string(), info.step, info.time);
+  auto ck = checkpoints(scene, dir);
+  ck.resume = info.path;
+  return execute(scene, dir, ck);
 }
 
 int cmd_modes(const Options& o)
@@ -367,8 +533,21 @@ int main(int argc, char** argv)
   sweep->add_option("--jobs", so.jobs,
                     "Cases run at once (default: the cores)");
 
+  auto* resume = app.add_subcommand(
+      "resume", "Continue a run stopped by a signal or killed, in its output "
+                "folder, from its newest checkpoint (output.checkpoint_interval"
+                "): the outputs are those of the run uninterrupted, bit for "
+                "bit. Run it on as many MPI ranks as the run had.");
+  resume->add_option("dir", o.out_dir, "The run's output folder")->required();
+  resume
+      ->add_option("--set", o.overrides,
+                   "Only time.end=T: run on to a later end")
+      ->take_all()
+      ->allow_extra_args(false);
+
   // a mistyped command: name it and the commands there are
-  const std::vector<std::string> commands = {"check", "run", "modes", "sweep"};
+  const std::vector<std::string> commands = {"check", "run", "resume", "modes",
+                                             "sweep"};
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -428,6 +607,8 @@ int main(int argc, char** argv)
       return cmd_check(o);
     if (*run)
       return cmd_run(o);
+    if (*resume)
+      return cmd_resume(o);
     if (*modes)
       return cmd_modes(o);
   }

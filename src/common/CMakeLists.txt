@@ -1,1 +1,1 @@
-target_sources(lcefsi_lib PRIVATE Runtime.cpp interrupt.cpp signal.cpp solver.cpp)
+target_sources(lcefsi_lib PRIVATE Runtime.cpp checkpoint.cpp interrupt.cpp signal.cpp solver.cpp)

@@ -9,6 +9,12 @@
 #include <mpi.h>
 #include <string>
 
+namespace lcefsi::archive
+{
+class Writer;
+class Reader;
+} // namespace lcefsi::archive
+
 namespace lcefsi::coupling
 {
 
@@ -62,6 +68,13 @@ public:
   /// @return A short name for tables and logs ("constant 0.5", "aitken",
   /// "iqn-ils (reuse 10, qr2 0.01)")
   virtual std::string name() const = 0;
+
+  /// @brief Write what carries over to the next time step (secant pairs
+  /// kept for reuse, the last relaxation factor) for a checkpoint.
+  /// @pre Between time steps (after end_step())
+  virtual void save(archive::Writer&) const {}
+  /// @brief Restore what save() wrote.
+  virtual void load(archive::Reader&) {}
 };
 
 /// @brief The acceleration the parameters select.

@@ -1,6 +1,7 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
 #include "coupling/Aitken.h"
+#include "common/archive.h"
 #include "common/error.h"
 #include "coupling/interface_vector.h"
 
@@ -42,6 +43,14 @@ void Aitken::end_step(StepOutcome)
 {
   // omega carries over to the next step through (C4), converged or not: it
   // is capped by omega_init there
+  _r_prev.reset();
+}
+
+void Aitken::save(archive::Writer& w) const { w(_omega); }
+
+void Aitken::load(archive::Reader& r)
+{
+  r(_omega);
   _r_prev.reset();
 }
 

@@ -30,6 +30,8 @@ public:
                              const Eigen::VectorXd& x_tilde) override;
   void end_step(StepOutcome outcome) override;
   std::string name() const override { return "aitken"; }
+  void save(archive::Writer& w) const override;
+  void load(archive::Reader& r) override;
 
   /// @return The omega of the last iteration [-]
   double omega() const { return _omega; }

@@ -1,6 +1,7 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
 #include "coupling/IqnIls.h"
+#include "common/archive.h"
 #include "common/error.h"
 #include "coupling/interface_vector.h"
 
@@ -173,6 +174,36 @@ void IqnIls::end_step(StepOutcome outcome)
     _past.push_front(std::move(_current));
     while (_past.size() > static_cast<std::size_t>(_reuse_steps))
       _past.pop_back();
+  }
+  _current.clear();
+  _r_prev.reset();
+  _x_tilde_prev.reset();
+}
+
+void IqnIls::save(archive::Writer& w) const
+{
+  w(_n_columns_used, _n_filtered, _past.size());
+  for (const auto& step : _past)
+  {
+    w(step.size());
+    for (const Column& c : step)
+      w(c.v, c.w);
+  }
+}
+
+void IqnIls::load(archive::Reader& r)
+{
+  std::size_t steps = 0;
+  r(_n_columns_used, _n_filtered, steps);
+  _past.clear();
+  _past.resize(steps);
+  for (auto& step : _past)
+  {
+    std::size_t n = 0;
+    r(n);
+    step.resize(n);
+    for (Column& c : step)
+      r(c.v, c.w);
   }
   _current.clear();
   _r_prev.reset();

@@ -47,6 +47,8 @@ public:
                              const Eigen::VectorXd& x_tilde) override;
   void end_step(StepOutcome outcome) override;
   std::string name() const override;
+  void save(archive::Writer& w) const override;
+  void load(archive::Reader& r) override;
 
   /// @return Columns used by the last quasi-Newton update (after the
   /// filter), 0 after a relaxation step

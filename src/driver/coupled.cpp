@@ -10,6 +10,7 @@
 #include "coupling/InterfaceMap.h"
 #include "coupling/interface_vector.h"
 #include "coupling/iterate.h"
+#include "driver/checkpoint_state.h"
 #include "driver/shared.h"
 #include "fluid/FluidSolver.h"
 #include "mesh_motion/MeshMover.h"
@@ -118,7 +119,8 @@ void gas_load_statistics(const Scene& s, const RunResult& film,
 }
 } // namespace
 
-CoupledRunResult run_coupled(const Scene& s)
+CoupledRunResult run_coupled(const Scene& s,
+                             const checkpoint::Control* checkpoints)
 {
   LCEFSI_CHECK(s.effects.fluid && s.effects.structure
                    && s.effects.coupling != Coupling::None,
@@ -158,7 +160,7 @@ CoupledRunResult run_coupled(const Scene& s)
     Scene r = s;
     r.light.fluid_resonance = false;
     r.light.frequency = *pre.fluid_resonance_hz;
-    CoupledRunResult res = run_coupled(r);
+    CoupledRunResult res = run_coupled(r, checkpoints);
     res.film.wall_time_s["fluid_resonance_measurement"] = measure.seconds();
     res.film.wall_time_s["total"] += measure.seconds();
     res.fluid.wall_time_s = res.film.wall_time_s;
@@ -437,6 +439,33 @@ CoupledRunResult run_coupled(const Scene& s)
   auto last_report = std::chrono::steady_clock::now();
   const auto loop_start = last_report;
   solver.start_unsteady(0.0);
+  // everything the next step needs, for checkpoints: the film's levels, the
+  // fluid's time levels and grids, the mover's last grid, the acceleration's
+  // kept secant pairs, the predictor's history, the fluid load of the last
+  // step (the work's trapezoid) and the histories so far
+  auto state = [&](auto& ar)
+  {
+    constexpr bool reading = std::decay_t<decltype(ar)>::reading;
+    time::NewmarkState st;
+    std::vector<double> load;
+    if constexpr (!reading)
+    {
+      st = integrator.save();
+      load = petsc::local_values(f_fluid.vec());
+    }
+    ar(st, load);
+    archive::state(ar, solver);
+    archive::state(ar, *mover);
+    if (acceleration)
+      archive::state(ar, *acceleration);
+    ar(history, photo_work, fluid_work, dissipation, modal_q, modal_g, res);
+    if constexpr (reading)
+    {
+      integrator.restore(st);
+      petsc::set_local_values(f_fluid.vec(), load, "the fluid load");
+    }
+  };
+  n = resume_from(checkpoints, "coupled", state);
   try
   {
     for (; n <= n_steps; ++n)
@@ -601,16 +630,15 @@ CoupledRunResult run_coupled(const Scene& s)
       w.min_volume = std::min(w.min_volume, q.min_volume);
       w.max_skewness = std::max(w.max_skewness, q.max_skewness);
       w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
-      // a user's SIGINT or SIGTERM (lcefsi run catches them): every rank
-      // stops after this step, which is kept
-      if (const int sig = interrupt::caught(MPI_COMM_WORLD); sig != 0)
+      // a checkpoint when due; a user's SIGINT or SIGTERM (lcefsi run
+      // catches them): every rank stops after this step, which is kept
+      if (const int sig
+          = end_of_step(checkpoints, "coupled", n, t_next, state))
       {
         res.completed = false;
         res.interrupted_by = sig;
-        res.failure = fmt::format(
-            "interrupted by {} after time step {} of {} (t = {:.6g} s); the "
-            "histories up to it are kept",
-            interrupt::name(sig), n, n_steps, t_next);
+        res.failure = interrupted(sig, n, n_steps, t_next,
+                                  checkpoints && checkpoints->enabled());
         log::warn("{}", res.failure);
         break;
       }

@@ -108,6 +108,8 @@ struct CoupledRunResult
 /// histories so far.
 /// @throws lcefsi::Error on a scene the fluid grid cannot hold
 /// @note Collective on MPI_COMM_WORLD
-CoupledRunResult run_coupled(const Scene& scene);
+CoupledRunResult
+run_coupled(const Scene& scene,
+            const checkpoint::Control* checkpoints = nullptr);
 
 } // namespace lcefsi::driver

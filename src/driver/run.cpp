@@ -9,6 +9,7 @@
 #include "common/rank0.h"
 #include "common/signal.h"
 #include "common/solver.h"
+#include "driver/checkpoint_state.h"
 #include "driver/shared.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
@@ -354,7 +355,9 @@ void place_bodies(const Scene& s, const fluid::NodeFunction& nodes,
 /// Dual time stepping over [time] with the force history of every named
 /// wall and, over the second half of the run, its statistics.
 void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
-                  const std::function<fluid::NodeFunction(double)>& nodes_at)
+                  const std::function<fluid::NodeFunction(double)>& nodes_at,
+                  mesh_motion::MeshMover* mover,
+                  const checkpoint::Control* checkpoints)
 {
   r.unsteady = true;
   const double dt = s.time.dt;
@@ -370,7 +373,16 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
   long unconverged = 0;
   if (nodes_at)
     r.grid_quality_worst = solver.grid().quality();
-  for (long n = 1; n <= n_steps; ++n)
+  // everything the next step needs, for checkpoints
+  auto state = [&](auto& ar)
+  {
+    archive::state(ar, solver);
+    ar(r, unconverged);
+    if (mover)
+      archive::state(ar, *mover);
+  };
+  const long first = resume_from(checkpoints, "fluid", state);
+  for (long n = first; n <= n_steps; ++n)
   {
     if (nodes_at)
     {
@@ -426,6 +438,15 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
       log::info("fluid: step {} of {}, t = {:.6g} s, {} sub-iterations, "
                 "residual {:.2e}{}",
                 n, n_steps, st.time, st.subiterations, st.residual_max, forces);
+    }
+    if (const int sig = end_of_step(checkpoints, "fluid", n, st.time, state))
+    {
+      r.completed = false;
+      r.interrupted_by = sig;
+      r.failure = interrupted(sig, n, n_steps, st.time,
+                              checkpoints && checkpoints->enabled());
+      log::warn("{}", r.failure);
+      break;
     }
   }
   r.converged = unconverged == 0;
@@ -581,7 +602,7 @@ FluidSetup fluid_setup(const Scene& s)
   return fs;
 }
 
-FluidRunResult run_fluid(const Scene& s)
+FluidRunResult run_fluid(const Scene& s, const checkpoint::Control* checkpoints)
 {
   LCEFSI_CHECK(s.effects.fluid && !s.effects.structure,
                "{}: run_fluid needs effects.fluid = true and "
@@ -604,6 +625,7 @@ FluidRunResult run_fluid(const Scene& s)
   // A prescribed wall motion: the moving surface, its walls marked moving,
   // and the grid built at its displaced position of t = 0
   std::function<fluid::NodeFunction(double)> nodes_at;
+  std::shared_ptr<mesh_motion::MeshMover> mover;
   if (const FluidMotion& mo = s.fluid.motion; !mo.wall.empty())
   {
     mesh_motion::MovingSurface surface;
@@ -631,8 +653,7 @@ FluidRunResult run_fluid(const Scene& s)
                  "{}: fluid.motion.wall = \"{}\" names no wall face "
                  "or plate of the grid",
                  s.file.string(), mo.wall);
-    std::shared_ptr<mesh_motion::MeshMover> mover
-        = make_mover(s, setup, surface);
+    mover = make_mover(s, setup, surface);
     const double norm
         = std::hypot(mo.direction[0], mo.direction[1], mo.direction[2]);
     const fluid::Vec3 e = {mo.direction[0] / norm, mo.direction[1] / norm,
@@ -697,7 +718,7 @@ FluidRunResult run_fluid(const Scene& s)
 
   t_solve.start();
   if (s.fluid.mode == FluidMode::Unsteady)
-    run_unsteady(s, solver, r, nodes_at);
+    run_unsteady(s, solver, r, nodes_at, mover.get(), checkpoints);
   else
   {
     const auto sr = solver.solve_steady();
@@ -841,7 +862,7 @@ void film_statistics(const Scene& s, const photo::LightSchedule& light,
       = (work_at(t_end) - work_at(t0)) / std::round((t_end - t0) / period);
 }
 
-RunResult run(const Scene& s)
+RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
 {
   LCEFSI_CHECK(s.effects.structure && !s.effects.fluid,
                "{}: this version runs films in vacuum only "
@@ -908,8 +929,19 @@ RunResult run(const Scene& s)
     pr.photo_work.push_back(work);
   };
   record(0.0);
+  // everything the next step needs, for checkpoints
+  auto state = [&](auto& ar)
+  {
+    time::NewmarkState st;
+    if constexpr (!std::decay_t<decltype(ar)>::reading)
+      st = integrator.save();
+    ar(st, work, fu_prev, r);
+    if constexpr (std::decay_t<decltype(ar)>::reading)
+      integrator.restore(st);
+  };
+  const long first = resume_from(checkpoints, "film", state);
   Progress progress(n_steps);
-  for (long n = 1; n <= n_steps; ++n)
+  for (long n = first; n <= n_steps; ++n)
   {
     const double t = n * dt;
     load_at(t);
@@ -923,8 +955,17 @@ RunResult run(const Scene& s)
         = std::max(r.newton_residual_max, integrator.last_residual());
     record(t);
     progress.update(n, t, it, integrator.last_residual());
+    if (const int sig = end_of_step(checkpoints, "film", n, t, state))
+    {
+      r.completed = false;
+      r.interrupted_by = sig;
+      r.failure = interrupted(sig, n, n_steps, t,
+                              checkpoints && checkpoints->enabled());
+      log::warn("{}", r.failure);
+      break;
+    }
   }
-  r.steps = n_steps;
+  r.steps = static_cast<long>(pr.time.size()) - 1;
   t_time.stop();
 
   film_statistics(s, light, pr, r);

@@ -22,6 +22,11 @@ class Grid;
 
 /// The run of a scene: the solvers its effects call for, driven over its
 /// time, and the results (src/scene reads and validates scenes only).
+namespace lcefsi::checkpoint
+{
+struct Control;
+}
+
 namespace lcefsi::driver
 {
 using scene::Scene;
@@ -40,6 +45,12 @@ struct Probes
 /// Headline numbers and cost of a run (results.json).
 struct RunResult
 {
+  /// False when the run stopped early (a signal): the histories are those
+  /// up to the step named in failure
+  bool completed = true;
+  std::string failure;
+  /// The signal that stopped the run (SIGINT, SIGTERM), or 0
+  int interrupted_by = 0;
   /// Natural frequencies [Hz], ascending
   std::vector<double> modes_hz;
   /// Light frequency used [Hz]
@@ -112,6 +123,12 @@ struct WallSeries
 /// Outcome of a pure flow run (effects.fluid, no structure).
 struct FluidRunResult
 {
+  /// False when the run stopped early (a signal): the histories are those
+  /// up to the step named in failure
+  bool completed = true;
+  std::string failure;
+  /// The signal that stopped the run (SIGINT, SIGTERM), or 0
+  int interrupted_by = 0;
   /// Unsteady runs: time of each step [s], sub-iterations, final residual
   /// and convergence of each step, the force history of every named wall
   bool unsteady = false;
@@ -167,7 +184,8 @@ struct FluidRunResult
 /// @throws lcefsi::Divergence naming step, cell and residual when a step
 /// misses its tolerance and fluid.on_unconverged_step = "stop"
 /// @note Collective on MPI_COMM_WORLD
-FluidRunResult run_fluid(const Scene& scene);
+FluidRunResult run_fluid(const Scene& scene,
+                         const checkpoint::Control* checkpoints = nullptr);
 
 /// @brief The plate the scene asks for.
 std::unique_ptr<plate::Plate> make_plate(const Scene& scene);
@@ -178,6 +196,7 @@ std::vector<double> film_modes_hz(const Scene& scene);
 
 /// @brief Run a scene (this version: the film in vacuum under its light).
 /// @note Collective on MPI_COMM_WORLD
-RunResult run(const Scene& scene);
+RunResult run(const Scene& scene,
+              const checkpoint::Control* checkpoints = nullptr);
 
 } // namespace lcefsi::driver

@@ -4,6 +4,7 @@
 // The solver's state: construction, the state's set and get, the grid's
 // motion and its face fluxes (the GCL), the gathered field.
 #include "fluid/FluidSolver.h"
+#include "common/archive.h"
 #include "common/error.h"
 #include "common/log.h"
 #include "common/petsc.h"
@@ -193,6 +194,55 @@ void FluidSolver::move_grid(const NodeFunction& next)
                                         "{} (from t = {:.6g} s)",
                                         l, _step + 1, _time));
   }
+}
+
+void FluidSolver::save(archive::Writer& w) const
+{
+  LCEFSI_CHECK(!_pending, "fluid: save() with a step solved but neither "
+                          "accepted nor rejected");
+  w(_time, _dt_last, _step, _last_converged, _qn, _qnm1, _q_level_n,
+    _q_level_nm1);
+  for (int l = 0; l < levels(); ++l)
+  {
+    const FluidSolver& s = l == 0 ? *this : *_coarse[l - 1];
+    const PetscScalar* q;
+    PetscInt n;
+    LCEFSI_PETSC_CHECK(VecGetLocalSize(s._q, &n));
+    LCEFSI_PETSC_CHECK(VecGetArrayRead(s._q, &q));
+    const std::vector<double> values(q, q + n);
+    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(s._q, &q));
+    w(values, s._uf_n, s._uf_nm1);
+    s._grid->save(w);
+  }
+}
+
+void FluidSolver::load(archive::Reader& r)
+{
+  r(_time, _dt_last, _step, _last_converged, _qn, _qnm1, _q_level_n,
+    _q_level_nm1);
+  LCEFSI_CHECK(_qn.size() == _r.size() && _q_level_n.size() == _r.size(),
+               "checkpoint {}: {} fluid values where this run's partition "
+               "holds {}",
+               r.source(), _qn.size(), _r.size());
+  for (int l = 0; l < levels(); ++l)
+  {
+    FluidSolver& s = level(l);
+    std::vector<double> values;
+    r(values, s._uf_n, s._uf_nm1);
+    PetscInt n;
+    LCEFSI_PETSC_CHECK(VecGetLocalSize(s._q, &n));
+    LCEFSI_CHECK(static_cast<std::size_t>(n) == values.size(),
+                 "checkpoint {}: {} values on fluid level {} where this run "
+                 "holds {}",
+                 r.source(), values.size(), l, n);
+    PetscScalar* q;
+    LCEFSI_PETSC_CHECK(VecGetArray(s._q, &q));
+    std::copy(values.begin(), values.end(), q);
+    LCEFSI_PETSC_CHECK(VecRestoreArray(s._q, &q));
+    s._grid->load(r);
+  }
+  _bdf = {0.0, 0.0, 0.0};
+  _pending = false;
 }
 
 std::vector<double> FluidSolver::gather() const

@@ -340,6 +340,15 @@ public:
   /// @note Collective
   void move_grid(const NodeFunction& next);
 
+  /// @brief Write the solver's state between time steps for a checkpoint:
+  /// Q and its time levels, the time and step, every level's grid and face
+  /// velocities.
+  /// @pre No step is pending (after accept_step())
+  void save(archive::Writer& w) const;
+  /// @brief Restore what save() wrote, on the same decomposition and
+  /// parameters: the next solve_step() is that of the uninterrupted run.
+  void load(archive::Reader& r);
+
   /// @brief Force of the fluid on the wall faces named `name`: rho times
   /// the momentum flux the residual sends through those faces out of the
   /// fluid, computed by the same code (wall_flux), so the load handed to a

@@ -1,6 +1,7 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
 #include "fluid/Grid.h"
+#include "common/archive.h"
 #include "common/error.h"
 #include "common/petsc.h"
 
@@ -637,6 +638,39 @@ void Grid::commit()
     _sweep_prev[d] = _sweep[d];
     std::fill(_sweep[d].begin(), _sweep[d].end(), 0.0);
   }
+}
+
+void Grid::save(archive::Writer& w) const
+{
+  // the node function's positions: the grid's nodes for outputs and for
+  // coarsened levels
+  std::vector<Vec3> all;
+  all.reserve(static_cast<std::size_t>(_n[0] + 1) * (_n[1] + 1) * (_n[2] + 1));
+  for (std::int64_t k = 0; k <= _n[2]; ++k)
+    for (std::int64_t j = 0; j <= _n[1]; ++j)
+      for (std::int64_t i = 0; i <= _n[0]; ++i)
+        all.push_back(_node(i, j, k));
+  w(_n, _nodes_box.lo, _nodes_box.n, all, _x, _x_n, _moving, _sweep,
+    _sweep_prev, _fc_n, _fc_nm1);
+}
+
+void Grid::load(archive::Reader& r)
+{
+  std::array<std::int32_t, 3> n{}, lo{}, nb{};
+  r(n, lo, nb);
+  LCEFSI_CHECK(n == _n && lo == _nodes_box.lo && nb == _nodes_box.n,
+               "checkpoint {}: a grid of {} x {} x {} cells (nodes from ({}, "
+               "{}, {})) where this run has {} x {} x {} (from ({}, {}, {}))",
+               r.source(), n[0], n[1], n[2], lo[0], lo[1], lo[2], _n[0], _n[1],
+               _n[2], _nodes_box.lo[0], _nodes_box.lo[1], _nodes_box.lo[2]);
+  auto all = std::make_shared<std::vector<Vec3>>();
+  r(*all, _x, _x_n, _moving, _sweep, _sweep_prev, _fc_n, _fc_nm1);
+  _node = [all, n](std::int64_t i, std::int64_t j, std::int64_t k)
+  {
+    return (*all)[static_cast<std::size_t>((k * (n[1] + 1) + j) * (n[0] + 1)
+                                           + i)];
+  };
+  compute_metrics();
 }
 
 std::vector<double> Grid::cell_aspect_ratios() const

@@ -11,6 +11,12 @@
 #include <string>
 #include <vector>
 
+namespace lcefsi::archive
+{
+class Writer;
+class Reader;
+} // namespace lcefsi::archive
+
 namespace lcefsi::fluid
 {
 
@@ -175,6 +181,12 @@ public:
   /// @brief Make the current nodes level n (after a time step): the swept
   /// volumes become those of the previous step, the current ones zero.
   void commit();
+  /// @brief Write the grid's state between time steps (its levels, swept
+  /// volumes and node positions) for a checkpoint.
+  void save(archive::Writer& w) const;
+  /// @brief Restore what save() wrote on the same decomposition; the
+  /// metrics are recomputed from the nodes, bit for bit.
+  void load(archive::Reader& r);
   /// @return True once move() has been called
   bool moving() const { return _moving; }
   /// @return A number that changes whenever the metrics do (construction,

@@ -156,8 +156,11 @@ std::string results_json(const scene::Scene& s, const driver::RunResult& r)
 {
   using nlohmann::json;
   json j;
-  // a run in vacuum that returns has reached time.end (a failure throws)
-  j["completed"] = true;
+  // a run in vacuum that returns has reached time.end unless a signal
+  // stopped it (a numerical failure throws)
+  j["completed"] = r.completed;
+  if (!r.completed)
+    j["failure"] = r.failure;
   j["effects"] = effects_json(s);
   j["modes_hz"] = r.modes_hz;
   j["light_frequency_hz"] = r.light_frequency_hz;
@@ -192,8 +195,10 @@ void write_fluid_run(const std::filesystem::path& dir, const scene::Scene& s,
                ec.message());
   json j;
   // the run reached its end (steady: converged or out of iterations, as
-  // "converged" says; a numerical failure throws)
-  j["completed"] = true;
+  // "converged" says; a numerical failure throws) unless a signal stopped it
+  j["completed"] = r.completed;
+  if (!r.completed)
+    j["failure"] = r.failure;
   j["effects"] = effects_json(s);
   fluid_properties_json(j, r);
   j["iterations"] = r.iterations;

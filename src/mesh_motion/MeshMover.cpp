@@ -1,6 +1,7 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
 #include "mesh_motion/MeshMover.h"
+#include "common/archive.h"
 
 namespace lcefsi::mesh_motion
 {
@@ -87,6 +88,26 @@ public:
     return node_function(_last, _n);
   }
   std::string name() const override { return "asmrm"; }
+  void save(archive::Writer& w) const override
+  {
+    const bool have = _last != nullptr;
+    w(have);
+    if (have)
+      w(*_last, *_last_blend);
+  }
+  void load(archive::Reader& r) override
+  {
+    bool have = false;
+    r(have);
+    _last.reset();
+    _last_blend.reset();
+    if (!have)
+      return;
+    Nodes last, blend;
+    r(last, blend);
+    _last = std::make_shared<const Nodes>(std::move(last));
+    _last_blend = std::make_shared<const Nodes>(std::move(blend));
+  }
 
 private:
   AlgebraicMover _algebraic;

@@ -9,6 +9,12 @@
 #include <string>
 #include <vector>
 
+namespace lcefsi::archive
+{
+class Writer;
+class Reader;
+} // namespace lcefsi::archive
+
 namespace lcefsi::mesh_motion
 {
 
@@ -42,6 +48,13 @@ public:
 
   /// @return "algebraic" or "asmrm"
   virtual std::string name() const = 0;
+
+  /// @brief Write the mover's state between time steps (the last grid it
+  /// made, where it starts from) for a checkpoint; a stateless mover
+  /// writes nothing.
+  virtual void save(archive::Writer&) const {}
+  /// @brief Restore what save() wrote.
+  virtual void load(archive::Reader&) {}
 };
 
 /// @return The algebraic mover behind the MeshMover interface

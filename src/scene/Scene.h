@@ -425,6 +425,12 @@ struct OutputParameters
   /// fields.h5 / fields.xdmf (one XDMF temporal collection); 0 = none (the
   /// last state only, fluid.xdmf)
   int field_interval = 0;
+  /// Every checkpoint_interval steps the run's whole state into
+  /// checkpoints/step_<n>/ of the output folder (lcefsi resume continues
+  /// from the newest); 0 = none (a signal still writes one)
+  int checkpoint_interval = 0;
+  /// Checkpoints kept (the oldest go first)
+  int checkpoint_keep = 2;
 };
 
 /// Where a resolved key's value came from.

@@ -715,6 +715,17 @@ std::vector<KeySpec> make_specs()
                       "many steps, one XDMF temporal collection (fields.xdmf, "
                       "fields.h5) for ParaView; 0 = the last state only "
                       "(fluid.xdmf)"));
+  k.push_back(int_key(
+      "output.checkpoint_interval", LCEFSI_REF(output.checkpoint_interval), 0,
+      1000000000,
+      "a checkpoint of the run's whole state every this many steps, in "
+      "checkpoints/step_<n>/ of the output folder; lcefsi resume DIR "
+      "continues the run from the newest to the same answer, bit for bit; "
+      "0 = none (SIGINT or SIGTERM still writes one)"));
+  k.push_back(int_key("output.checkpoint_keep",
+                      LCEFSI_REF(output.checkpoint_keep), 1, 1000000,
+                      "checkpoints kept: the oldest is removed when a newer "
+                      "one is written"));
   k.push_back({"output.dir", "", "a non-empty path",
                "output folder (--out overrides it)",
                [](const toml::node& n, Draft& d) -> std::string
