@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -427,10 +428,15 @@ int cmd_resume(const Options& o)
                  "ranks; resume it on as many (mpirun -np {}), not on {}",
                  dir.string(), info.path.string(), info.ranks, info.ranks,
                  lcefsi::Runtime::size());
-    LCEFSI_CHECK(scene.time.end >= info.time,
-                 "lcefsi resume --set time.end={}: the checkpoint is at t = {} "
-                 "s; allowed: time.end >= {} s",
-                 scene.time.end, info.time, info.time);
+    // in steps, as the run counts them (the checkpoint's time carries the
+    // round-off of its sum)
+    const long steps = static_cast<long>(
+        std::ceil(scene.time.end / scene.time.dt - 1e-9 /* round-off */));
+    LCEFSI_CHECK(steps >= info.step,
+                 "lcefsi resume --set time.end={}: the checkpoint is after "
+                 "time step {} (t = {:.6g} s), the scene ends after step {}; "
+                 "allowed: time.end >= {:.6g} s",
+                 scene.time.end, info.step, info.time, steps, info.time);
   }
   catch (const lcefsi::Error& e)
   {

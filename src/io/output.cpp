@@ -457,22 +457,25 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
 
 std::vector<std::string> planned_outputs(const scene::Scene& s)
 {
+  // "checkpoints" is the folder of a time-stepped run's checkpoints
   if (s.effects.fluid && s.effects.structure)
     // tip.png, flap.png and frames.png are drawn by scripts/plot_tip.py,
     // scripts/plot_flap.py and scripts/plot_frames.py
     return {"results.json",    "probes.csv", "scene.toml", "coupling.csv",
             "forces.csv",      "fluid.xdmf", "fluid.h5",   "plane_nodes.csv",
             "plane_cells.csv", "tip.png",    "flap.png",   "fields.xdmf",
-            "fields.h5",       "frames.png"};
+            "fields.h5",       "frames.png", "checkpoints"};
   if (!(s.effects.fluid && !s.effects.structure))
     // tip.png is drawn by scripts/plot_tip.py from probes.csv
-    return {"results.json", "probes.csv", "scene.toml", "tip.png"};
+    return {"results.json", "probes.csv", "scene.toml", "tip.png",
+            "checkpoints"};
   std::vector<std::string> f = {"results.json", "scene.toml", "residual.csv",
                                 "fluid.xdmf", "fluid.h5"};
   if (s.fluid.mode == scene::FluidMode::Unsteady)
   {
     f.push_back("steps.csv");
     f.push_back("forces.csv");
+    f.push_back("checkpoints");
   }
   for (const auto& l : s.output.lines)
     f.push_back("line_" + l.name + ".csv");
@@ -562,6 +565,25 @@ void prepare_output(const std::filesystem::path& dir, const std::string& label,
     if (fs::is_regular_file(p, ec)
         && !(fs::exists(scene_file, ec) && fs::equivalent(p, scene_file, ec)))
       fs::remove(p, ec);
+    else if (f == "checkpoints" && fs::is_directory(p, ec))
+    {
+      // its checkpoints (step_<n>/ with checkpoint.txt, or a temporary one
+      // of a write cut short) and nothing else
+      std::vector<fs::path> ours;
+      for (const auto& e : fs::directory_iterator(p, ec))
+      {
+        const std::string n = e.path().filename().string();
+        if (e.is_directory()
+            && ((n.rfind("step_", 0) == 0
+                 && fs::exists(e.path() / "checkpoint.txt", ec))
+                || (n.rfind(".step_", 0) == 0 && n.size() > 4
+                    && n.substr(n.size() - 4) == ".tmp")))
+          ours.push_back(e.path());
+      }
+      for (const auto& c : ours)
+        fs::remove_all(c, ec);
+      fs::remove(p, ec); // only if now empty
+    }
   }
   std::string text;
   for (const auto& f : planned)

@@ -151,6 +151,16 @@ add_test(NAME cli_interrupt_keeps_what_it_has
 set_tests_properties(cli_interrupt_keeps_what_it_has PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# Checkpoint and resume: a run killed or stopped between checkpoints and
+# resumed gives the uninterrupted run's outputs bit for bit (film, cylinder,
+# film in air; 1 and 2 ranks); resume refuses what it cannot continue.
+add_test(NAME cli_checkpoint_resume_is_bitwise
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/checkpoint.sh ${MPIEXEC_BIN}
+          $<TARGET_FILE:lcefsi> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/checkpoint)
+set_tests_properties(cli_checkpoint_resume_is_bitwise PROPERTIES
+  LABELS "unit;mpi" PROCESSORS 2 TIMEOUT 400 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # A coupled run that diverges keeps its histories and says completed: false.
 add_test(NAME cli_coupled_failure_keeps_histories
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/coupled_failure.sh $<TARGET_FILE:lcefsi>
