@@ -63,10 +63,10 @@ kill_step=15 case_run cylinder2 2 "$cyl" "${cargs[@]}"
 
 # the film in air: 100 steps, a field snapshot every 5 and a checkpoint
 # every 20 (IQN-ILS's kept secant pairs, the predictor, the mover's last
-# grid), killed after 50
+# grid: ASMRM's on 1 rank), killed after 50
 aargs=(--set "fluid.grid.cells=[20,1,20]" --set time.end=0.002 --set output.analysis_start=0
   --set output.field_interval=5 --set output.checkpoint_interval=20)
-kill_step=50 case_run air 1 "$air" "${aargs[@]}"
+kill_step=50 case_run air 1 "$air" "${aargs[@]}" --set effects.mesh_motion=asmrm
 kill_step=50 case_run air2 2 "$air" "${aargs[@]}"
 
 # stopped by SIGINT with no checkpoint interval: the run writes one at the

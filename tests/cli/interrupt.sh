@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: interrupt.sh LCEFSI FILM_AIR_SCENE WORKDIR
+# Usage: interrupt.sh LCEFSI FILM_AIR_SCENE WORKDIR CYLINDER_SCENE
 # A coupled run stopped by the user: SIGINT (Ctrl-C) or SIGTERM (a queue's
 # limit) a few seconds into the film in air (20 x 20 cells, 50 ms to go).
 # The run finishes its current step and stops: exit status 128 + the signal
@@ -8,7 +8,7 @@
 # step, and histories up to that step, one row a step, all finite. No
 # temporary file is left behind.
 set -u
-lcefsi=$1 scene=$2 work=$3
+lcefsi=$1 scene=$2 work=$3 fluid_scene=$4
 rm -rf "$work" && mkdir -p "$work"
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
@@ -46,5 +46,31 @@ assert not left, left
 print(f"ok: {sig} stopped the run after {len(steps)} steps")
 PY
 done
+# a flow run (the cylinder) stopped by SIGTERM: the same, with a checkpoint
+d="$work/fluid"
+"$lcefsi" run "$fluid_scene" --out "$d" --set time.end=100 >"$work/fluid.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do
+  grep -q "fluid: step" "$work/fluid.log" 2>/dev/null && break
+  sleep 0.2
+done
+kill -s TERM "$pid"
+wait "$pid"; rc=$?
+[[ $rc == 143 ]] || fail "flow SIGTERM: exit status $rc, expected 143: $(tail -2 "$work/fluid.log")"
+/usr/bin/python3 - "$d" <<'PY' || fail "flow SIGTERM: results.json / histories / checkpoint"
+import csv, json, math, os, sys
+d = sys.argv[1]
+r = json.load(open(f"{d}/results.json"))
+assert r["completed"] is False and "interrupted by SIGTERM" in r["failure"], r
+steps = list(csv.DictReader(open(f"{d}/steps.csv")))
+assert 1 <= len(steps) < 1000, len(steps)
+for row in steps:
+    for v in row.values():
+        assert math.isfinite(float(v)), v
+kept = os.listdir(f"{d}/checkpoints")
+assert kept == [f"step_{len(steps):08d}"], (kept, len(steps))
+print(f"ok: SIGTERM stopped the flow after {len(steps)} steps, checkpoint {kept[0]}")
+PY
+
 echo "$fails check(s) failed"
 exit $((fails > 0))

@@ -147,7 +147,8 @@ set_tests_properties(cli_grid_fold_stops_the_run PROPERTIES LABELS unit
 add_test(NAME cli_interrupt_keeps_what_it_has
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/interrupt.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/film_air.toml
-          ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+          ${CMAKE_CURRENT_BINARY_DIR}/interrupt
+          ${PROJECT_SOURCE_DIR}/scenes/cylinder_re100.toml)
 set_tests_properties(cli_interrupt_keeps_what_it_has PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
