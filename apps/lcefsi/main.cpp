@@ -491,6 +491,8 @@ int main(int argc, char** argv)
                "A scene file (TOML, SI units) names the film, the light, the "
                "gas, the numerics and the outputs."};
   app.require_subcommand(1);
+  // -v after the command (lcefsi run scene.toml -v) is the app's flag too
+  app.fallthrough();
   Options o;
   app.add_flag("-v,--verbose", o.verbosity, "More log output (repeatable)");
   app.set_version_flag("--version", "lcefsi 0.1.0");
@@ -505,8 +507,17 @@ int main(int argc, char** argv)
       "run", "Run a scene; write results.json, probes.csv and fields to the "
              "output folder.");
   add_scene_options(run, o);
+  // an empty path is no folder (it would silently mean output.dir)
+  const CLI::Validator non_empty(
+      [](std::string& v)
+      {
+        return v.empty() ? std::string("an empty path; allowed: a folder path")
+                         : std::string();
+      },
+      "PATH");
   run->add_option("--out", o.out_dir,
-                  "Output folder (overrides output.dir of the scene)");
+                  "Output folder (overrides output.dir of the scene)")
+      ->check(non_empty);
 
   auto* modes = app.add_subcommand(
       "modes", "Natural frequencies and mode shapes of the scene's film.");
@@ -535,7 +546,9 @@ int main(int argc, char** argv)
                    "Override a scene key in every case (repeatable)")
       ->take_all()
       ->allow_extra_args(false);
-  sweep->add_option("--out", so.out_dir, "Sweep folder")->required();
+  sweep->add_option("--out", so.out_dir, "Sweep folder")
+      ->required()
+      ->check(non_empty);
   sweep->add_option("--jobs", so.jobs,
                     "Cases run at once (default: the cores)");
 
@@ -544,7 +557,9 @@ int main(int argc, char** argv)
                 "folder, from its newest checkpoint (output.checkpoint_interval"
                 "): the outputs are those of the run uninterrupted, bit for "
                 "bit. Run it on as many MPI ranks as the run had.");
-  resume->add_option("dir", o.out_dir, "The run's output folder")->required();
+  resume->add_option("dir", o.out_dir, "The run's output folder")
+      ->required()
+      ->check(non_empty);
   resume
       ->add_option("--set", o.overrides,
                    "Only time.end=T: run on to a later end")

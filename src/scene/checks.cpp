@@ -8,6 +8,7 @@
 #include "plate/film_mesh.h"
 #include "scene/keys.h"
 
+#include <algorithm>
 #include <numbers>
 #include <unistd.h>
 
@@ -318,6 +319,19 @@ void cross_checks(Draft& d, const std::string& where,
         "{}: key 'output.analysis_start' = {} s is not below 'time.end' = {} "
         "s; allowed: 0 <= analysis_start < end, or \"half\"",
         where, *s.output.analysis_start, s.time.end));
+  // Kirchhoff's plate is a thin plate: its bending theory holds to a few
+  // per cent up to a tenth of the span (shear deformation grows as (h/L)^2)
+  if (s.effects.structure)
+  {
+    const double span = std::min(s.film.length, s.film.width);
+    if (s.film.thickness > 0.1 * span)
+      errors.push_back(fmt::format(
+          "{}: key 'film.thickness' = {} m is {:.3g} of the film's shorter "
+          "side ({} m, film.length and film.width): the Kirchhoff plate "
+          "describes thin films only; allowed: thickness <= 0.1 x min(length, "
+          "width) = {} m",
+          where, s.film.thickness, s.film.thickness / span, span, 0.1 * span));
+  }
   if (s.time.dt > s.time.end)
     errors.push_back(fmt::format(
         "{}: key 'time.dt' = {} exceeds 'time.end' = {}; allowed: dt <= end",
@@ -334,9 +348,12 @@ void cross_checks(Draft& d, const std::string& where,
       p = base / p;
     if (!std::filesystem::is_regular_file(p))
       errors.push_back(fmt::format(
-          "{}: key 'plate.mesh' = \"{}\": no such file ({}); allowed: a path "
-          "to an existing gmsh .msh file, relative to the scene file",
-          where, s.plate.mesh.string(), p.string()));
+          "{}: key 'plate.mesh' = \"{}\": {} ({}); allowed: a path to an "
+          "existing gmsh .msh file, relative to the scene file",
+          where, s.plate.mesh.string(),
+          std::filesystem::is_directory(p) ? "a folder, not a file"
+                                           : "no such file",
+          p.string()));
     else
     {
       s.plate.mesh = std::filesystem::absolute(p);

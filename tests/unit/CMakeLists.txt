@@ -81,7 +81,7 @@ set_tests_properties(cli_rejects_bad_set cli_rejects_unknown_set
 set(_film ${_scenes}/film_default.toml)
 set(_cavity ${PROJECT_SOURCE_DIR}/scenes/cavity_re100.toml)
 add_test(NAME cli_rejects_unknown_command
-  COMMAND ${_expect} "unknown command 'runn'.*did you mean 'run'.*check, run, modes"
+  COMMAND ${_expect} "unknown command 'runn'.*did you mean 'run'.*check, run, resume, modes, sweep"
           $<TARGET_FILE:lcefsi> runn ${_film})
 add_test(NAME cli_rejects_tiny_dt
   COMMAND ${_expect} "time.end.*time.dt.*=.1e-300.*at most 1e\\+09 steps"
@@ -116,6 +116,15 @@ set_tests_properties(cli_rejects_unknown_command cli_rejects_tiny_dt
   cli_rejects_fluid_beyond_memory cli_rejects_plate_beyond_memory
   cli_rejects_modes_of_a_flow cli_rejects_out_below_a_file
   cli_stops_unconverged_mesh_motion PROPERTIES LABELS unit ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# 45 broken command lines and values as a new user types them: refused before
+# any work, naming the key or file, the value and what is allowed, nothing
+# written.
+add_test(NAME cli_rejects_bad_inputs
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/bad_inputs.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+set_tests_properties(cli_rejects_bad_inputs PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
 # The output folder: a user's files are never overwritten, an earlier run's
 # files do not stay beside the new ones, --out is checked before any work.
