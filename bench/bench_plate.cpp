@@ -73,7 +73,8 @@ int main(int argc, char** argv)
               m.omega * g.length * g.length
               * std::sqrt(g.density * g.thickness / p.flexural_rigidity()));
 
-      Vec u0 = p.create_vector(), v0 = p.create_vector(), f = p.create_vector();
+      const petsc::OwnedVec u0 = p.create_vector(), v0 = p.create_vector(),
+                            f = p.create_vector();
       p.pressure_load([](plate::Point) { return 1.0; }, f);
       time::Newmark nm(p.mass(), p.damping(), p.stiffness());
       nm.initialize(u0, v0, f);
@@ -89,9 +90,6 @@ int main(int argc, char** argv)
         per.push_back(since(t0));
       }
       t_step.push_back(median(per));
-      VecDestroy(&u0);
-      VecDestroy(&v0);
-      VecDestroy(&f);
     }
     std::printf("| %d | %d | %.3f | %.3f | %.4f | %.1f |", n, (n + 1) * (n + 3),
                 1e3 * median(t_asm), 1e3 * median(t_lu), 1e3 * median(t_step),

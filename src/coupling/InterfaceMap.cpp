@@ -60,10 +60,7 @@ Eigen::VectorXd gather_all(Vec v)
   for (int r = 1; r < size; ++r)
     offsets[r] = offsets[r - 1] + counts[r - 1];
   Eigen::VectorXd all(n);
-  const PetscScalar* a;
-  LCEFSI_PETSC_CHECK(VecGetArrayRead(v, &a));
-  std::vector<double> local(a, a + n_local);
-  LCEFSI_PETSC_CHECK(VecRestoreArrayRead(v, &a));
+  const std::vector<double> local = petsc::local_values(v);
   MPI_Allgatherv(local.data(), mine, MPI_DOUBLE, all.data(), counts.data(),
                  offsets.data(), MPI_DOUBLE, comm);
   return all;
@@ -135,18 +132,8 @@ InterfaceMap::InterfaceMap(const plate::Plate& plate,
     }
   _hn = build(plate, at_nodes);
   _hf = build(plate, at_faces);
-  LCEFSI_PETSC_CHECK(MatCreateVecs(_hn, nullptr, &_node_vec));
-  LCEFSI_PETSC_CHECK(MatCreateVecs(_hf, nullptr, &_face_vec));
-}
-
-InterfaceMap::~InterfaceMap()
-{
-  for (Mat* m : {&_hn, &_hf})
-    if (*m)
-      MatDestroy(m);
-  for (Vec* v : {&_node_vec, &_face_vec})
-    if (*v)
-      VecDestroy(v);
+  LCEFSI_PETSC_CHECK(MatCreateVecs(_hn, nullptr, _node_vec.out()));
+  LCEFSI_PETSC_CHECK(MatCreateVecs(_hf, nullptr, _face_vec.out()));
 }
 
 std::array<double, 2> InterfaceMap::film_point(const fluid::Vec3& x) const
@@ -156,13 +143,14 @@ std::array<double, 2> InterfaceMap::film_point(const fluid::Vec3& x) const
   return {x[a1] - _s.origin[a1], x[a2] - _s.origin[a2]};
 }
 
-Mat InterfaceMap::build(const plate::Plate& plate,
-                        const std::vector<std::array<double, 2>>& at) const
+petsc::OwnedMat
+InterfaceMap::build(const plate::Plate& plate,
+                    const std::vector<std::array<double, 2>>& at) const
 {
   if (!_s.span)
     return plate.evaluation_matrix(at);
   // the mean over the width: sum_q w_q H(x, y_q)
-  Mat h = nullptr;
+  petsc::OwnedMat h;
   std::vector<std::array<double, 2>> rule;
   for (int part = 0; part < width_parts; ++part)
     for (const auto& [y, weight] : gauss_legendre(2))
@@ -172,15 +160,14 @@ Mat InterfaceMap::build(const plate::Plate& plate,
     std::vector<std::array<double, 2>> pts = at;
     for (auto& p : pts)
       p[1] = y * _width;
-    Mat e = plate.evaluation_matrix(pts);
+    petsc::OwnedMat e = plate.evaluation_matrix(pts);
     if (!h)
     {
-      h = e;
+      h = std::move(e);
       LCEFSI_PETSC_CHECK(MatScale(h, weight));
       continue;
     }
     LCEFSI_PETSC_CHECK(MatAXPY(h, weight, e, DIFFERENT_NONZERO_PATTERN));
-    LCEFSI_PETSC_CHECK(MatDestroy(&e));
   }
   return h;
 }
@@ -218,11 +205,11 @@ void InterfaceMap::plate_load(const Eigen::VectorXd& face_forces, Vec f) const
                _n_faces);
   PetscInt lo, hi;
   LCEFSI_PETSC_CHECK(VecGetOwnershipRange(_face_vec, &lo, &hi));
-  PetscScalar* a;
-  LCEFSI_PETSC_CHECK(VecGetArray(_face_vec, &a));
-  for (PetscInt r = lo; r < hi; ++r)
-    a[r - lo] = face_forces[r];
-  LCEFSI_PETSC_CHECK(VecRestoreArray(_face_vec, &a));
+  {
+    const petsc::VecArray a(_face_vec);
+    for (PetscInt r = lo; r < hi; ++r)
+      a[r - lo] = face_forces[r];
+  }
   LCEFSI_PETSC_CHECK(MatMultTranspose(_hf, _face_vec, f));
 }
 

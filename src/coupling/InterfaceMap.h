@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/petsc_handle.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/Grid.h"
 
@@ -81,7 +82,6 @@ public:
   /// @throws lcefsi::Error naming the node or face that lies off the film
   InterfaceMap(const plate::Plate& plate, const InterfaceSurface& surface,
                const fluid::NodeFunction& nodes);
-  ~InterfaceMap();
   InterfaceMap(const InterfaceMap&) = delete;
   InterfaceMap& operator=(const InterfaceMap&) = delete;
 
@@ -129,7 +129,7 @@ public:
 private:
   /// H with rows at `stations` (film frame), each the mean over the width
   /// points in 2-D
-  Mat build(const plate::Plate& plate,
+  petsc::OwnedMat build(const plate::Plate& plate,
             const std::vector<std::array<double, 2>>& stations) const;
   /// The film-frame point of a fluid point
   std::array<double, 2> film_point(const fluid::Vec3& x) const;
@@ -138,8 +138,8 @@ private:
   double _width = 0.0;
   std::int64_t _n_nodes = 0, _n_faces = 0;
   std::array<std::int64_t, 2> _rows{}; ///< node rows per transverse direction
-  Mat _hn = nullptr, _hf = nullptr;
-  Vec _node_vec = nullptr, _face_vec = nullptr;
+  petsc::OwnedMat _hn, _hf;
+  petsc::OwnedVec _node_vec, _face_vec;
 };
 
 } // namespace lcefsi::coupling

@@ -73,7 +73,8 @@ time::NewmarkParameters newmark_parameters(const Scene& s)
 }
 
 PointProbe::PointProbe(const plate::Plate& plate, plate::Point point)
-    : _h(plate.evaluation_matrix(std::array<plate::Point, 1>{point}), false),
+    : _h(plate.evaluation_matrix(std::array<plate::Point, 1>{point}).release(),
+         false),
       _value(
           [this]
           {

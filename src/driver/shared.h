@@ -63,10 +63,10 @@ double static_tip(const plate::Plate& p, Vec f, plate::Point tip);
 void film_statistics(const Scene& scene, const photo::LightSchedule& light,
                      const Probes& probes, RunResult& r);
 
-/// A PETSc vector the caller owns, destroyed with it
-inline dolfinx::la::petsc::Vector wrap(Vec v)
+/// A PETSc vector the caller owns, as DOLFINx's owning vector
+inline dolfinx::la::petsc::Vector wrap(petsc::OwnedVec v)
 {
-  return dolfinx::la::petsc::Vector(v, false);
+  return dolfinx::la::petsc::Vector(v.release(), false);
 }
 
 /// @return a^T b

@@ -66,8 +66,8 @@ FluidSolver::FluidSolver(std::shared_ptr<Grid> grid, const FluidParameters& p)
     }
   }
   build_bodies();
-  LCEFSI_PETSC_CHECK(DMCreateGlobalVector(_grid->cell_dm(), &_q));
-  LCEFSI_PETSC_CHECK(DMCreateLocalVector(_grid->cell_dm(), &_q_local));
+  LCEFSI_PETSC_CHECK(DMCreateGlobalVector(_grid->cell_dm(), _q.out()));
+  LCEFSI_PETSC_CHECK(DMCreateLocalVector(_grid->cell_dm(), _q_local.out()));
   // ghosts nothing fills (a skipped direction's) stay NaN, so that a stencil
   // reading one fails at once instead of using a stale value
   LCEFSI_PETSC_CHECK(
@@ -97,13 +97,7 @@ FluidSolver::FluidSolver(std::shared_ptr<Grid> grid, const FluidParameters& p)
   }
 }
 
-FluidSolver::~FluidSolver()
-{
-  if (_q)
-    VecDestroy(&_q);
-  if (_q_local)
-    VecDestroy(&_q_local);
-}
+FluidSolver::~FluidSolver() = default;
 
 void FluidSolver::set_uniform(double pressure, const Vec3& u)
 {
@@ -248,31 +242,19 @@ void FluidSolver::load(archive::Reader& r)
 std::vector<double> FluidSolver::gather() const
 {
   DM dm = _grid->cell_dm();
-  Vec natural, zero;
-  VecScatter scatter;
-  LCEFSI_PETSC_CHECK(DMDACreateNaturalVector(dm, &natural));
+  petsc::OwnedVec natural, zero;
+  petsc::OwnedScatter scatter;
+  LCEFSI_PETSC_CHECK(DMDACreateNaturalVector(dm, natural.out()));
   LCEFSI_PETSC_CHECK(DMDAGlobalToNaturalBegin(dm, _q, INSERT_VALUES, natural));
   LCEFSI_PETSC_CHECK(DMDAGlobalToNaturalEnd(dm, _q, INSERT_VALUES, natural));
-  LCEFSI_PETSC_CHECK(VecScatterCreateToZero(natural, &scatter, &zero));
+  LCEFSI_PETSC_CHECK(VecScatterCreateToZero(natural, scatter.out(), zero.out()));
   LCEFSI_PETSC_CHECK(
       VecScatterBegin(scatter, natural, zero, INSERT_VALUES, SCATTER_FORWARD));
   LCEFSI_PETSC_CHECK(
       VecScatterEnd(scatter, natural, zero, INSERT_VALUES, SCATTER_FORWARD));
-  std::vector<double> out;
-  PetscInt n;
-  LCEFSI_PETSC_CHECK(VecGetLocalSize(zero, &n));
-  if (n > 0)
-  {
-    const PetscScalar* a;
-    LCEFSI_PETSC_CHECK(VecGetArrayRead(zero, &a));
-    out.assign(a, a + n);
-    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(zero, &a));
-    for (std::size_t c = 0; c < out.size(); c += 4)
-      out[c] *= _p.density;
-  }
-  VecScatterDestroy(&scatter);
-  VecDestroy(&zero);
-  VecDestroy(&natural);
+  std::vector<double> out = petsc::local_values(zero);
+  for (std::size_t c = 0; c < out.size(); c += 4)
+    out[c] *= _p.density;
   return out;
 }
 

@@ -638,7 +638,7 @@ private:
   FluidParameters _p;
   double _nu;
   std::array<bool, 3> _skip{};
-  Vec _q = nullptr, _q_local = nullptr;
+  petsc::OwnedVec _q, _q_local;
   const PetscScalar* _ql = nullptr; ///< local array during an iteration
   std::vector<double> _r, _dtau, _x1, _x2, _dq;
   std::vector<double> _source; ///< V s per owned cell, empty if none

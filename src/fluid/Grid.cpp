@@ -174,7 +174,7 @@ Grid::Grid(MPI_Comm comm, std::array<std::int32_t, 3> n_cells,
   LCEFSI_PETSC_CHECK(DMDACreate3d(
       comm, bt(0), bt(1), bt(2), DMDA_STENCIL_BOX, n_cells[0], n_cells[1],
       n_cells[2], procs[0], procs[1], procs[2], 4, stencil_width, own[0].data(),
-      own[1].data(), own[2].data(), &_cell_dm));
+      own[1].data(), own[2].data(), _cell_dm.out()));
   LCEFSI_PETSC_CHECK(DMSetUp(_cell_dm));
   PetscInt xs, ys, zs, xm, ym, zm, gxs, gys, gzs, gxm, gym, gzm;
   LCEFSI_PETSC_CHECK(DMDAGetCorners(_cell_dm, &xs, &ys, &zs, &xm, &ym, &zm));
@@ -252,11 +252,7 @@ NodeFunction Grid::coarse_nodes(const NodeFunction& fine,
   };
 }
 
-Grid::~Grid()
-{
-  if (_cell_dm)
-    DMDestroy(&_cell_dm);
-}
+Grid::~Grid() = default;
 
 void Grid::load_nodes(const NodeFunction& node)
 {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mpi.h>
 #include <petscdm.h>
+#include "common/petsc_handle.h"
 #include <string>
 #include <vector>
 
@@ -232,7 +233,7 @@ private:
   std::array<std::int32_t, 3> _n;
   std::array<bool, 3> _periodic;
   std::array<std::vector<PetscInt>, 3> _own;
-  DM _cell_dm = nullptr;
+  petsc::OwnedDm _cell_dm;
   Box _owned, _ghosted;
   std::array<std::vector<Vec3>, 3> _face, _face_centre;
   std::vector<double> _volume;

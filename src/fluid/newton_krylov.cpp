@@ -26,13 +26,13 @@ using namespace detail;
 
 struct FluidSolver::KrylovWork
 {
-  Mat a = nullptr;
-  KSP ksp = nullptr;
-  Vec b = nullptr, x = nullptr;
+  petsc::OwnedMat a;
+  petsc::OwnedKsp ksp;
+  petsc::OwnedVec b, x;
   /// the state of the Newton step, kept while a product perturbs it
-  Vec q_save = nullptr;
+  petsc::OwnedVec q_save;
   /// the perturbed state's local (ghosted) copy; Q's stays in _q_local
-  Vec q_local = nullptr;
+  petsc::OwnedVec q_local;
   /// R(Q) and V / dtau per owned cell and equation
   std::vector<double> r_base, pseudo;
   double q_norm = 0.0;
@@ -77,14 +77,7 @@ struct FluidSolver::KrylovWork
 
 void FluidSolver::KrylovWorkDeleter::operator()(KrylovWork* w) const
 {
-  if (w->ksp)
-    KSPDestroy(&w->ksp);
-  if (w->a)
-    MatDestroy(&w->a);
-  for (Vec* v : {&w->b, &w->x, &w->q_save, &w->q_local})
-    if (*v)
-      VecDestroy(v);
-  delete w;
+  delete w; // its handles destroy the PETSc objects
 }
 
 void FluidSolver::jacobian_times(KrylovWork& w, Vec v, Vec y)
@@ -148,18 +141,18 @@ double FluidSolver::newton_krylov_update(double growth)
     w.solver = this;
     const MPI_Comm comm = _grid->comm();
     const auto n = static_cast<PetscInt>(_r.size());
-    LCEFSI_PETSC_CHECK(VecDuplicate(_q, &w.b));
-    LCEFSI_PETSC_CHECK(VecDuplicate(_q, &w.x));
-    LCEFSI_PETSC_CHECK(VecDuplicate(_q, &w.q_save));
-    LCEFSI_PETSC_CHECK(VecDuplicate(_q_local, &w.q_local));
+    LCEFSI_PETSC_CHECK(VecDuplicate(_q, w.b.out()));
+    LCEFSI_PETSC_CHECK(VecDuplicate(_q, w.x.out()));
+    LCEFSI_PETSC_CHECK(VecDuplicate(_q, w.q_save.out()));
+    LCEFSI_PETSC_CHECK(VecDuplicate(_q_local, w.q_local.out()));
     // ghosts that nothing fills must fail loudly, as in _q_local
     LCEFSI_PETSC_CHECK(
         VecSet(w.q_local, std::numeric_limits<double>::quiet_NaN()));
     LCEFSI_PETSC_CHECK(
-        MatCreateShell(comm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, &w, &w.a));
+        MatCreateShell(comm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, &w, w.a.out()));
     LCEFSI_PETSC_CHECK(MatShellSetOperation(
         w.a, MATOP_MULT, reinterpret_cast<void (*)(void)>(&KrylovWork::mult)));
-    LCEFSI_PETSC_CHECK(KSPCreate(comm, &w.ksp));
+    LCEFSI_PETSC_CHECK(KSPCreate(comm, w.ksp.out()));
     LCEFSI_PETSC_CHECK(KSPSetOptionsPrefix(w.ksp, "fluid_nk_"));
     LCEFSI_PETSC_CHECK(KSPSetType(w.ksp, KSPGMRES));
     LCEFSI_PETSC_CHECK(KSPSetOperators(w.ksp, w.a, w.a));

@@ -179,12 +179,12 @@ std::vector<std::int32_t> free_facets(const df::mesh::Mesh& mesh,
   return out;
 }
 
-Mat assemble(
+petsc::OwnedMat assemble(
     const df::fem::Form<T>& a,
     const std::vector<std::shared_ptr<const df::fem::DirichletBC<T>>>& bcs,
     T diagonal)
 {
-  Mat A = df::fem::petsc::create_matrix(a);
+  petsc::OwnedMat A(df::fem::petsc::create_matrix(a));
   LCEFSI_PETSC_CHECK(MatZeroEntries(A));
   df::fem::assemble_matrix(df::la::petsc::Matrix::set_block_fn(A, ADD_VALUES),
                            a, bcs);
@@ -215,18 +215,8 @@ struct FePlate::Impl
   std::shared_ptr<df::mesh::MeshTags<int>> tags;
   std::shared_ptr<df::fem::DirichletBC<T>> bc;
   std::shared_ptr<df::fem::Form<T>> a, m, L_moment, L_pressure;
-  Mat K = nullptr, M = nullptr, Q = nullptr;
+  petsc::OwnedMat K, M, Q;
   std::unique_ptr<df::geometry::BoundingBoxTree> tree;
-
-  ~Impl()
-  {
-    if (K)
-      MatDestroy(&K);
-    if (M)
-      MatDestroy(&M);
-    if (Q)
-      MatDestroy(&Q);
-  }
 
   std::shared_ptr<df::fem::Form<T>> form(const ufcx_form* f, int arity) const
   {
@@ -370,29 +360,25 @@ FePlate::FePlate(MPI_Comm comm, const PlateGeometry& g, const FilmMesh& fm,
 
   // clamped rows: M_bc = the largest M_ii, K_bc = 1e3 max(K_ii / M_ii) M_bc
   {
-    Vec dk, dm;
-    LCEFSI_PETSC_CHECK(MatCreateVecs(I.K, &dk, nullptr));
-    LCEFSI_PETSC_CHECK(VecDuplicate(dk, &dm));
+    petsc::OwnedVec dk, dm;
+    LCEFSI_PETSC_CHECK(MatCreateVecs(I.K, dk.out(), nullptr));
+    LCEFSI_PETSC_CHECK(VecDuplicate(dk, dm.out()));
     LCEFSI_PETSC_CHECK(MatGetDiagonal(I.K, dk));
     LCEFSI_PETSC_CHECK(MatGetDiagonal(I.M, dm));
     const auto [bc_dofs, bc_owned] = I.bc->dof_indices();
     std::vector<std::uint8_t> is_bc(I.owned(), 0);
     for (std::int32_t i = 0; i < bc_owned; ++i)
       is_bc[bc_dofs[i]] = 1;
-    const PetscScalar *k, *mm;
-    LCEFSI_PETSC_CHECK(VecGetArrayRead(dk, &k));
-    LCEFSI_PETSC_CHECK(VecGetArrayRead(dm, &mm));
     double local[2] = {0.0, 0.0};
-    for (std::int32_t i = 0; i < I.owned(); ++i)
-      if (!is_bc[i])
-      {
-        local[0] = std::max(local[0], k[i] / mm[i]);
-        local[1] = std::max(local[1], mm[i]);
-      }
-    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(dk, &k));
-    LCEFSI_PETSC_CHECK(VecRestoreArrayRead(dm, &mm));
-    VecDestroy(&dk);
-    VecDestroy(&dm);
+    {
+      const petsc::VecArrayRead k(dk), mm(dm);
+      for (std::int32_t i = 0; i < I.owned(); ++i)
+        if (!is_bc[i])
+        {
+          local[0] = std::max(local[0], k[i] / mm[i]);
+          local[1] = std::max(local[1], mm[i]);
+        }
+    }
     double global[2];
     MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, comm);
     const double m_bc = global[1], k_bc = 1e3 * global[0] * m_bc;
@@ -403,7 +389,7 @@ FePlate::FePlate(MPI_Comm comm, const PlateGeometry& g, const FilmMesh& fm,
       LCEFSI_PETSC_CHECK(MatSetValue(I.K, row, row, k_bc, INSERT_VALUES));
       LCEFSI_PETSC_CHECK(MatSetValue(I.M, row, row, m_bc, INSERT_VALUES));
     }
-    for (Mat A : {I.K, I.M})
+    for (Mat A : {I.K.get(), I.M.get()})
     {
       LCEFSI_PETSC_CHECK(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
       LCEFSI_PETSC_CHECK(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
@@ -411,7 +397,7 @@ FePlate::FePlate(MPI_Comm comm, const PlateGeometry& g, const FilmMesh& fm,
   }
   if (g.damping > 0.0)
   {
-    LCEFSI_PETSC_CHECK(MatDuplicate(I.K, MAT_COPY_VALUES, &I.Q));
+    LCEFSI_PETSC_CHECK(MatDuplicate(I.K, MAT_COPY_VALUES, I.Q.out()));
     LCEFSI_PETSC_CHECK(MatScale(I.Q, g.damping));
   }
   const int tdim = I.mesh->topology().dim();
@@ -447,10 +433,10 @@ Mat FePlate::damping() const
   return _impl->Q;
 }
 
-Vec FePlate::create_vector() const
+petsc::OwnedVec FePlate::create_vector() const
 {
-  Vec v;
-  LCEFSI_PETSC_CHECK(MatCreateVecs(_impl->K, &v, nullptr));
+  petsc::OwnedVec v;
+  LCEFSI_PETSC_CHECK(MatCreateVecs(_impl->K, v.out(), nullptr));
   LCEFSI_PETSC_CHECK(VecSet(v, 0.0));
   return v;
 }
@@ -481,12 +467,12 @@ void FePlate::pressure_load(const std::function<double(Point)>& pressure,
   _impl->load(*_impl->L_pressure, f);
 }
 
-Mat FePlate::evaluation_matrix(std::span<const Point> points) const
+petsc::OwnedMat FePlate::evaluation_matrix(std::span<const Point> points) const
 {
   auto& I = *_impl;
   const std::vector<std::int32_t> cell = I.locate(points);
-  Mat h;
-  LCEFSI_PETSC_CHECK(MatCreate(I.comm, &h));
+  petsc::OwnedMat h;
+  LCEFSI_PETSC_CHECK(MatCreate(I.comm, h.out()));
   LCEFSI_PETSC_CHECK(MatSetSizes(h, PETSC_DECIDE, I.owned(),
                                  static_cast<PetscInt>(points.size()), size()));
   LCEFSI_PETSC_CHECK(MatSetType(h, MATAIJ));
@@ -626,20 +612,8 @@ std::vector<double> hhj_frequencies(MPI_Comm comm, const PlateGeometry& g,
   const auto m = df::fem::create_form<T>(
       *(degree == 1 ? form_plate_hhj1_m : form_plate_hhj2_m), {W, W}, none, c,
       {});
-  Mat K = assemble(a, bcs, 1.0), M = assemble(m, bcs, 0.0);
-  std::vector<double> lambda;
-  try
-  {
-    lambda = lowest_eigenvalues(K, M, n_modes, true);
-  }
-  catch (...)
-  {
-    MatDestroy(&K);
-    MatDestroy(&M);
-    throw;
-  }
-  MatDestroy(&K);
-  MatDestroy(&M);
+  const petsc::OwnedMat K = assemble(a, bcs, 1.0), M = assemble(m, bcs, 0.0);
+  const std::vector<double> lambda = lowest_eigenvalues(K, M, n_modes, true);
   std::vector<double> omega;
   for (std::size_t i = 0; i < lambda.size(); ++i)
     omega.push_back(angular_frequency(lambda[i], static_cast<int>(i),

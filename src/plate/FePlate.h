@@ -65,7 +65,7 @@ public:
   Mat mass() const override;
   Mat stiffness() const override;
   Mat damping() const override;
-  Vec create_vector() const override;
+  petsc::OwnedVec create_vector() const override;
   void photo_moment_load(std::array<double, 3> moment, Vec f) const override;
   void pressure_load(const std::function<double(Point)>& pressure,
                      Vec f) const override;
@@ -73,7 +73,8 @@ public:
   /// lowest rank whose owned cells hold the point (a point on a cell edge
   /// takes that rank's cell: w is continuous)
   /// @throws lcefsi::Error naming the first point outside the film
-  Mat evaluation_matrix(std::span<const Point> points) const override;
+  petsc::OwnedMat
+  evaluation_matrix(std::span<const Point> points) const override;
   double evaluate(Vec w, Point p) const override;
   std::array<double, 2> extent() const override;
   std::vector<Point> tip_points() const override;

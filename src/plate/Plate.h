@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/petsc_handle.h"
+
 #include <array>
 #include <functional>
 #include <mpi.h>
@@ -44,8 +46,8 @@ public:
   /// @return Damping matrix Q [N s/m], or nullptr when undamped
   virtual Mat damping() const = 0;
 
-  /// @return A new zero vector of the plate's layout; the caller destroys it
-  virtual Vec create_vector() const = 0;
+  /// @return A new zero vector of the plate's layout, owned by the caller
+  virtual petsc::OwnedVec create_vector() const = 0;
 
   /// @brief Load vector of a uniform photo-moment field, f = -int M_ph :
   /// grad grad phi dA.
@@ -64,8 +66,9 @@ public:
   /// @brief H: w at the given mid-surface points, w(points) = H w. The
   /// columns of clamped unknowns are zero, so H^T F is a load vector like
   /// the others (point forces F at the points).
-  /// @return A new (n_points x size) matrix; the caller destroys it
-  virtual Mat evaluation_matrix(std::span<const Point> points) const = 0;
+  /// @return A new (n_points x size) matrix, owned by the caller
+  virtual petsc::OwnedMat
+  evaluation_matrix(std::span<const Point> points) const = 0;
 
   /// @return w(x, y) [m] of a plate vector w
   virtual double evaluate(Vec w, Point p) const = 0;

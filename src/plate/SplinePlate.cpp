@@ -133,10 +133,10 @@ double SplinePlate::flexural_rigidity() const
          / (12.0 * (1.0 - nu * nu));
 }
 
-Vec SplinePlate::create_vector() const
+petsc::OwnedVec SplinePlate::create_vector() const
 {
-  Vec v;
-  LCEFSI_PETSC_CHECK(VecCreateSeq(PETSC_COMM_SELF, size(), &v));
+  petsc::OwnedVec v;
+  LCEFSI_PETSC_CHECK(VecCreateSeq(PETSC_COMM_SELF, size(), v.out()));
   LCEFSI_PETSC_CHECK(VecSet(v, 0.0));
   return v;
 }
@@ -187,11 +187,12 @@ void SplinePlate::pressure_load(const std::function<double(Point)>& pressure,
   LCEFSI_PETSC_CHECK(VecRestoreArray(f, &a));
 }
 
-Mat SplinePlate::evaluation_matrix(std::span<const Point> points) const
+petsc::OwnedMat
+SplinePlate::evaluation_matrix(std::span<const Point> points) const
 {
-  Mat h;
-  LCEFSI_PETSC_CHECK(
-      MatCreateSeqAIJ(PETSC_COMM_SELF, points.size(), size(), 16, nullptr, &h));
+  petsc::OwnedMat h;
+  LCEFSI_PETSC_CHECK(MatCreateSeqAIJ(PETSC_COMM_SELF, points.size(), size(), 16,
+                                     nullptr, h.out()));
   std::vector<PetscInt> cols;
   std::vector<PetscScalar> vals;
   for (std::size_t r = 0; r < points.size(); ++r)

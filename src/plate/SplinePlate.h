@@ -57,11 +57,12 @@ public:
   Mat mass() const override { return _mass.mat(); }
   Mat stiffness() const override { return _stiffness.mat(); }
   Mat damping() const override { return _damping ? _damping->mat() : nullptr; }
-  Vec create_vector() const override;
+  petsc::OwnedVec create_vector() const override;
   void photo_moment_load(std::array<double, 3> moment, Vec f) const override;
   void pressure_load(const std::function<double(Point)>& pressure,
                      Vec f) const override;
-  Mat evaluation_matrix(std::span<const Point> points) const override;
+  petsc::OwnedMat
+  evaluation_matrix(std::span<const Point> points) const override;
   double evaluate(Vec w, Point p) const override;
   std::array<double, 2> extent() const override
   {

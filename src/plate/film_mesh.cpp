@@ -54,6 +54,15 @@ std::string what(const std::exception_ptr& e)
   }
 }
 
+/// Clears gmsh's current model when it goes, on an error too.
+struct ClearedModel
+{
+  ClearedModel() = default;
+  ClearedModel(const ClearedModel&) = delete;
+  ClearedModel& operator=(const ClearedModel&) = delete;
+  ~ClearedModel() { gmsh::clear(); }
+};
+
 /// The 2-D cells and their nodes of gmsh's current model.
 FilmMesh extract(const std::string& source)
 {
@@ -205,6 +214,7 @@ FilmMesh generate_film_mesh(const FilmShape& s, const FilmMeshOptions& o,
                  o.grading);
   }
   start_gmsh();
+  const ClearedModel cleared;
   gmsh::model::add("film");
   namespace geo = gmsh::model::geo;
   const double h = std::min(s.length / nx, s.width / ny);
@@ -259,7 +269,6 @@ FilmMesh generate_film_mesh(const FilmShape& s, const FilmMeshOptions& o,
     gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
     gmsh::write(out->string());
   }
-  gmsh::clear();
   return m;
 }
 
@@ -269,6 +278,8 @@ FilmMesh read_film_mesh(const std::filesystem::path& file)
                "{}: no such mesh file; allowed: an existing gmsh .msh file",
                file.string());
   start_gmsh();
+  const ClearedModel cleared;
+  // gmsh throws what it likes: any of it becomes the user's message
   std::exception_ptr failure;
   try
   {
@@ -279,24 +290,10 @@ FilmMesh read_film_mesh(const std::filesystem::path& file)
     failure = std::current_exception();
   }
   if (failure)
-  {
-    gmsh::clear();
     throw Error(fmt::format("{}: gmsh cannot read it ({}); allowed: a gmsh "
                             ".msh file",
                             file.string(), what(failure)));
-  }
-  FilmMesh m;
-  try
-  {
-    m = extract(file.string());
-  }
-  catch (...)
-  {
-    gmsh::clear();
-    throw;
-  }
-  gmsh::clear();
-  return m;
+  return extract(file.string());
 }
 
 } // namespace lcefsi::plate

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include "plate/modes.h"
 #include "common/error.h"
-#include "common/petsc.h"
+#include "common/petsc_handle.h"
 #include "common/solver.h"
 
 #include <algorithm>
@@ -15,18 +15,20 @@ namespace lcefsi::plate
 
 namespace
 {
+using OwnedEps = petsc::Handle<EPS, EPSDestroy>;
+
 /// SLEPc for the n lowest eigenpairs of K x = lambda M x (M semi-definite):
 /// shift-and-invert about 0 with a direct factorisation, MUMPS (pivoting)
-/// for a saddle-point K. The caller destroys the returned EPS.
+/// for a saddle-point K.
 /// @throws lcefsi::Divergence when fewer than n converge
-EPS solve_lowest(Mat K, Mat M, int n, bool saddle_point,
+OwnedEps solve_lowest(Mat K, Mat M, int n, bool saddle_point,
                  const std::string& prefix)
 {
   MPI_Comm comm;
   LCEFSI_PETSC_CHECK(
       PetscObjectGetComm(reinterpret_cast<PetscObject>(K), &comm));
-  EPS eps;
-  LCEFSI_PETSC_CHECK(EPSCreate(comm, &eps));
+  OwnedEps eps;
+  LCEFSI_PETSC_CHECK(EPSCreate(comm, eps.out()));
   LCEFSI_PETSC_CHECK(EPSSetOperators(eps, K, M));
   LCEFSI_PETSC_CHECK(EPSSetProblemType(eps, EPS_GHEP));
   LCEFSI_PETSC_CHECK(EPSSetDimensions(eps, n, PETSC_DEFAULT, PETSC_DEFAULT));
@@ -53,12 +55,9 @@ EPS solve_lowest(Mat K, Mat M, int n, bool saddle_point,
   PetscInt n_conv = 0;
   LCEFSI_PETSC_CHECK(EPSGetConverged(eps, &n_conv));
   if (n_conv < n)
-  {
-    EPSDestroy(&eps);
     throw Divergence(fmt::format("eigenmodes: SLEPc (options prefix {}) "
                                  "converged {} of {} modes",
                                  prefix, n_conv, n));
-  }
   return eps;
 }
 } // namespace
@@ -81,7 +80,8 @@ double angular_frequency(double lambda, int index, const std::string& what)
 
 std::vector<double> lowest_eigenvalues(Mat K, Mat M, int n, bool saddle_point)
 {
-  EPS eps = solve_lowest(K, M, n, saddle_point, "plate_eigenvalues_");
+  const OwnedEps eps
+      = solve_lowest(K, M, n, saddle_point, "plate_eigenvalues_");
   PetscInt n_conv = 0;
   EPSGetConverged(eps, &n_conv);
   std::vector<double> lambda;
@@ -91,7 +91,6 @@ std::vector<double> lowest_eigenvalues(Mat K, Mat M, int n, bool saddle_point)
     LCEFSI_PETSC_CHECK(EPSGetEigenvalue(eps, i, &kr, &ki));
     lambda.push_back(PetscRealPart(kr));
   }
-  EPSDestroy(&eps);
   std::sort(lambda.begin(), lambda.end());
   lambda.resize(n);
   return lambda;
@@ -102,8 +101,8 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
   LCEFSI_CHECK(n_modes >= 1 && n_modes <= plate.size(),
                "natural_modes: asked for {} modes of a plate with {} unknowns",
                n_modes, plate.size());
-  EPS eps = solve_lowest(plate.stiffness(), plate.mass(), n_modes, false,
-                         "plate_modes_");
+  const OwnedEps eps = solve_lowest(plate.stiffness(), plate.mass(), n_modes,
+                                    false, "plate_modes_");
   PetscInt n_conv = 0;
   LCEFSI_PETSC_CHECK(EPSGetConverged(eps, &n_conv));
 
@@ -115,15 +114,14 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
   for (PetscInt i = 0; i < n_conv; ++i)
   {
     PetscScalar kr, ki;
-    Vec x = plate.create_vector();
+    petsc::OwnedVec x = plate.create_vector();
     LCEFSI_PETSC_CHECK(EPSGetEigenpair(eps, i, &kr, &ki, x, nullptr));
     // x^T M x = 1
-    Vec mx;
-    LCEFSI_PETSC_CHECK(VecDuplicate(x, &mx));
+    petsc::OwnedVec mx;
+    LCEFSI_PETSC_CHECK(VecDuplicate(x, mx.out()));
     LCEFSI_PETSC_CHECK(MatMult(mass, x, mx));
     PetscScalar xmx;
     LCEFSI_PETSC_CHECK(VecDot(x, mx, &xmx));
-    VecDestroy(&mx);
     if (!(PetscRealPart(xmx) > 0.0))
       throw Divergence(fmt::format(
           "eigenmodes: mode {} has x^T M x = {:.6e}: the mass matrix is not "
@@ -142,9 +140,8 @@ std::vector<Mode> natural_modes(const Plate& plate, int n_modes)
     const double omega
         = angular_frequency(PetscRealPart(kr), i, "eigenmodes of the plate");
     modes.push_back({omega, omega / (2.0 * std::numbers::pi),
-                     dolfinx::la::petsc::Vector(x, false)});
+                     dolfinx::la::petsc::Vector(x.release(), false)});
   }
-  EPSDestroy(&eps);
   std::sort(modes.begin(), modes.end(),
             [](const Mode& a, const Mode& b) { return a.omega < b.omega; });
   modes.erase(modes.begin() + n_modes, modes.end());

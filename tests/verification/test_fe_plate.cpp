@@ -88,15 +88,12 @@ std::vector<double> spline_om(const PlateGeometry& g, int n)
 /// All entries of a (distributed) vector, on every rank
 Eigen::VectorXd gathered(Vec v)
 {
-  VecScatter scatter;
-  Vec all;
-  VecScatterCreateToAll(v, &scatter, &all);
+  petsc::OwnedScatter scatter;
+  petsc::OwnedVec all;
+  VecScatterCreateToAll(v, scatter.out(), all.out());
   VecScatterBegin(scatter, v, all, INSERT_VALUES, SCATTER_FORWARD);
   VecScatterEnd(scatter, v, all, INSERT_VALUES, SCATTER_FORWARD);
-  const Eigen::VectorXd d = test::dense(all);
-  VecScatterDestroy(&scatter);
-  VecDestroy(&all);
-  return d;
+  return test::dense(all);
 }
 
 std::vector<double> column(const std::string& name)
@@ -229,7 +226,7 @@ TEST(PlateFe, UniformPhotoMomentBendsExactly)
     const FePlate p(MPI_COMM_WORLD, g,
                     film_mesh(MPI_COMM_WORLD, g, 10, cell, kind), {degree, 0.0},
                     "test mesh");
-    dolfinx::la::petsc::Vector f(p.create_vector(), false);
+    dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
     p.photo_moment_load({M, 0.0, 0.0}, f.vec());
     auto w = test::solve_static(p, f.vec());
     double worst = 0.0;
@@ -287,7 +284,7 @@ TEST(PlateFe, UniformPressureIsTheBeam)
   const double pr = 3.0, D = rigidity(g);
   const FePlate p(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 16), {3, 0.0},
                   "test mesh");
-  dolfinx::la::petsc::Vector f(p.create_vector(), false);
+  dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
   p.pressure_load([pr](Point) { return pr; }, f.vec());
   auto w = test::solve_static(p, f.vec());
   const double beam = pr * std::pow(g.length, 4) / (8 * D);
@@ -306,7 +303,7 @@ TEST(PlateFe, EvaluationMatrixMatchesEvaluate)
   const double M = 1e-3, D = rigidity(g);
   const FePlate p(MPI_COMM_WORLD, g, film_mesh(MPI_COMM_WORLD, g, 10), {2, 0.0},
                   "test mesh");
-  dolfinx::la::petsc::Vector f(p.create_vector(), false);
+  dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
   p.photo_moment_load({M, 0.0, 0.0}, f.vec());
   auto w = test::solve_static(p, f.vec());
   std::vector<Point> pts;
@@ -314,9 +311,9 @@ TEST(PlateFe, EvaluationMatrixMatchesEvaluate)
     for (int j = 0; j <= 4; ++j)
       pts.push_back({g.length * i / 20.0, g.width * j / 4.0});
   pts.push_back({0.3173 * g.length, 0.6711 * g.width});
-  Mat H = p.evaluation_matrix(pts);
-  Vec hw;
-  MatCreateVecs(H, nullptr, &hw);
+  const petsc::OwnedMat H = p.evaluation_matrix(pts);
+  petsc::OwnedVec hw;
+  MatCreateVecs(H, nullptr, hw.out());
   MatMult(H, w.vec(), hw);
   const Eigen::VectorXd v = gathered(hw);
   const double tip = M * g.length * g.length / (2 * D);
@@ -332,14 +329,11 @@ TEST(PlateFe, EvaluationMatrixMatchesEvaluate)
               worst / tip, worst_eval / tip);
   EXPECT_LT(worst / tip, 1e-8);
   EXPECT_LT(worst_eval / tip, 1e-12);
-  VecDestroy(&hw);
-  MatDestroy(&H);
   // a point off the film is named
   const std::vector<Point> off = {{1.5 * g.length, 0.5 * g.width}};
   try
   {
-    Mat bad = p.evaluation_matrix(off);
-    MatDestroy(&bad);
+    const petsc::OwnedMat bad = p.evaluation_matrix(off);
     ADD_FAILURE() << "no error for a point off the film";
   }
   catch (const Error& e)

@@ -52,10 +52,9 @@ TEST(FilmVacuum, ResonantDriveMatchesHarmonicSolution)
       photo::profile_moments(s.film.thickness, s.light.absorption_depth,
                              s.light.surface_strain),
       0.0);
-  Vec fv = plate->create_vector();
+  const petsc::OwnedVec fv = plate->create_vector();
   plate->photo_moment_load(m.moment, fv);
   const Eigen::VectorXd F = s.light.amplitude * test::dense(fv);
-  VecDestroy(&fv);
   const Eigen::MatrixXd M = test::dense(plate->mass());
   const Eigen::MatrixXd K = test::dense(plate->stiffness());
   const Eigen::MatrixXd Q = test::dense(plate->damping());
@@ -66,9 +65,8 @@ TEST(FilmVacuum, ResonantDriveMatchesHarmonicSolution)
       = A.partialPivLu().solve(F.cast<std::complex<double>>());
   const plate::Point tip = {s.film.length, 0.5 * s.film.width};
   const std::vector<plate::Point> pts = {tip};
-  Mat H = plate->evaluation_matrix(pts);
-  const Eigen::RowVectorXd h = test::dense(H).row(0);
-  MatDestroy(&H);
+  const Eigen::RowVectorXd h
+      = test::dense(plate->evaluation_matrix(pts)).row(0);
   const std::complex<double> x_tip = h.cast<std::complex<double>>() * X;
   const double harmonic = std::abs(x_tip);
 

@@ -106,8 +106,8 @@ TEST_P(InterfaceMapTest, FluidVirtualWorkIsThePlates)
   Eigen::VectorXd force(map.faces());
   for (auto& x : force)
     x = u(gen);
-  dolfinx::la::petsc::Vector dw(plate->create_vector(), false);
-  dolfinx::la::petsc::Vector f(plate->create_vector(), false);
+  dolfinx::la::petsc::Vector dw(plate->create_vector().release(), false);
+  dolfinx::la::petsc::Vector f(plate->create_vector().release(), false);
   // a motion that is the same whatever the layout: w = sin of the row
   PetscInt lo, hi;
   VecGetOwnershipRange(dw.vec(), &lo, &hi);
@@ -132,7 +132,7 @@ TEST_P(InterfaceMapTest, UniformPressureLoadConvergesAtSecondOrder)
   const auto [fe, span] = GetParam();
   auto plate = make(fe);
   const double p = 2.0; // Pa
-  dolfinx::la::petsc::Vector exact(plate->create_vector(), false);
+  dolfinx::la::petsc::Vector exact(plate->create_vector().release(), false);
   plate->pressure_load([p](plate::Point) { return p; }, exact.vec());
   PetscReal norm_exact;
   VecNorm(exact.vec(), NORM_2, &norm_exact);
@@ -143,7 +143,7 @@ TEST_P(InterfaceMapTest, UniformPressureLoadConvergesAtSecondOrder)
     const coupling::InterfaceMap map(*plate, s.surface, s.nodes);
     const Eigen::VectorXd force
         = Eigen::VectorXd::Constant(map.faces(), p * s.dx * s.dy);
-    dolfinx::la::petsc::Vector f(plate->create_vector(), false);
+    dolfinx::la::petsc::Vector f(plate->create_vector().release(), false);
     map.plate_load(force, f.vec());
     VecAXPY(f.vec(), -1.0, exact.vec());
     PetscReal e;
@@ -167,7 +167,7 @@ TEST_P(InterfaceMapTest, NodeDisplacementsAreThePlatesDeflection)
 {
   const auto [fe, span] = GetParam();
   auto plate = make(fe);
-  dolfinx::la::petsc::Vector f(plate->create_vector(), false);
+  dolfinx::la::petsc::Vector f(plate->create_vector().release(), false);
   plate->pressure_load([](plate::Point) { return 1.0; }, f.vec());
   auto w = test::solve_static(*plate, f.vec());
   const GridSurface s = setup(16, span);

@@ -47,20 +47,20 @@ public:
   ShiftedPlate(const PlateGeometry& g, std::array<int, 2> n, double s)
       : _p(g, n)
   {
-    MatDuplicate(_p.stiffness(), MAT_COPY_VALUES, &_k);
+    MatDuplicate(_p.stiffness(), MAT_COPY_VALUES, _k.out());
     MatAXPY(_k, -s, _p.mass(), SUBSET_NONZERO_PATTERN);
   }
   ShiftedPlate(const ShiftedPlate&) = delete;
   ShiftedPlate& operator=(const ShiftedPlate&) = delete;
   ShiftedPlate(ShiftedPlate&&) = delete;
   ShiftedPlate& operator=(ShiftedPlate&&) = delete;
-  ~ShiftedPlate() override { MatDestroy(&_k); }
+  ~ShiftedPlate() override = default;
   MPI_Comm comm() const override { return _p.comm(); }
   std::int64_t size() const override { return _p.size(); }
   Mat mass() const override { return _p.mass(); }
   Mat stiffness() const override { return _k; }
   Mat damping() const override { return _p.damping(); }
-  Vec create_vector() const override { return _p.create_vector(); }
+  petsc::OwnedVec create_vector() const override { return _p.create_vector(); }
   void photo_moment_load(std::array<double, 3> m, Vec f) const override
   {
     _p.photo_moment_load(m, f);
@@ -70,7 +70,7 @@ public:
   {
     _p.pressure_load(p, f);
   }
-  Mat evaluation_matrix(std::span<const Point> x) const override
+  petsc::OwnedMat evaluation_matrix(std::span<const Point> x) const override
   {
     return _p.evaluation_matrix(x);
   }
@@ -79,7 +79,7 @@ public:
 
 private:
   SplinePlate _p;
-  Mat _k = nullptr;
+  petsc::OwnedMat _k;
 };
 
 } // namespace
@@ -204,7 +204,7 @@ TEST(PlateSpline, UniformPhotoMomentBendsExactly)
   PlateGeometry g{5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.0, 0.0};
   SplinePlate p(g, {8, 8});
   const double M = 2.5e-3; // N
-  dolfinx::la::petsc::Vector f(p.create_vector(), false);
+  dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
   p.photo_moment_load({M, 0.0, 0.0}, f.vec());
   auto w = test::solve_static(p, f.vec());
   const double D = p.flexural_rigidity();
@@ -237,7 +237,7 @@ TEST(PlateSpline, PhotoBentStripMatchesBeamTheory)
     PlateGeometry g{5e-3, 5e-3 / ratio, h, 1000.0, 2e9, nu, 0.0};
     SplinePlate p(g, {static_cast<int>(4 * ratio), 4});
     const auto r = photo::resultants({g.youngs_modulus, nu}, m, 0.0);
-    dolfinx::la::petsc::Vector f(p.create_vector(), false);
+    dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
     p.photo_moment_load(r.moment, f.vec());
     auto w = test::solve_static(p, f.vec());
     const double beam = -6.0 * m[1] * g.length * g.length / (h * h * h);
@@ -260,7 +260,7 @@ TEST(PlateSpline, PressureLoadAndEvaluationAreAdjoint)
   // quadrature of f = int phi dA (midpoint rule, error O(h^2)).
   PlateGeometry g{5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.33, 0.0};
   SplinePlate p(g, {8, 4});
-  dolfinx::la::petsc::Vector f(p.create_vector(), false);
+  dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
   p.pressure_load([](Point) { return 1.0; }, f.vec());
   // Midpoint rule over a fine grid of points with H: sum_k H_k dA -> f.
   const int nx = 400, ny = 80;
@@ -268,11 +268,11 @@ TEST(PlateSpline, PressureLoadAndEvaluationAreAdjoint)
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
       pts.push_back({(i + 0.5) * g.length / nx, (j + 0.5) * g.width / ny});
-  Mat H = p.evaluation_matrix(pts);
-  Vec ones, hf;
-  MatCreateVecs(H, nullptr, &ones);
+  const petsc::OwnedMat H = p.evaluation_matrix(pts);
+  petsc::OwnedVec ones, hf;
+  MatCreateVecs(H, nullptr, ones.out());
   VecSet(ones, g.length * g.width / (nx * ny));
-  VecDuplicate(f.vec(), &hf);
+  VecDuplicate(f.vec(), hf.out());
   MatMultTranspose(H, ones, hf);
   VecAXPY(hf, -1.0, f.vec());
   PetscReal diff, ref;
@@ -280,7 +280,4 @@ TEST(PlateSpline, PressureLoadAndEvaluationAreAdjoint)
   VecNorm(f.vec(), NORM_INFINITY, &ref);
   // midpoint rule error O(h^2) with h = L/400: ~1e-5 relative
   EXPECT_LT(diff / ref, 1e-4);
-  VecDestroy(&ones);
-  VecDestroy(&hf);
-  MatDestroy(&H);
 }
