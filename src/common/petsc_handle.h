@@ -39,8 +39,11 @@ public:
   Handle& operator=(const Handle&) = delete;
 
   /// The raw handle (still owned)
-  T get() const { return _h; }
-  operator T() const { return _h; }
+  T get() const& { return _h; }
+  operator T() const& { return _h; }
+  /// Not of a temporary: it would be destroyed at once (take release())
+  T get() && = delete;
+  operator T() && = delete;
   explicit operator bool() const { return _h != nullptr; }
   /// For a PETSc create call: the old object goes, the new one is owned,
   /// e.g. VecDuplicate(x, y.out())

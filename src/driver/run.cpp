@@ -504,6 +504,8 @@ FluidSetup fluid_setup(const Scene& s)
   bp.origin = sg.origin;
   bp.length = sg.length;
   bp.clustering = sg.clustering;
+  bp.focus = sg.focus;
+  bp.focus_clustering = sg.focus_clustering;
   std::array<bool, 3> periodic{};
   for (int d = 0; d < 3; ++d)
     periodic[d] = s.fluid.boundary[2 * d].type == FluidBoundaryType::Periodic;

@@ -20,17 +20,52 @@ double cluster(double s, double delta)
 }
 } // namespace
 
+std::int64_t focus_line(const BoxGridParameters& p, int d)
+{
+  return std::llround(p.cells[d] * (p.focus[d] - p.origin[d]) / p.length[d]);
+}
+
 NodeFunction box_nodes(const BoxGridParameters& p)
 {
-  return [p](std::int64_t i, std::int64_t j, std::int64_t k) -> Vec3
+  std::array<std::int64_t, 3> m{};
+  for (int d = 0; d < 3; ++d)
+    if (p.focus_clustering[d] > 0.0)
+    {
+      m[d] = focus_line(p, d);
+      LCEFSI_CHECK(m[d] >= 1 && m[d] < p.cells[d],
+                   "box grid: the focus {} m of direction {} lies on grid line "
+                   "{} of {}; allowed: inside the box, a cell or more from "
+                   "its faces",
+                   p.focus[d], d, m[d], p.cells[d]);
+    }
+  return [p, m](std::int64_t i, std::int64_t j, std::int64_t k) -> Vec3
   {
     const std::array<std::int64_t, 3> idx = {i, j, k};
     Vec3 x;
     for (int d = 0; d < 3; ++d)
+    {
+      const double delta = p.focus_clustering[d];
+      if (delta > 0.0)
+      {
+        // from the focus out to either face, finest at the focus
+        const bool below = idx[d] < m[d];
+        const double cells = below ? m[d] : p.cells[d] - m[d];
+        const double t = std::abs(static_cast<double>(idx[d] - m[d])) / cells;
+        const double l = below ? p.focus[d] - p.origin[d]
+                               : p.origin[d] + p.length[d] - p.focus[d];
+        const double h = 1.0 - std::tanh(delta * (1.0 - t)) / std::tanh(delta);
+        x[d] = below ? p.focus[d] - l * h : p.focus[d] + l * h;
+        if (idx[d] == 0)
+          x[d] = p.origin[d];
+        else if (idx[d] == p.cells[d])
+          x[d] = p.origin[d] + p.length[d];
+        continue;
+      }
       x[d] = p.origin[d]
              + p.length[d]
                    * cluster(static_cast<double>(idx[d]) / p.cells[d],
                              p.clustering[d]);
+    }
     return x;
   };
 }

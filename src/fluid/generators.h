@@ -20,7 +20,19 @@ struct BoxGridParameters
   /// larger = finer cells at the two ends (delta in x(s) = L/2 (1 +
   /// tanh(delta (2 s - 1)) / tanh(delta)))
   Vec3 clustering = {0.0, 0.0, 0.0};
+  /// A plane per direction [m] inside the box that the lines cluster
+  /// toward from both sides, where focus_clustering > 0 (it is grid line
+  /// round(cells (focus - origin) / length)); clustering must be 0 there
+  Vec3 focus = {0.0, 0.0, 0.0};
+  /// tanh clustering toward focus [-]: each side maps its cells by
+  /// x = focus +- l (1 - tanh(delta (1 - t)) / tanh(delta)), t in [0, 1]
+  /// from the focus out
+  Vec3 focus_clustering = {0.0, 0.0, 0.0};
 };
+
+/// @return The grid line of direction d that BoxGridParameters::focus
+/// lies on
+std::int64_t focus_line(const BoxGridParameters& p, int d);
 
 /// @return Node function of a (clustered) box
 NodeFunction box_nodes(const BoxGridParameters& p);

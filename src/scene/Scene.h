@@ -192,6 +192,12 @@ struct FluidGridParameters
   std::array<double, 3> length = {1.0, 0.1, 1.0};
   /// tanh clustering towards both ends per direction [-], 0 = uniform
   std::array<double, 3> clustering = {0.0, 0.0, 0.0};
+  /// box: a plane inside the box per direction [m] that the grid lines
+  /// cluster toward from both sides (where focus_clustering > 0); the plane
+  /// is a grid line
+  std::array<double, 3> focus = {0.0, 0.0, 0.0};
+  /// box: tanh clustering toward focus per direction [-], 0 = none
+  std::array<double, 3> focus_clustering = {0.0, 0.0, 0.0};
   /// perturbed_box: perturbation amplitude relative to the edge length [-]
   double perturbation = 0.05;
   /// o_grid: circle radius and outer radius [m] (centre at origin, span

@@ -397,6 +397,31 @@ void cross_checks(Draft& d, const std::string& where,
           where, s.fluid.grid.cells[0], s.fluid.grid.cells[1],
           s.fluid.grid.cells[2]));
   }
+  // clustering toward a plane inside the box
+  for (int dd = 0; dd < 3 && s.effects.fluid; ++dd)
+  {
+    const auto& g = s.fluid.grid;
+    if (!(g.focus_clustering[dd] > 0.0))
+      continue;
+    const char axis = "xyz"[dd];
+    if (g.type != FluidGridType::Box)
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.grid.focus_clustering' clusters along {}; allowed "
+          "only with fluid.grid.type = \"box\"",
+          where, axis));
+    if (g.clustering[dd] > 0.0)
+      errors.push_back(fmt::format(
+          "{}: keys 'fluid.grid.clustering' and 'fluid.grid.focus_clustering' "
+          "both cluster along {} ({} and {}); allowed: one of them",
+          where, axis, g.clustering[dd], g.focus_clustering[dd]));
+    const double line
+        = std::round(g.cells[dd] * (g.focus[dd] - g.origin[dd]) / g.length[dd]);
+    if (!(line >= 1 && line < g.cells[dd]))
+      errors.push_back(fmt::format(
+          "{}: key 'fluid.grid.focus' = {} m along {} is not inside the box "
+          "[{}, {}] m by a cell or more; allowed: a plane inside the box",
+          where, g.focus[dd], axis, g.origin[dd], g.origin[dd] + g.length[dd]));
+  }
   if (s.fluid.grid.type == FluidGridType::OGrid)
   {
     const auto& g = s.fluid.grid;

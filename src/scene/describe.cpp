@@ -148,6 +148,7 @@ std::string describe_coupling(const Scene& scene)
         two_d ? "stations along its length (2-D: width means)" : "nodes",
         nx * ny,
         g.clustering == std::array<double, 3>{0.0, 0.0, 0.0}
+                && g.focus_clustering == std::array<double, 3>{0.0, 0.0, 0.0}
             ? ""
             : " (uniform-grid estimate)",
         unknowns,

@@ -299,6 +299,17 @@ std::vector<KeySpec> make_specs()
   k.push_back(real3_key("fluid.grid.clustering",
                         LCEFSI_REF(fluid.grid.clustering), "", non_negative,
                         "tanh clustering to both ends, 0 = uniform"));
+  k.push_back(real3_key("fluid.grid.focus", LCEFSI_REF(fluid.grid.focus), "m",
+                        any_real,
+                        "box: the plane per direction that grid lines "
+                        "cluster toward (where focus_clustering > 0); it is a "
+                        "grid line, e.g. the film's plane"));
+  k.push_back(real3_key(
+      "fluid.grid.focus_clustering", LCEFSI_REF(fluid.grid.focus_clustering),
+      "", non_negative,
+      "box: tanh clustering toward fluid.grid.focus from both sides, 0 = "
+      "none; the finest spacing is about 4 delta exp(-2 delta) of the "
+      "uniform one"));
   k.push_back(real_key("fluid.grid.perturbation",
                        LCEFSI_REF(fluid.grid.perturbation), "",
                        Bounds{Bounds::Kind::Closed, 0.0, 0.2},

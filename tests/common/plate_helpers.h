@@ -22,7 +22,7 @@ inline double energy(const plate::Plate& p, Vec u, Vec v)
 /// Static solution K w = f of a plate, by the library's checked LU.
 inline dolfinx::la::petsc::Vector solve_static(const plate::Plate& p, Vec f)
 {
-  dolfinx::la::petsc::Vector w(p.create_vector(), false);
+  dolfinx::la::petsc::Vector w(p.create_vector().release(), false);
   dolfinx::la::petsc::KrylovSolver lu(p.comm());
   petsc::make_direct(lu.ksp(), "test_static_");
   KSPSetOperators(lu.ksp(), p.stiffness(), p.stiffness());

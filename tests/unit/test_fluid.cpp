@@ -81,6 +81,39 @@ TEST(FluidGrid, ClosedCellsAndExactVolumeOnACurvedGrid)
   EXPECT_GT(g.min_volume(), 0.0);
 }
 
+// Lines clustered toward a plane inside the box: the plane is a grid line
+// (exactly), the lines rise monotonically to the faces, and the spacing next
+// to the plane is l (1 - tanh(delta (1 - 1/c)) / tanh(delta)): at delta 5 on
+// 10 cells a side, 1/1100 of the spacing at the faces.
+TEST(FluidGrid, FocusClusteringPutsALineOnThePlane)
+{
+  BoxGridParameters p;
+  p.cells = {8, 1, 20};
+  p.origin = {0.0, 0.0, -0.004};
+  p.length = {0.01, 0.001, 0.01}; // the plane z = 0 is 4 of 10 mm up
+  p.focus = {0.0, 0.0, 0.0};
+  p.focus_clustering = {0.0, 0.0, 5.0};
+  ASSERT_EQ(focus_line(p, 2), 8);
+  const NodeFunction x = box_nodes(p);
+  EXPECT_EQ(x(0, 0, 8)[2], 0.0);
+  EXPECT_EQ(x(0, 0, 0)[2], -0.004);
+  EXPECT_EQ(x(0, 0, 20)[2], 0.006);
+  for (std::int64_t k = 0; k < 20; ++k)
+    EXPECT_LT(x(0, 0, k)[2], x(0, 0, k + 1)[2]) << k;
+  const double delta = 5.0;
+  const double below = 0.004 * (1.0 - std::tanh(delta * (1.0 - 1.0 / 8))
+                                          / std::tanh(delta));
+  const double above = 0.006 * (1.0 - std::tanh(delta * (1.0 - 1.0 / 12))
+                                          / std::tanh(delta));
+  EXPECT_NEAR(x(0, 0, 8)[2] - x(0, 0, 7)[2], below, 1e-15);
+  EXPECT_NEAR(x(0, 0, 9)[2] - x(0, 0, 8)[2], above, 1e-15);
+  // the other directions stay uniform
+  EXPECT_NEAR(x(3, 0, 0)[0], 3 * 0.01 / 8, 1e-15);
+  // a focus on a face is refused, naming it
+  p.focus[2] = -0.004;
+  EXPECT_THROW(box_nodes(p), Error);
+}
+
 TEST(FluidGrid, InvertedCellIsNamed)
 {
   auto p = box({6, 3, 4});

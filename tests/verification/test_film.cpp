@@ -65,8 +65,8 @@ TEST(FilmVacuum, ResonantDriveMatchesHarmonicSolution)
       = A.partialPivLu().solve(F.cast<std::complex<double>>());
   const plate::Point tip = {s.film.length, 0.5 * s.film.width};
   const std::vector<plate::Point> pts = {tip};
-  const Eigen::RowVectorXd h
-      = test::dense(plate->evaluation_matrix(pts)).row(0);
+  const petsc::OwnedMat H = plate->evaluation_matrix(pts);
+  const Eigen::RowVectorXd h = test::dense(H).row(0);
   const std::complex<double> x_tip = h.cast<std::complex<double>>() * X;
   const double harmonic = std::abs(x_tip);
 
