@@ -23,11 +23,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <string>
 #include <thread>
 #include <vector>
@@ -144,8 +144,9 @@ lcefsi::checkpoint::Control checkpoints(const lcefsi::scene::Scene& scene,
                                         const std::filesystem::path& out)
 {
   lcefsi::checkpoint::Control c;
-  const bool stepped = !(scene.effects.fluid && !scene.effects.structure
-                         && scene.fluid.mode != lcefsi::scene::FluidMode::Unsteady);
+  const bool stepped
+      = !(scene.effects.fluid && !scene.effects.structure
+          && scene.fluid.mode != lcefsi::scene::FluidMode::Unsteady);
   if (!stepped)
     return c; // a steady flow has no time steps to continue from
   c.dir = out;
@@ -376,7 +377,8 @@ int cmd_resume(const Options& o)
   lcefsi::scene::Scene scene;
   try
   {
-    LCEFSI_CHECK(fs::is_directory(dir), "lcefsi resume '{}': no such folder; "
+    LCEFSI_CHECK(fs::is_directory(dir),
+                 "lcefsi resume '{}': no such folder; "
                  "allowed: the output folder of an lcefsi run",
                  dir.string());
     for (const auto& a : o.overrides)
@@ -393,7 +395,8 @@ int cmd_resume(const Options& o)
         [&]
         {
           std::ifstream in(info.path / "scene.bin", std::ios::binary);
-          LCEFSI_CHECK(in.good(), "checkpoint {} has no scene.bin: it is "
+          LCEFSI_CHECK(in.good(),
+                       "checkpoint {} has no scene.bin: it is "
                        "damaged",
                        info.path.string());
           return std::string(std::istreambuf_iterator<char>(in), {});
@@ -450,8 +453,8 @@ int cmd_resume(const Options& o)
           k = n;
   scene.resolved = then;
   scene.file = file;
-  lcefsi::log::info("resuming {} from {} (step {}, t = {:.6g} s)",
-                    dir.string(), info.path.string(), info.step, info.time);
+  lcefsi::log::info("resuming {} from {} (step {}, t = {:.6g} s)", dir.string(),
+                    info.path.string(), info.step, info.time);
   auto ck = checkpoints(scene, dir);
   ck.resume = info.path;
   return execute(scene, dir, ck);
@@ -567,8 +570,8 @@ int main(int argc, char** argv)
       ->allow_extra_args(false);
 
   // a mistyped command: name it and the commands there are
-  const std::vector<std::string> commands = {"check", "run", "resume", "modes",
-                                             "sweep"};
+  const std::vector<std::string> commands
+      = {"check", "run", "resume", "modes", "sweep"};
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];

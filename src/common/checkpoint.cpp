@@ -34,7 +34,10 @@ std::uint64_t checksum(const std::string& b)
   return h;
 }
 
-std::string step_name(long step) { return fmt::format("step_{:08d}", step); }
+std::string step_name(long step)
+{
+  return fmt::format("step_{:08d}", step);
+}
 
 /// The complete checkpoints of a run folder, oldest first
 std::vector<std::pair<long, fs::path>> complete(const fs::path& run_dir)
@@ -150,8 +153,7 @@ void write(const Control& c, const std::string& kind, long step, double time,
     fs::remove_all(final, ec);
     fs::rename(tmp, final, ec);
     if (!ok || ec)
-      failure = fmt::format("cannot complete checkpoint {}: {}",
-                            final.string(),
+      failure = fmt::format("cannot complete checkpoint {}: {}", final.string(),
                             ec ? ec.message() : "checkpoint.txt not written");
     else
     {

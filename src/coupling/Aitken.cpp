@@ -46,7 +46,10 @@ void Aitken::end_step(StepOutcome)
   _r_prev.reset();
 }
 
-void Aitken::save(archive::Writer& w) const { w(_omega); }
+void Aitken::save(archive::Writer& w) const
+{
+  w(_omega);
+}
 
 void Aitken::load(archive::Reader& r)
 {

@@ -129,8 +129,9 @@ public:
 private:
   /// H with rows at `stations` (film frame), each the mean over the width
   /// points in 2-D
-  petsc::OwnedMat build(const plate::Plate& plate,
-            const std::vector<std::array<double, 2>>& stations) const;
+  petsc::OwnedMat
+  build(const plate::Plate& plate,
+        const std::vector<std::array<double, 2>>& stations) const;
   /// The film-frame point of a fluid point
   std::array<double, 2> film_point(const fluid::Vec3& x) const;
 

@@ -72,9 +72,10 @@ template <class Archive>
 void serialize(Archive& ar, FluidRunResult& r)
 {
   ar(r.unsteady, r.time, r.subiterations, r.step_residual, r.step_converged,
-     r.walls, r.moving, r.motion_direction, r.motion_force, r.grid_quality_worst,
-     r.mesh_iterations, r.mesh_unconverged, r.not_computed, r.cells,
-     r.iterations, r.work_units, r.levels, r.converged, r.residual);
+     r.walls, r.moving, r.motion_direction, r.motion_force,
+     r.grid_quality_worst, r.mesh_iterations, r.mesh_unconverged,
+     r.not_computed, r.cells, r.iterations, r.work_units, r.levels, r.converged,
+     r.residual);
 }
 
 template <class Archive>

@@ -632,8 +632,7 @@ CoupledRunResult run_coupled(const Scene& s,
       w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
       // a checkpoint when due; a user's SIGINT or SIGTERM (lcefsi run
       // catches them): every rank stops after this step, which is kept
-      if (const int sig
-          = end_of_step(checkpoints, "coupled", n, t_next, state))
+      if (const int sig = end_of_step(checkpoints, "coupled", n, t_next, state))
       {
         res.completed = false;
         res.interrupted_by = sig;

@@ -108,8 +108,7 @@ struct CoupledRunResult
 /// histories so far.
 /// @throws lcefsi::Error on a scene the fluid grid cannot hold
 /// @note Collective on MPI_COMM_WORLD
-CoupledRunResult
-run_coupled(const Scene& scene,
-            const checkpoint::Control* checkpoints = nullptr);
+CoupledRunResult run_coupled(const Scene& scene,
+                             const checkpoint::Control* checkpoints = nullptr);
 
 } // namespace lcefsi::driver

@@ -247,7 +247,8 @@ std::vector<double> FluidSolver::gather() const
   LCEFSI_PETSC_CHECK(DMDACreateNaturalVector(dm, natural.out()));
   LCEFSI_PETSC_CHECK(DMDAGlobalToNaturalBegin(dm, _q, INSERT_VALUES, natural));
   LCEFSI_PETSC_CHECK(DMDAGlobalToNaturalEnd(dm, _q, INSERT_VALUES, natural));
-  LCEFSI_PETSC_CHECK(VecScatterCreateToZero(natural, scatter.out(), zero.out()));
+  LCEFSI_PETSC_CHECK(
+      VecScatterCreateToZero(natural, scatter.out(), zero.out()));
   LCEFSI_PETSC_CHECK(
       VecScatterBegin(scatter, natural, zero, INSERT_VALUES, SCATTER_FORWARD));
   LCEFSI_PETSC_CHECK(

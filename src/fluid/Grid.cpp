@@ -663,8 +663,8 @@ void Grid::load(archive::Reader& r)
   r(*all, _x, _x_n, _moving, _sweep, _sweep_prev, _fc_n, _fc_nm1);
   _node = [all, n](std::int64_t i, std::int64_t j, std::int64_t k)
   {
-    return (*all)[static_cast<std::size_t>((k * (n[1] + 1) + j) * (n[0] + 1)
-                                           + i)];
+    return (
+        *all)[static_cast<std::size_t>((k * (n[1] + 1) + j) * (n[0] + 1) + i)];
   };
   compute_metrics();
 }

@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "common/petsc_handle.h"
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <mpi.h>
 #include <petscdm.h>
-#include "common/petsc_handle.h"
 #include <string>
 #include <vector>
 

@@ -148,8 +148,8 @@ double FluidSolver::newton_krylov_update(double growth)
     // ghosts that nothing fills must fail loudly, as in _q_local
     LCEFSI_PETSC_CHECK(
         VecSet(w.q_local, std::numeric_limits<double>::quiet_NaN()));
-    LCEFSI_PETSC_CHECK(
-        MatCreateShell(comm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, &w, w.a.out()));
+    LCEFSI_PETSC_CHECK(MatCreateShell(comm, n, n, PETSC_DETERMINE,
+                                      PETSC_DETERMINE, &w, w.a.out()));
     LCEFSI_PETSC_CHECK(MatShellSetOperation(
         w.a, MATOP_MULT, reinterpret_cast<void (*)(void)>(&KrylovWork::mult)));
     LCEFSI_PETSC_CHECK(KSPCreate(comm, w.ksp.out()));

@@ -4,6 +4,7 @@
 #include "common/error.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lcefsi::mesh_motion
 {
@@ -51,16 +52,26 @@ NodeFunction AlgebraicMover::nodes(SurfaceMotion motion) const
                                       std::int64_t k) -> Vec3
   {
     const int d = s.direction;
-    std::array<std::int64_t, 3> c = {i, j, k}, p = c;
+    const std::array<std::int64_t, 3> c = {i, j, k};
+    std::array<std::int64_t, 3> p = c;
+    // the initial distance from node c to the node of its grid line along
+    // direction e with index m
+    auto distance = [&](int e, std::int64_t m)
+    {
+      std::array<std::int64_t, 3> q = c;
+      q[e] = m;
+      const Vec3 a = x0(c[0], c[1], c[2]), b = x0(q[0], q[1], q[2]);
+      return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    };
+    // the fraction of the way from `from` to `to` along direction e that
+    // node c lies (in length: a grid clustered at the surface keeps its
+    // thin cells)
+    auto fraction = [&](int e, std::int64_t from, std::int64_t to)
+    { return distance(e, from) / (distance(e, from) + distance(e, to)); };
     // normal distance to the surface, over the distance to the face beyond
     double w = 1.0;
     if (c[d] != s.index)
-    {
-      const double dist = static_cast<double>(std::abs(c[d] - s.index));
-      const double room = c[d] < s.index ? static_cast<double>(s.index)
-                                         : static_cast<double>(n[d] - s.index);
-      w *= decay(dist / room);
-    }
+      w *= decay(fraction(d, s.index, c[d] < s.index ? 0 : n[d]));
     p[d] = s.index;
     for (int t = 0; t < 2; ++t)
     {
@@ -69,10 +80,9 @@ NodeFunction AlgebraicMover::nodes(SurfaceMotion motion) const
         continue;
       const auto [lo, hi] = s.range[t];
       if (c[e] < lo)
-        w *= decay(static_cast<double>(lo - c[e]) / static_cast<double>(lo));
+        w *= decay(fraction(e, lo, 0));
       else if (c[e] > hi)
-        w *= decay(static_cast<double>(c[e] - hi)
-                   / static_cast<double>(n[e] - hi));
+        w *= decay(fraction(e, hi, n[e]));
       p[e] = std::clamp(c[e], lo, hi);
     }
     Vec3 x = x0(i, j, k);

@@ -34,15 +34,17 @@ using SurfaceMotion = std::function<Vec3(const Vec3& x0, std::int64_t i,
                                          std::int64_t j, std::int64_t k)>;
 
 /// @brief The algebraic mover: transfinite blending of the surface
-/// displacement into the grid, decaying with index distance from the
-/// surface to the grid's far faces.
+/// displacement into the grid, decaying with distance along the grid lines
+/// from the surface to the grid's far faces.
 ///
 /// Node (i, j, k) moves by phi(s_n) prod_t phi(s_t) d(p), with p its
 /// projection on the surface (its transverse indices clamped to the
-/// surface's range), s_n the index distance from the surface along
-/// `direction` over the distance to the face on that side, s_t the index
-/// distance beyond the surface's edge in each transverse direction over the
-/// distance to the face on that side, and phi(s) = (1 - s)^2 (1 + 2 s): one
+/// surface's range), s_n the distance (in the initial grid, node to node)
+/// from the surface along `direction`'s grid line over the distance to the
+/// face on that side, s_t the distance beyond the surface's edge in each
+/// transverse direction over the distance to the face on that side (on a
+/// uniform grid, index distances; on a grid clustered at the surface, its
+/// thin cells move as one with it), and phi(s) = (1 - s)^2 (1 + 2 s): one
 /// at the surface, zero at the far faces, with zero slope at both ends, so
 /// the cells next to the surface move almost rigidly with it and keep
 /// their spacing, and the far faces stay fixed. Costs O(1) per node; no

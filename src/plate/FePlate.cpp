@@ -179,10 +179,10 @@ std::vector<std::int32_t> free_facets(const df::mesh::Mesh& mesh,
   return out;
 }
 
-petsc::OwnedMat assemble(
-    const df::fem::Form<T>& a,
-    const std::vector<std::shared_ptr<const df::fem::DirichletBC<T>>>& bcs,
-    T diagonal)
+petsc::OwnedMat
+assemble(const df::fem::Form<T>& a,
+         const std::vector<std::shared_ptr<const df::fem::DirichletBC<T>>>& bcs,
+         T diagonal)
 {
   petsc::OwnedMat A(df::fem::petsc::create_matrix(a));
   LCEFSI_PETSC_CHECK(MatZeroEntries(A));

@@ -22,7 +22,7 @@ using OwnedEps = petsc::Handle<EPS, EPSDestroy>;
 /// for a saddle-point K.
 /// @throws lcefsi::Divergence when fewer than n converge
 OwnedEps solve_lowest(Mat K, Mat M, int n, bool saddle_point,
-                 const std::string& prefix)
+                      const std::string& prefix)
 {
   MPI_Comm comm;
   LCEFSI_PETSC_CHECK(

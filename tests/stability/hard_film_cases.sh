@@ -10,7 +10,10 @@
 #   time steps 10 times the scene's (10.7 a light period);
 #   a film 100 times lighter than the gas can follow (density 10 kg/m^3:
 #     the added mass ten times the film's), under IQN-ILS, Aitken and
-#     constant relaxation.
+#     constant relaxation;
+#   a grid clustered to the film's plane (fluid.grid.focus_clustering 5.3)
+#     to cells 1000 times longer than thick there (checked from
+#     plane_nodes.csv).
 # Measured outcomes: every case completes (the light film in 3.9, 5.2 and
 # 6.5 coupling iterations a step under IQN-ILS, Aitken and constant
 # relaxation 0.5) except the 40 % swing, which folds this coarse grid next to
@@ -55,5 +58,18 @@ check large_dt complete --set time.dt=2e-4 --set time.end=4.4e-3
 check light_film_iqn_ils either --set film.density=10
 check light_film_aitken either --set film.density=10 --set 'coupling.acceleration="aitken"'
 check light_film_constant either --set film.density=10 --set 'coupling.acceleration="constant"'
+check stretched_1000 either --set "fluid.grid.focus=[0,0,0]" --set "fluid.grid.focus_clustering=[0,0,5.3]"
+/usr/bin/python3 - "$work/stretched_1000" <<'PY' || fail "stretched_1000: the grid is not stretched to 1000"
+import csv, sys
+x = {(int(r["i"]), int(r["k"])): (float(r["x_m"]), float(r["z_m"]))
+     for r in csv.DictReader(open(f"{sys.argv[1]}/plane_nodes.csv"))}
+ks = sorted({k for _, k in x})
+# the cell beside the film's middle (node 5 of 20 along x, the film's plane
+# is node 10 along z)
+dx = x[(6, 10)][0] - x[(5, 10)][0]
+dz = min(abs(x[(5, k + 1)][1] - x[(5, k)][1]) for k in ks[:-1])
+print(f"stretched_1000: aspect ratio {dx / dz:.0f} at the film")
+assert dx / dz >= 1000, dx / dz
+PY
 echo "$fails check(s) failed"
 exit $((fails > 0))

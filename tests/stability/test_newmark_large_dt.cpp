@@ -24,7 +24,8 @@ void run(double damping, double dt_over_t1, bool expect_conserved)
 {
   SplinePlate p({5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.33, damping}, {16, 8});
   const auto modes = natural_modes(p, 2);
-  Vector u0(p.create_vector().release(), false), v0(p.create_vector().release(), false),
+  Vector u0(p.create_vector().release(), false),
+      v0(p.create_vector().release(), false),
       zero(p.create_vector().release(), false);
   VecWAXPY(u0.vec(), 1.0, modes[1].shape.vec(), modes[0].shape.vec());
   time::Newmark nm(p.mass(), p.damping(), p.stiffness());
@@ -102,7 +103,8 @@ TEST(StabilityNewmark, GeneralizedAlphaDampsStepsBeyondEveryPeriod)
   for (double rho : {1.0, 0.8, 0.5, 0.3, 0.2, 0.1, 0.0})
   {
     const auto params = time::NewmarkParameters::generalized_alpha(rho);
-    Vector u0(p.create_vector().release(), false), v0(p.create_vector().release(), false),
+    Vector u0(p.create_vector().release(), false),
+        v0(p.create_vector().release(), false),
         zero(p.create_vector().release(), false);
     VecWAXPY(u0.vec(), 1.0, modes[1].shape.vec(), modes[0].shape.vec());
     time::Newmark nm(p.mass(), nullptr, p.stiffness(), params);

@@ -171,6 +171,16 @@ add_test(NAME cli_checkpoint_resume_is_bitwise
 set_tests_properties(cli_checkpoint_resume_is_bitwise PROPERTIES
   LABELS "unit;mpi" PROCESSORS 2 TIMEOUT 400 ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# No PETSc object outlives its run: every kind of run (films, flows with each
+# solver, moving grids, the film in air on 1 and 2 ranks, a failed run, a
+# resumed one) under PETSc's -malloc_dump lists no unfreed allocation.
+add_test(NAME cli_no_petsc_leaks
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/petsc_leaks.sh ${MPIEXEC_BIN}
+          $<TARGET_FILE:lcefsi> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/petsc_leaks)
+set_tests_properties(cli_no_petsc_leaks PROPERTIES
+  LABELS "unit;mpi" PROCESSORS 2 TIMEOUT 300 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # A coupled run that diverges keeps its histories and says completed: false.
 add_test(NAME cli_coupled_failure_keeps_histories
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/coupled_failure.sh $<TARGET_FILE:lcefsi>

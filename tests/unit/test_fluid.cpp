@@ -101,10 +101,10 @@ TEST(FluidGrid, FocusClusteringPutsALineOnThePlane)
   for (std::int64_t k = 0; k < 20; ++k)
     EXPECT_LT(x(0, 0, k)[2], x(0, 0, k + 1)[2]) << k;
   const double delta = 5.0;
-  const double below = 0.004 * (1.0 - std::tanh(delta * (1.0 - 1.0 / 8))
-                                          / std::tanh(delta));
-  const double above = 0.006 * (1.0 - std::tanh(delta * (1.0 - 1.0 / 12))
-                                          / std::tanh(delta));
+  const double below
+      = 0.004 * (1.0 - std::tanh(delta * (1.0 - 1.0 / 8)) / std::tanh(delta));
+  const double above
+      = 0.006 * (1.0 - std::tanh(delta * (1.0 - 1.0 / 12)) / std::tanh(delta));
   EXPECT_NEAR(x(0, 0, 8)[2] - x(0, 0, 7)[2], below, 1e-15);
   EXPECT_NEAR(x(0, 0, 9)[2] - x(0, 0, 8)[2], above, 1e-15);
   // the other directions stay uniform

@@ -36,8 +36,10 @@ TEST(Newmark, UndampedEnergyIsConserved)
   // exactly in exact arithmetic; round-off only.
   SplinePlate p(film(0.0), {8, 8});
   const auto modes = natural_modes(p, 1);
-  Vector f(p.create_vector().release(), false), u0(p.create_vector().release(), false),
-      v0(p.create_vector().release(), false), zero(p.create_vector().release(), false);
+  Vector f(p.create_vector().release(), false),
+      u0(p.create_vector().release(), false),
+      v0(p.create_vector().release(), false),
+      zero(p.create_vector().release(), false);
   p.pressure_load([](Point x) { return 1.0 + 1e3 * x[0]; }, f.vec());
   VecCopy(test::solve_static(p, f.vec()).vec(), u0.vec());
 
@@ -72,8 +74,10 @@ TEST(Newmark, SecondOrderInTime)
   const double om1 = std::sqrt(es.eigenvalues()[0]),
                om2 = std::sqrt(es.eigenvalues()[1]);
   const Point tip = {5e-3, 0.5e-3};
-  Vector u0(p.create_vector().release(), false), v0(p.create_vector().release(), false),
-      zero(p.create_vector().release(), false), s1(p.create_vector().release(), false),
+  Vector u0(p.create_vector().release(), false),
+      v0(p.create_vector().release(), false),
+      zero(p.create_vector().release(), false),
+      s1(p.create_vector().release(), false),
       s2(p.create_vector().release(), false);
   test::assign(u0.vec(), phi1 + 0.3 * phi2);
   test::assign(s1.vec(), phi1);
@@ -114,7 +118,8 @@ TEST(Newmark, GeneralizedAlphaIsSecondOrderForEveryRhoInfinity)
   const Eigen::VectorXd phi1 = es.eigenvectors().col(0);
   const double om1 = std::sqrt(es.eigenvalues()[0]);
   const Point tip = {5e-3, 0.5e-3};
-  Vector u0(p.create_vector().release(), false), v0(p.create_vector().release(), false),
+  Vector u0(p.create_vector().release(), false),
+      v0(p.create_vector().release(), false),
       zero(p.create_vector().release(), false);
   test::assign(u0.vec(), phi1);
   const double w1 = p.evaluate(u0.vec(), tip);
@@ -188,7 +193,8 @@ TEST(Newmark, DampedDecayMatchesModalDampingRatio)
   const double c = 2 * zeta_target / omega1;
   SplinePlate p(film(c), {8, 4});
   const auto modes = natural_modes(p, 1);
-  Vector v0(p.create_vector().release(), false), zero(p.create_vector().release(), false);
+  Vector v0(p.create_vector().release(), false),
+      zero(p.create_vector().release(), false);
   time::Newmark nm(p.mass(), p.damping(), p.stiffness());
   nm.initialize(modes[0].shape.vec(), v0.vec(), zero.vec());
   const Point tip = {5e-3, 0.5e-3};
@@ -229,8 +235,10 @@ TEST(Newmark, TransactionalStepsRepeatExactly)
   SplinePlate p(film(2.5e-4), {8, 4});
   const auto modes = natural_modes(p, 1);
   const double dt = 0.05 * 2 * std::numbers::pi / modes[0].omega;
-  Vector f(p.create_vector().release(), false), wrong(p.create_vector().release(), false),
-      v0(p.create_vector().release(), false), zero(p.create_vector().release(), false);
+  Vector f(p.create_vector().release(), false),
+      wrong(p.create_vector().release(), false),
+      v0(p.create_vector().release(), false),
+      zero(p.create_vector().release(), false);
   p.photo_moment_load({1e-3, 2e-4, 0.0}, f.vec());
   VecCopy(f.vec(), wrong.vec());
   VecScale(wrong.vec(), -3.0);
