@@ -12,8 +12,9 @@ namespace lcefsi::mesh_motion
 AlgebraicMover::AlgebraicMover(NodeFunction initial,
                                std::array<std::int32_t, 3> n_cells,
                                std::array<bool, 3> periodic,
-                               MovingSurface surface)
-    : _x0(std::move(initial)), _n(n_cells), _periodic(periodic), _s(surface)
+                               MovingSurface surface, Blend blend)
+    : _x0(std::move(initial)), _n(n_cells), _periodic(periodic), _s(surface),
+      _blend(blend)
 {
   const int d = _s.direction;
   LCEFSI_CHECK(d >= 0 && d < 3,
@@ -48,8 +49,8 @@ AlgebraicMover::AlgebraicMover(NodeFunction initial,
 NodeFunction AlgebraicMover::nodes(SurfaceMotion motion) const
 {
   return [x0 = _x0, n = _n, periodic = _periodic, s = _s,
-          motion = std::move(motion)](std::int64_t i, std::int64_t j,
-                                      std::int64_t k) -> Vec3
+          by_length = _blend == Blend::Length, motion = std::move(motion)](
+             std::int64_t i, std::int64_t j, std::int64_t k) -> Vec3
   {
     const int d = s.direction;
     const std::array<std::int64_t, 3> c = {i, j, k};
@@ -67,7 +68,12 @@ NodeFunction AlgebraicMover::nodes(SurfaceMotion motion) const
     // node c lies (in length: a grid clustered at the surface keeps its
     // thin cells)
     auto fraction = [&](int e, std::int64_t from, std::int64_t to)
-    { return distance(e, from) / (distance(e, from) + distance(e, to)); };
+    {
+      if (!by_length)
+        return static_cast<double>(std::abs(c[e] - from))
+               / static_cast<double>(std::abs(to - from));
+      return distance(e, from) / (distance(e, from) + distance(e, to));
+    };
     // normal distance to the surface, over the distance to the face beyond
     double w = 1.0;
     if (c[d] != s.index)

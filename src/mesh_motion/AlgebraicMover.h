@@ -33,6 +33,13 @@ struct MovingSurface
 using SurfaceMotion = std::function<Vec3(const Vec3& x0, std::int64_t i,
                                          std::int64_t j, std::int64_t k)>;
 
+/// How the algebraic mover measures a node's way from the surface to a face
+enum class Blend
+{
+  Length, ///< by length along the grid line (the mover's own)
+  Index   ///< by index (ASMRM's start, with which its iteration was tuned)
+};
+
 /// @brief The algebraic mover: transfinite blending of the surface
 /// displacement into the grid, decaying with distance along the grid lines
 /// from the surface to the grid's far faces.
@@ -57,8 +64,10 @@ public:
   /// @param[in] periodic Periodic directions
   /// @param[in] surface The moving surface
   /// @throws lcefsi::Error if the surface is not a grid surface
+  /// @param[in] blend By length (default) or by index
   AlgebraicMover(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
-                 std::array<bool, 3> periodic, MovingSurface surface);
+                 std::array<bool, 3> periodic, MovingSurface surface,
+                 Blend blend = Blend::Length);
 
   /// @return Node positions with the surface displaced by `motion`
   NodeFunction nodes(SurfaceMotion motion) const;
@@ -77,6 +86,7 @@ private:
   std::array<std::int32_t, 3> _n;
   std::array<bool, 3> _periodic;
   MovingSurface _s;
+  Blend _blend;
 };
 
 } // namespace lcefsi::mesh_motion

@@ -41,8 +41,8 @@ double norm(const Vec3& a)
 Asmrm::Asmrm(NodeFunction initial, std::array<std::int32_t, 3> n_cells,
              std::array<bool, 3> periodic, MovingSurface surface,
              AsmrmParameters parameters)
-    : _algebraic(initial, n_cells, periodic, surface), _n(n_cells),
-      _periodic(periodic), _p(parameters)
+    : _algebraic(initial, n_cells, periodic, surface, Blend::Index),
+      _n(n_cells), _periodic(periodic), _p(parameters)
 {
   LCEFSI_CHECK(_p.tolerance > 0.0,
                "mesh motion: ASMRM tolerance {} must be "

@@ -61,7 +61,7 @@ public:
   Relaxed(NodeFunction initial, std::array<std::int32_t, 3> n,
           std::array<bool, 3> periodic, MovingSurface surface,
           AsmrmParameters p)
-      : _algebraic(initial, n, periodic, surface),
+      : _algebraic(initial, n, periodic, surface, Blend::Index),
         _asmrm(initial, n, periodic, surface, p), _n(n)
   {
   }

@@ -572,19 +572,23 @@ TEST(FluidMeshMotion, BentFilmStaysValid)
     EXPECT_GT(alg.quality.min_volume, 0.0);
     EXPECT_GT(asm_.quality.min_volume, 0.0);
     EXPECT_GT(bare.quality.min_volume, 0.0);
-    // the algebraic mover close to the initial spacing
-    // (measured 2.0 / 3.9 %, skewness 0.14 / 0.27 at 10 / 20 %)
-    EXPECT_LT(alg.spacing_change, 0.25 * tip);
+    // the algebraic mover, blending by length along the grid lines, close
+    // to the initial spacing (measured: first spacing 0.34 / 0.68 %, the
+    // clustered zone away from the free edge 3.2 / 6.4 %, skewness 0.14 /
+    // 0.27 at 10 / 20 %; blending by index it was 2.0 / 3.9 % and 10.3 /
+    // 20.7 %)
+    EXPECT_LT(alg.spacing_change, 0.05 * tip);
+    EXPECT_LT(alg.body_change, 0.5 * tip);
     EXPECT_LT(alg.quality.max_skewness, 1.5 * tip);
     // ASMRM with its wall layers keeps the first spacing exactly (a rigid
     // motion of the layers), closer than the algebraic mover; over the
-    // clustered zone away from the film's free edge the two are alike
-    // (measured 10.2 / 24.9 % against 10.3 / 20.7 %); at the free edge
-    // ASMRM stretches the cells beyond the layers more (49 / 127 % against
-    // 16 / 31 %), recorded, not asserted
+    // clustered zone away from the film's free edge it changes the cells
+    // more (measured 10.2 / 24.9 %), and at the free edge it stretches the
+    // cells beyond the layers more still (49 / 127 %), recorded, not
+    // asserted beyond a bound
     EXPECT_LT(asm_.spacing_change, 1e-10);
     EXPECT_LT(asm_.spacing_change, alg.spacing_change);
-    EXPECT_LT(asm_.body_change, 1.3 * alg.body_change);
+    EXPECT_LT(asm_.body_change, 1.5 * tip);
     EXPECT_LT(asm_.quality.max_skewness, 0.95);
     // without them, the equation's steady state pulls the lines next to
     // the film apart (see above)
