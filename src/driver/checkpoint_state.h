@@ -142,15 +142,22 @@ long resume_from(const checkpoint::Control* checkpoints, const char* kind,
   return n + 1;
 }
 
-/// The message of a run stopped by a signal after step n
-inline std::string interrupted(int sig, long n, long n_steps, double t,
-                               bool checkpointed)
+/// @brief Mark a run's result stopped by signal `sig` after step n of
+/// n_steps (completed: false, the signal, the message), and log it.
+template <class Result>
+void mark_interrupted(Result& r, int sig, long n, long n_steps, double t,
+                      const checkpoint::Control* checkpoints)
 {
-  return fmt::format("interrupted by {} after time step {} of {} (t = {:.6g} "
-                     "s); the histories up to it are kept{}",
-                     interrupt::name(sig), n, n_steps, t,
-                     checkpointed ? ", and lcefsi resume continues the run"
-                                  : "");
+  r.completed = false;
+  r.interrupted_by = sig;
+  r.failure = fmt::format(
+      "interrupted by {} after time step {} of {} (t = {:.6g} s); the "
+      "histories up to it are kept{}",
+      interrupt::name(sig), n, n_steps, t,
+      checkpoints && checkpoints->enabled()
+          ? ", and lcefsi resume continues the run"
+          : "");
+  log::warn("{}", r.failure);
 }
 
 } // namespace lcefsi::driver

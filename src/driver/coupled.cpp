@@ -634,11 +634,7 @@ CoupledRunResult run_coupled(const Scene& s,
       // catches them): every rank stops after this step, which is kept
       if (const int sig = end_of_step(checkpoints, "coupled", n, t_next, state))
       {
-        res.completed = false;
-        res.interrupted_by = sig;
-        res.failure = interrupted(sig, n, n_steps, t_next,
-                                  checkpoints && checkpoints->enabled());
-        log::warn("{}", res.failure);
+        mark_interrupted(res, sig, n, n_steps, t_next, checkpoints);
         break;
       }
       if (std::chrono::steady_clock::now() - last_report

@@ -442,11 +442,7 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
     }
     if (const int sig = end_of_step(checkpoints, "fluid", n, st.time, state))
     {
-      r.completed = false;
-      r.interrupted_by = sig;
-      r.failure = interrupted(sig, n, n_steps, st.time,
-                              checkpoints && checkpoints->enabled());
-      log::warn("{}", r.failure);
+      mark_interrupted(r, sig, n, n_steps, st.time, checkpoints);
       break;
     }
   }
@@ -960,11 +956,7 @@ RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
     progress.update(n, t, it, integrator.last_residual());
     if (const int sig = end_of_step(checkpoints, "film", n, t, state))
     {
-      r.completed = false;
-      r.interrupted_by = sig;
-      r.failure = interrupted(sig, n, n_steps, t,
-                              checkpoints && checkpoints->enabled());
-      log::warn("{}", r.failure);
+      mark_interrupted(r, sig, n, n_steps, t, checkpoints);
       break;
     }
   }
