@@ -51,6 +51,19 @@ struct is_number_vector<std::vector<T, A>>
     : std::bool_constant<std::is_arithmetic_v<T> && !std::is_same_v<T, bool>>
 {
 };
+/// A vector of fixed-size Eigen vectors (face velocities): stored as one
+/// block of their coefficients
+template <class T>
+struct is_fixed_eigen_vector : std::false_type
+{
+};
+template <class S, int R, int C, int O, int MR, int MC, class A>
+struct is_fixed_eigen_vector<std::vector<Eigen::Matrix<S, R, C, O, MR, MC>, A>>
+    : std::bool_constant<R != Eigen::Dynamic && C != Eigen::Dynamic
+                         && sizeof(Eigen::Matrix<S, R, C, O, MR, MC>)
+                                == sizeof(S) * R * C>
+{
+};
 template <class T>
 struct is_deque : std::false_type
 {
@@ -139,6 +152,11 @@ private:
       }
     }
     else if constexpr (is_number_vector<T>::value)
+    {
+      size(v.size());
+      raw(v.data(), v.size() * sizeof(typename T::value_type));
+    }
+    else if constexpr (is_fixed_eigen_vector<T>::value)
     {
       size(v.size());
       raw(v.data(), v.size() * sizeof(typename T::value_type));
@@ -249,6 +267,11 @@ private:
       }
     }
     else if constexpr (is_number_vector<T>::value)
+    {
+      v.resize(size());
+      raw(v.data(), v.size() * sizeof(typename T::value_type));
+    }
+    else if constexpr (is_fixed_eigen_vector<T>::value)
     {
       v.resize(size());
       raw(v.data(), v.size() * sizeof(typename T::value_type));
