@@ -13,6 +13,7 @@
 #include "driver/coupled.h"
 #include "driver/run.h"
 #include "io/output.h"
+#include "photo/photostrain.h"
 #include "scene/Scene.h"
 #include "sweep.h"
 
@@ -151,6 +152,34 @@ std::string gas_load_line(const lcefsi::driver::CoupledRunResult& c)
                      *c.clamp_force_x_amplitude_n,
                      *c.clamp_force_z_amplitude_n);
   return t;
+}
+
+/// The summary's line of the linear plate's range: the film's largest slope
+/// and surface strain, and the circular arc's tip against the linear one
+/// at that slope
+std::string range_line(const lcefsi::driver::RunResult& r)
+{
+  const double arc = lcefsi::photo::arc_over_linear_tip(r.max_slope_rad);
+  return fmt::format(
+      "linear range          largest slope {:.4f} rad, surface strain "
+      "{:.3e}{}\n",
+      r.max_slope_rad, r.max_surface_strain,
+      r.max_slope_rad > 0.2
+          ? fmt::format(" (beyond the linear plate's 0.2 rad: an arc of that "
+                        "slope puts the tip {:.1f} % lower)",
+                        100.0 * (1.0 - arc))
+          : "");
+}
+
+/// The summary's line of the interface's energy error and velocity mismatch
+std::string interface_line(const lcefsi::driver::CoupledRunResult& c)
+{
+  auto value = [](const std::optional<double>& v)
+  { return v ? fmt::format("{:.2e}", *v) : std::string("-"); };
+  return fmt::format("energy error {} of the photo work (film side minus the "
+                     "gas's), velocity mismatch {} of the film's largest",
+                     value(c.interface_energy_error),
+                     value(c.interface_velocity_mismatch));
 }
 
 /// The summary's line of Sader's theory for a 3-D film (empty without it)
@@ -309,13 +338,14 @@ int execute(const lcefsi::scene::Scene& scene, const std::filesystem::path& out,
     print(fmt::format(
         "modes [Hz]            {}\n"
         "tip                   amplitude {:.6g} m, mean {:.6g} m, period {} s "
-        "(window {:.4g}..{:.4g} s)\n"
+        "(window {:.4g}..{:.4g} s)\n{}"
         "coupling              {}: {:.2f} iterations a step (max {}), {} "
         "steps short of the tolerance\n"
         "fluid                 {} cells, {:.1f} sub-iterations a step, {} "
         "steps short of the tolerance\n"
-        "energy                fluid work {:.6g} J, photo work {:.6g} J, film "
-        "energy change {:.6g} J\n"
+        "energy                fluid work {:.6g} J (the gas's side {:.6g} J), "
+        "photo work {:.6g} J, film energy change {:.6g} J\n"
+        "interface             {}\n"
         "gas load              {}\n{}"
         "cost                  {} steps, {:.3f} s wall (fluid {:.3f} s, plate "
         "{:.3f} s, mesh {:.3f} s)\n"
@@ -323,15 +353,15 @@ int execute(const lcefsi::scene::Scene& scene, const std::filesystem::path& out,
         "forces.csv{}\n",
         fmt::join(r.modes_hz, ", "), r.tip_amplitude_m, r.tip_mean_m,
         r.period_s ? fmt::format("{:.6g}", *r.period_s) : std::string("-"),
-        r.steady_window_s[0], r.steady_window_s[1],
+        r.steady_window_s[0], r.steady_window_s[1], range_line(r),
         lcefsi::scene::to_string(scene.effects.coupling),
         c.coupling_iterations_mean, c.coupling_iterations_max,
         c.coupling_unconverged_steps, c.fluid.cells, c.fluid_subiterations_mean,
-        c.fluid_unconverged_steps, c.fluid_work_j, c.photo_work_j,
-        c.film_energy_change_j, gas_load_line(c), theory_line(c), r.steps,
-        r.wall_time_s.at("total"), r.wall_time_s.at("fluid"),
-        r.wall_time_s.at("plate"), r.wall_time_s.at("mesh_motion"),
-        out.string(),
+        c.fluid_unconverged_steps, c.fluid_work_j, c.fluid_work_gas_side_j,
+        c.photo_work_j, c.film_energy_change_j, interface_line(c),
+        gas_load_line(c), theory_line(c), r.steps, r.wall_time_s.at("total"),
+        r.wall_time_s.at("fluid"), r.wall_time_s.at("plate"),
+        r.wall_time_s.at("mesh_motion"), out.string(),
         c.snapshots.empty()
             ? std::string()
             : fmt::format(", fields.xdmf ({} snapshots)", c.snapshots.size())));
@@ -365,14 +395,14 @@ int execute(const lcefsi::scene::Scene& scene, const std::filesystem::path& out,
   print(fmt::format(
       "modes [Hz]            {}\n"
       "light frequency       {:.6g} Hz\n"
-      "tip amplitude         {:.6g} m (static under full light {:.6g} m)\n"
+      "tip amplitude         {:.6g} m (static under full light {:.6g} m)\n{}"
       "period                {} s\n"
       "phase lag             {} rad\n"
       "photo work per cycle  {} J\n{}"
       "cost                  {} unknowns, {} steps, {:.3f} s wall\n"
       "written               {}/results.json, probes.csv, scene.toml\n",
       modes, r.light_frequency_hz, r.tip_amplitude_m, r.tip_static_m,
-      r.period_s ? fmt::format("{:.6g}", *r.period_s) : "-",
+      range_line(r), r.period_s ? fmt::format("{:.6g}", *r.period_s) : "-",
       r.phase_lag_rad ? fmt::format("{:.4f}", *r.phase_lag_rad) : "-",
       r.photo_work_per_cycle_j
           ? fmt::format("{:.6g}", *r.photo_work_per_cycle_j)

@@ -98,40 +98,25 @@ InterfaceMap::InterfaceMap(const plate::Plate& plate,
     c[a2] = q;
     return nodes(c[0], c[1], c[2]);
   };
-  std::vector<std::array<double, 2>> at_nodes, at_faces;
+  std::vector<std::array<double, 2>> at_nodes;
   for (std::int64_t q = 0; q < _rows[1]; ++q)
     for (std::int64_t p = 0; p < _rows[0]; ++p)
       at_nodes.push_back(film_point(node(r[0][0] + p, r[1][0] + q)));
-  for (std::int64_t q = 0; q < (_s.span ? 1 : n2); ++q)
-    for (std::int64_t p = 0; p < n1; ++p)
-    {
-      // the centroid of the (flat) face: the mean of its corners
-      fluid::Vec3 c{0.0, 0.0, 0.0};
-      for (int e = 0; e < 4; ++e)
-      {
-        const auto x = node(r[0][0] + p + e % 2, r[1][0] + q + e / 2);
-        for (int m = 0; m < 3; ++m)
-          c[m] += 0.25 * x[m];
-      }
-      at_faces.push_back(film_point(c));
-    }
-  for (auto* pts : {&at_nodes, &at_faces})
-    for (std::size_t k = 0; k < pts->size(); ++k)
-    {
-      auto& pt = (*pts)[k];
-      const double tol_x = 1e-9 * length, tol_y = 1e-9 * width;
-      LCEFSI_CHECK(
-          pt[0] >= -tol_x && pt[0] <= length + tol_x
-              && (_s.span || (pt[1] >= -tol_y && pt[1] <= width + tol_y)),
-          "interface: {} {} of the grid lies at ({:.6g}, {:.6g}) m in "
-          "the film's frame, off the film [0, {}] x [0, {}] m",
-          pts == &at_nodes ? "node row" : "face row", k, pt[0], pt[1], length,
-          width);
-      pt[0] = std::clamp(pt[0], 0.0, length);
-      pt[1] = std::clamp(pt[1], 0.0, width);
-    }
+  for (std::size_t k = 0; k < at_nodes.size(); ++k)
+  {
+    auto& pt = at_nodes[k];
+    const double tol_x = 1e-9 * length, tol_y = 1e-9 * width;
+    LCEFSI_CHECK(
+        pt[0] >= -tol_x && pt[0] <= length + tol_x
+            && (_s.span || (pt[1] >= -tol_y && pt[1] <= width + tol_y)),
+        "interface: node row {} of the grid lies at ({:.6g}, {:.6g}) "
+        "m in the film's frame, off the film [0, {}] x [0, {}] m",
+        k, pt[0], pt[1], length, width);
+    pt[0] = std::clamp(pt[0], 0.0, length);
+    pt[1] = std::clamp(pt[1], 0.0, width);
+  }
   _hn = build(plate, at_nodes);
-  _hf = build(plate, at_faces);
+  _hf = face_centre_map();
   LCEFSI_PETSC_CHECK(MatCreateVecs(_hn, nullptr, _node_vec.out()));
   LCEFSI_PETSC_CHECK(MatCreateVecs(_hf, nullptr, _face_vec.out()));
 }
@@ -141,6 +126,44 @@ std::array<double, 2> InterfaceMap::film_point(const fluid::Vec3& x) const
   const int d = _s.direction;
   const int a1 = (d + 1) % 3, a2 = (d + 2) % 3;
   return {x[a1] - _s.origin[a1], x[a2] - _s.origin[a2]};
+}
+
+petsc::OwnedMat InterfaceMap::face_centre_map() const
+{
+  // A: a face centre is the mean of its corners (Grid's face_centre); in
+  // 2-D the two span nodes of a station move alike, so a face's centre
+  // moves by the mean of its two stations
+  const std::int64_t n1 = _s.range[0][1] - _s.range[0][0];
+  petsc::OwnedMat a;
+  PetscInt hn_lo, hn_hi;
+  LCEFSI_PETSC_CHECK(MatGetOwnershipRange(_hn, &hn_lo, &hn_hi));
+  LCEFSI_PETSC_CHECK(MatCreateAIJ(
+      PetscObjectComm(reinterpret_cast<PetscObject>(_hn.get())), PETSC_DECIDE,
+      hn_hi - hn_lo, static_cast<PetscInt>(_n_faces),
+      static_cast<PetscInt>(_n_nodes), 4, nullptr, 4, nullptr, a.out()));
+  PetscInt lo, hi;
+  LCEFSI_PETSC_CHECK(MatGetOwnershipRange(a, &lo, &hi));
+  for (PetscInt row = lo; row < hi; ++row)
+  {
+    const std::int64_t p = row % n1, q = row / n1;
+    std::vector<PetscInt> cols;
+    if (_s.span)
+      cols = {static_cast<PetscInt>(p), static_cast<PetscInt>(p + 1)};
+    else
+      for (int e = 0; e < 4; ++e)
+        cols.push_back(
+            static_cast<PetscInt>((p + e % 2) + _rows[0] * (q + e / 2)));
+    const std::vector<PetscScalar> weights(cols.size(), 1.0 / cols.size());
+    LCEFSI_PETSC_CHECK(
+        MatSetValues(a, 1, &row, static_cast<PetscInt>(cols.size()),
+                     cols.data(), weights.data(), INSERT_VALUES));
+  }
+  LCEFSI_PETSC_CHECK(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY));
+  LCEFSI_PETSC_CHECK(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY));
+  petsc::OwnedMat hf;
+  LCEFSI_PETSC_CHECK(
+      MatMatMult(a, _hn, MAT_INITIAL_MATRIX, PETSC_DEFAULT, hf.out()));
+  return hf;
 }
 
 petsc::OwnedMat
@@ -196,6 +219,29 @@ InterfaceMap::face_normal_forces(std::span<const fluid::FaceForce> forces,
   MPI_Allreduce(local.data(), all.data(), static_cast<int>(_n_faces),
                 MPI_DOUBLE, MPI_SUM, comm);
   return all;
+}
+
+Eigen::VectorXd
+InterfaceMap::face_normal_velocities(std::span<const fluid::FaceForce> forces,
+                                     MPI_Comm comm) const
+{
+  // the sum and count of each face's listings: a face whose two sides lie
+  // on two ranks is listed on both with the same velocity
+  Eigen::VectorXd local = Eigen::VectorXd::Zero(2 * _n_faces),
+                  all(2 * _n_faces);
+  for (const auto& f : forces)
+    if (f.direction == _s.direction)
+      if (const auto row = face_row(f.face); row >= 0)
+      {
+        local[row] += f.velocity[_s.direction];
+        local[_n_faces + row] += 1.0;
+      }
+  MPI_Allreduce(local.data(), all.data(), static_cast<int>(2 * _n_faces),
+                MPI_DOUBLE, MPI_SUM, comm);
+  Eigen::VectorXd v(_n_faces);
+  for (std::int64_t r = 0; r < _n_faces; ++r)
+    v[r] = all[_n_faces + r] > 0.0 ? all[r] / all[_n_faces + r] : 0.0;
+  return v;
 }
 
 void InterfaceMap::plate_load(const Eigen::VectorXd& face_forces, Vec f) const

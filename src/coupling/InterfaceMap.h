@@ -50,12 +50,15 @@ struct InterfaceSurface
 /// - H_n (interface nodes x plate unknowns): the film's displacement w at the
 ///   interface nodes of the undeformed grid, d_n = H_n w, moved along the
 ///   film's normal (the Kirchhoff plate's w; no in-plane motion).
-/// - H_f (interface faces x plate unknowns): w at the interface face
-///   centres. A face's force F (its normal component: the pressure and
-///   viscous traction jump across the film times the face area, from
+/// - H_f = A H_n (interface faces x plate unknowns): the motion of the
+///   interface face centres the fluid computes, A the mean of a face's
+///   corner nodes (fluid::Grid's face centre; in 2-D the mean of the face's
+///   two stations). A face's force F (its normal component: the pressure
+///   and viscous traction jump across the film times the face area, from
 ///   FluidSolver::wall_face_forces) goes to the plate as f = H_f^T F, so the
-///   virtual work F . (H_f dw) of the fluid on any plate motion dw is the
-///   plate's f . dw, to round-off.
+///   virtual work F . dx_f of the fluid over the face-centre motion dx_f =
+///   A H_n dw it performs is the plate's f . dw, to round-off, on any grid
+///   (not only where the centres are the film's mid-points).
 ///
 /// In a 2-D scene (InterfaceSurface::span) a row is a station along the
 /// film's length, not a node or face: its H row is the mean of w across the
@@ -104,6 +107,13 @@ public:
   /// @note Collective on comm
   Eigen::VectorXd face_normal_forces(std::span<const fluid::FaceForce> forces,
                                      MPI_Comm comm) const;
+  /// @return The normal components of the faces' wall velocities [m/s]
+  /// (FaceForce::velocity), row face_row(), on every rank (a face listed on
+  /// two ranks counted once)
+  /// @note Collective on comm
+  Eigen::VectorXd
+  face_normal_velocities(std::span<const fluid::FaceForce> forces,
+                         MPI_Comm comm) const;
   /// @brief f = H_f^T F [N].
   /// @param[in] face_forces F, replicated, row face_row()
   /// @param[out] f Plate load vector
@@ -132,6 +142,8 @@ private:
   petsc::OwnedMat
   build(const plate::Plate& plate,
         const std::vector<std::array<double, 2>>& stations) const;
+  /// H_f = A H_n, A the face-centre mean of the face's corner node rows
+  petsc::OwnedMat face_centre_map() const;
   /// The film-frame point of a fluid point
   std::array<double, 2> film_point(const fluid::Vec3& x) const;
 

@@ -59,7 +59,7 @@ void serialize(Archive& ar, RunResult& r)
 {
   ar(r.modes_hz, r.light_frequency_hz, r.tip_static_m, r.damping_ratio_mode1,
      r.not_computed, r.steps, r.newton_iterations_max, r.newton_residual_max,
-     r.plate_unknowns, r.probes);
+     r.plate_unknowns, r.probes, r.max_slope_rad, r.max_surface_strain);
 }
 
 template <class Archive>
@@ -83,7 +83,8 @@ void serialize(Archive& ar, CouplingStep& c)
 {
   ar(c.time, c.iterations, c.residual, c.relative_residual, c.converged,
      c.fluid_subiterations, c.fluid_converged, c.fluid_work, c.film_energy,
-     c.dissipation);
+     c.dissipation, c.gas_side_work, c.interface_velocity_mismatch,
+     c.film_face_velocity_max);
 }
 
 template <class Archive>

@@ -323,6 +323,7 @@ CoupledRunResult run_coupled(const Scene& s,
   integrator.initialize(u0.vec(), v0.vec(), f.vec());
 
   const PointProbe at_tip(*plate, tip);
+  LinearRange range(*plate, s.film.thickness);
   auto energy = [&]
   {
     return 0.5 * form(plate->mass(), integrator.v(), integrator.v(), work.vec())
@@ -333,6 +334,7 @@ CoupledRunResult run_coupled(const Scene& s,
   const double energy0 = energy();
   Probes& pr = film.probes;
   double photo_work = 0.0, fluid_work = 0.0, dissipation = 0.0;
+  double gas_side_work = 0.0;
   auto record = [&](double t)
   {
     pr.time.push_back(t);
@@ -438,9 +440,11 @@ CoupledRunResult run_coupled(const Scene& s,
     ++evaluations;
     subiterations += last_fluid.subiterations;
   };
+  // the last fluid solve's face forces and wall velocities
+  std::vector<fluid::FaceForce> faces;
   auto fluid_load = [&]
   {
-    const auto faces = solver.wall_face_forces(wall.name);
+    faces = solver.wall_face_forces(wall.name);
     map.plate_load(map.face_normal_forces(faces, MPI_COMM_WORLD),
                    f_fluid.vec());
   };
@@ -492,7 +496,8 @@ CoupledRunResult run_coupled(const Scene& s,
     archive::state(ar, *mover);
     if (acceleration)
       archive::state(ar, *acceleration);
-    ar(history, photo_work, fluid_work, dissipation, modal_q, modal_g, res);
+    ar(history, photo_work, fluid_work, dissipation, gas_side_work, modal_q,
+       modal_g, res);
     if constexpr (reading)
     {
       integrator.restore(st);
@@ -638,6 +643,27 @@ CoupledRunResult run_coupled(const Scene& s,
         dissipation
             += form(plate->damping(), u_prev.vec(), u_prev.vec(), work.vec())
                / dt;
+      // the same work on the gas's side: dt F . v of the accepted fluid
+      // solve, its face forces and the wall velocities they used
+      {
+        double power = 0.0;
+        for (const auto& ff : faces)
+          for (int c = 0; c < 3; ++c)
+            power += ff.force[c] * ff.velocity[c];
+        MPI_Allreduce(MPI_IN_PLACE, &power, 1, MPI_DOUBLE, MPI_SUM,
+                      MPI_COMM_WORLD);
+        gas_side_work += dt * power;
+        const Eigen::VectorXd v_film = map.face_values(integrator.v());
+        const Eigen::VectorXd v_gas
+            = map.face_normal_velocities(faces, MPI_COMM_WORLD);
+        cs.interface_velocity_mismatch = (v_gas - v_film).cwiseAbs().maxCoeff();
+        cs.film_face_velocity_max = v_film.cwiseAbs().maxCoeff();
+      }
+      cs.gas_side_work = gas_side_work;
+      range.update(integrator.u());
+      film.max_slope_rad = std::max(film.max_slope_rad, range.max_slope_rad());
+      film.max_surface_strain
+          = std::max(film.max_surface_strain, range.max_surface_strain());
       cs.fluid_work = fluid_work;
       cs.film_energy = energy();
       cs.dissipation = dissipation;
@@ -702,6 +728,7 @@ CoupledRunResult run_coupled(const Scene& s,
   film.steps = static_cast<long>(res.steps.size());
   fr.converged = res.fluid_unconverged_steps == 0;
   res.fluid_work_j = fluid_work;
+  res.fluid_work_gas_side_j = gas_side_work;
   res.photo_work_j = photo_work;
   res.structural_dissipation_j = dissipation;
   res.film_energy_change_j
@@ -724,6 +751,22 @@ CoupledRunResult run_coupled(const Scene& s,
     film_statistics(s, light, pr, film);
     const auto [t0, t1] = film.steady_window_s;
     fr.analysis_window_s = {t0, t1};
+    {
+      // the velocity mismatch over the window, against the film's largest
+      // face velocity there
+      double mismatch = 0.0, scale = 0.0;
+      for (const auto& c : res.steps)
+        if (c.time >= t0 - 1e-9 * dt && c.time <= t1 + 1e-9 * dt)
+        {
+          mismatch = std::max(mismatch, c.interface_velocity_mismatch);
+          scale = std::max(scale, c.film_face_velocity_max);
+        }
+      if (scale > 0.0)
+        res.interface_velocity_mismatch = mismatch / scale;
+      else
+        film.not_computed["interface_velocity_mismatch"]
+            = "the film did not move in the window";
+    }
     // where the photo work of the window's whole light periods went
     if (film.photo_work_per_cycle_j)
     {
@@ -738,8 +781,17 @@ CoupledRunResult run_coupled(const Scene& s,
                             - at(i0, &CouplingStep::dissipation, 0.0);
       const double change = at(i1, &CouplingStep::film_energy, energy0)
                             - at(i0, &CouplingStep::film_energy, energy0);
+      const double on_gas_gas_side
+          = -(at(i1, &CouplingStep::gas_side_work, 0.0)
+              - at(i0, &CouplingStep::gas_side_work, 0.0));
       const double photo = *film.photo_work_per_cycle_j * cycles;
       res.fluid_work_per_cycle_j = on_gas / cycles;
+      res.fluid_work_gas_side_per_cycle_j = on_gas_gas_side / cycles;
+      if (s.effects.coupling != Coupling::OneWay)
+        res.interface_energy_error = (on_gas - on_gas_gas_side) / photo;
+      else
+        film.not_computed["interface_energy_error"]
+            = "one-way coupling: the film does not feel the gas";
       res.structural_dissipation_per_cycle_j = damped / cycles;
       res.efficiency = on_gas / photo;
       res.energy_balance_error = (change - (photo - on_gas - damped)) / photo;
@@ -749,11 +801,12 @@ CoupledRunResult run_coupled(const Scene& s,
     {
       for (const char* k :
            {"fluid_work_per_cycle_j", "structural_dissipation_per_cycle_j",
-            "efficiency", "energy_balance_error", "clamp_force_x_mean_n",
-            "clamp_force_x_amplitude_n", "clamp_force_z_mean_n",
-            "clamp_force_z_amplitude_n", "added_mass_ratio",
-            "gas_damping_ratio", "fluid_resonance_hz", "quality_factor",
-            "gas_quality_factor"})
+            "efficiency", "energy_balance_error",
+            "fluid_work_gas_side_per_cycle_j", "interface_energy_error",
+            "clamp_force_x_mean_n", "clamp_force_x_amplitude_n",
+            "clamp_force_z_mean_n", "clamp_force_z_amplitude_n",
+            "added_mass_ratio", "gas_damping_ratio", "fluid_resonance_hz",
+            "quality_factor", "gas_quality_factor"})
         film.not_computed[k] = film.not_computed.count("photo_work_per_cycle_j")
                                    ? film.not_computed["photo_work_per_cycle_j"]
                                    : "no photo work in the window";

@@ -36,6 +36,15 @@ struct CouplingStep
   double film_energy = 0.0;
   /// Energy the structural damping dissipated up to the end of the step [J]
   double dissipation = 0.0;
+  /// The same work as fluid_work, measured by the gas [J]: the sum over the
+  /// steps of dt times the face forces of the fluid's residual (wall_flux)
+  /// dotted with the wall velocities it used (the BDF derivative of the
+  /// face centres of its moving grid)
+  double gas_side_work = 0.0;
+  /// The largest difference over the film's faces between the wall velocity
+  /// the fluid used and the film's velocity (Newmark's) mapped to the faces,
+  /// H_f v, along the film's normal [m/s]; and the largest |H_f v| [m/s]
+  double interface_velocity_mismatch = 0.0, film_face_velocity_max = 0.0;
 };
 
 /// Outcome of a coupled run: a film in a fluid.
@@ -69,6 +78,19 @@ struct CoupledRunResult
   /// average acceleration, which conserves the discrete energy exactly)
   std::optional<double> fluid_work_per_cycle_j,
       structural_dissipation_per_cycle_j, efficiency, energy_balance_error;
+  /// The work of the fluid on the film over the run as the gas measures it
+  /// (CouplingStep::gas_side_work) [J], beside the film's fluid_work_j
+  double fluid_work_gas_side_j = 0.0;
+  /// Per light period over the window: the work the film does on the gas as
+  /// the gas measures it [J]; the interface's energy error, (film-side minus
+  /// gas-side work on the gas over the window) / photo work [-]: the energy
+  /// the partitioned coupling creates or destroys at the interface (Piperno
+  /// & Farhat, Comput. Methods Appl. Mech. Engrg. 190, 2001), from the
+  /// coupling residual and from the two sides' time integrators
+  std::optional<double> fluid_work_gas_side_per_cycle_j, interface_energy_error;
+  /// Over the window: the largest interface velocity mismatch over the
+  /// largest film face velocity [-] (CouplingStep)
+  std::optional<double> interface_velocity_mismatch;
   /// Per step: the force of the film on its clamp [N] along x and z, the
   /// gas's force on the film less the film's inertia int rho h w'' dA (the
   /// photo-moments and the damping are internal; a Kirchhoff film has no

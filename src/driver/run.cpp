@@ -94,6 +94,56 @@ double PointProbe::operator()(Vec w) const
   return static_cast<double>(value);
 }
 
+LinearRange::LinearRange(const plate::Plate& plate, double thickness)
+    : _h(
+        [&]
+        {
+          const auto [length, width] = plate.extent();
+          std::vector<plate::Point> pts;
+          for (int l = 0; l < lines; ++l)
+            for (int i = 0; i <= intervals; ++i)
+              pts.push_back({length * i / intervals, width * l / (lines - 1)});
+          return plate.evaluation_matrix(pts).release();
+        }(),
+        false),
+      _values(
+          [this]
+          {
+            Vec v;
+            LCEFSI_PETSC_CHECK(MatCreateVecs(_h.mat(), nullptr, &v));
+            return v;
+          }(),
+          false),
+      _dx(plate.extent()[0] / intervals), _half_h(0.5 * thickness)
+{
+  LCEFSI_PETSC_CHECK(
+      VecScatterCreateToAll(_values.vec(), _to_all.out(), _all.out()));
+}
+
+void LinearRange::update(Vec w)
+{
+  LCEFSI_PETSC_CHECK(MatMult(_h.mat(), w, _values.vec()));
+  LCEFSI_PETSC_CHECK(VecScatterBegin(_to_all, _values.vec(), _all,
+                                     INSERT_VALUES, SCATTER_FORWARD));
+  LCEFSI_PETSC_CHECK(VecScatterEnd(_to_all, _values.vec(), _all, INSERT_VALUES,
+                                   SCATTER_FORWARD));
+  const std::vector<double> v = petsc::local_values(_all);
+  const int n = intervals;
+  for (int l = 0; l < lines; ++l)
+  {
+    const double* x = v.data() + l * (n + 1);
+    for (int i = 1; i < n; ++i)
+      _slope = std::max(_slope, std::abs(x[i + 1] - x[i - 1]) / (2.0 * _dx));
+    _slope = std::max(_slope, std::abs(3.0 * x[n] - 4.0 * x[n - 1] + x[n - 2])
+                                  / (2.0 * _dx));
+    auto kappa = [&](int i)
+    { return (x[i + 1] - 2.0 * x[i] + x[i - 1]) / (_dx * _dx); };
+    for (int i = 1; i < n; ++i)
+      _strain = std::max(_strain, _half_h * std::abs(kappa(i)));
+    _strain = std::max(_strain, _half_h * std::abs(2.0 * kappa(1) - kappa(2)));
+  }
+}
+
 double static_tip(const plate::Plate& p, Vec f, plate::Point tip)
 {
   dolfinx::la::petsc::Vector u = wrap(p.create_vector());
@@ -960,6 +1010,7 @@ RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
   integrator.initialize(u0.vec(), v0.vec(), f.vec());
 
   const PointProbe at_tip(*plate, tip);
+  LinearRange range(*plate, s.film.thickness);
   Probes& pr = r.probes;
   double work = 0.0;
   double fu_prev = dot(f_photo.vec(), integrator.u());
@@ -997,6 +1048,11 @@ RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
     r.newton_iterations_max = std::max(r.newton_iterations_max, it);
     r.newton_residual_max
         = std::max(r.newton_residual_max, integrator.last_residual());
+    range.update(integrator.u());
+    // (the maxima of a resumed run include those before its checkpoint)
+    r.max_slope_rad = std::max(r.max_slope_rad, range.max_slope_rad());
+    r.max_surface_strain
+        = std::max(r.max_surface_strain, range.max_surface_strain());
     record(t);
     progress.update(n, t, it, integrator.last_residual());
     if (const int sig = end_of_step(checkpoints, "film", n, t, state))

@@ -65,6 +65,9 @@ struct RunResult
   double tip_mean_m = 0.0;
   /// Tip displacement of the static film under full light [m]
   double tip_static_m = 0.0;
+  /// The linear plate's range over the run (LinearRange): the film's
+  /// largest slope |dw/dx| [rad] and bending strain at its surfaces [-]
+  double max_slope_rad = 0.0, max_surface_strain = 0.0;
   /// Mean period of the tip oscillation [s]
   std::optional<double> period_s;
   /// Phase lag of the tip behind the light [rad], the tip measured along its

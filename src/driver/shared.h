@@ -95,4 +95,31 @@ private:
   dolfinx::la::petsc::Vector _value;
 };
 
+/// @brief The film's largest slope |dw/dx| [rad] and largest bending strain
+/// at its surfaces (h/2) |w_xx| [-] so far: the linear plate's range.
+/// Sampled on 65 stations along the length at three lines across the width
+/// (the edges and the middle), by finite differences of w there (central,
+/// second-order one-sided at the tip; the curvature at the clamp by linear
+/// extrapolation from the first two interior stations).
+class LinearRange
+{
+public:
+  LinearRange(const plate::Plate& plate, double thickness);
+  /// @brief Take the displacement w into the maxima
+  /// @note Collective
+  void update(Vec w);
+  double max_slope_rad() const { return _slope; }
+  double max_surface_strain() const { return _strain; }
+
+  static constexpr int intervals = 64;
+  static constexpr int lines = 3;
+
+private:
+  dolfinx::la::petsc::Matrix _h;
+  dolfinx::la::petsc::Vector _values;
+  petsc::OwnedVec _all;
+  petsc::OwnedScatter _to_all;
+  double _dx = 0.0, _half_h = 0.0, _slope = 0.0, _strain = 0.0;
+};
+
 } // namespace lcefsi::driver

@@ -77,6 +77,9 @@ struct FaceForce
   int direction = 0;
   std::array<std::int32_t, 3> face{};
   Vec3 force{0.0, 0.0, 0.0};
+  /// The wall's velocity on the face [m/s], the one its flux used: on a wall
+  /// that moves with the grid the BDF derivative of the face centre
+  Vec3 velocity{0.0, 0.0, 0.0};
 };
 
 /// A boundary condition on part of a grid face: the cells with transverse
@@ -550,6 +553,8 @@ private:
   {
     ac::State inviscid;
     ac::Vec3d viscous;
+    /// The wall's velocity on the face [m/s] in these fluxes
+    ac::Vec3d velocity = ac::Vec3d::Zero();
     ac::State total() const
     {
       ac::State t = inviscid;

@@ -191,7 +191,9 @@ FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
     // the ghost cells (quadratic through the wall velocity, docs/theory.md)
     const int side = c[d] == f[d] ? 0 : 1;
     const Idx c2 = shifted(c, d, side == 0 ? 1 : -1);
-    w.inviscid = ac::flux(boundary_state(d, side, c, c2, f), s, kt, _p.beta);
+    const State qf = boundary_state(d, side, c, c2, f);
+    w.inviscid = ac::flux(qf, s, kt, _p.beta);
+    w.velocity = qf.tail<3>();
     w.viscous = face_viscous_flux(d, f[0], f[1], f[2]).tail<3>();
     return w;
   }
@@ -205,6 +207,7 @@ FluidSolver::WallFlux FluidSolver::wall_flux(int d, const Idx3& f,
                         have2, _wall_info[body].moving);
   qb.tail<3>() = uw;
   w.inviscid = ac::flux(qb, s, kt, _p.beta);
+  w.velocity = uw;
   w.viscous = _nu * (wall_gradient(d, f, c, uw).transpose() * s);
   return w;
 }
@@ -307,7 +310,10 @@ std::vector<FaceForce> FluidSolver::wall_face_forces(const std::string& name)
       [&](int d, const Idx3& f, const WallFlux& w, double sign)
       {
         if (out.empty() || out.back().direction != d || out.back().face != f)
-          out.push_back({d, f, {0.0, 0.0, 0.0}});
+          out.push_back({d,
+                         f,
+                         {0.0, 0.0, 0.0},
+                         {w.velocity[0], w.velocity[1], w.velocity[2]}});
         for (int q = 0; q < 3; ++q)
           out.back().force[q]
               += sign * _p.density * (w.inviscid[1 + q] - w.viscous[q]);

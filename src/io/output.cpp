@@ -168,6 +168,8 @@ std::string results_json(const scene::Scene& s, const driver::RunResult& r)
   j["tip_half_swing_m"] = r.tip_half_swing_m;
   j["tip_mean_m"] = r.tip_mean_m;
   j["tip_static_m"] = r.tip_static_m;
+  j["max_slope_rad"] = r.max_slope_rad;
+  j["max_surface_strain"] = r.max_surface_strain;
   j["period_s"] = optional(r.period_s);
   j["phase_lag_rad"] = optional(r.phase_lag_rad);
   j["damping_ratio_mode1"] = r.damping_ratio_mode1;
@@ -397,6 +399,12 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
       = optional_value(r.structural_dissipation_per_cycle_j);
   j["efficiency"] = optional_value(r.efficiency);
   j["energy_balance_error"] = optional_value(r.energy_balance_error);
+  j["fluid_work_gas_side_j"] = r.fluid_work_gas_side_j;
+  j["fluid_work_gas_side_per_cycle_j"]
+      = optional_value(r.fluid_work_gas_side_per_cycle_j);
+  j["interface_energy_error"] = optional_value(r.interface_energy_error);
+  j["interface_velocity_mismatch"]
+      = optional_value(r.interface_velocity_mismatch);
   j["clamp_force_x_mean_n"] = optional_value(r.clamp_force_x_mean_n);
   j["clamp_force_x_amplitude_n"] = optional_value(r.clamp_force_x_amplitude_n);
   j["clamp_force_z_mean_n"] = optional_value(r.clamp_force_z_mean_n);
@@ -444,11 +452,12 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
                                               ? r.clamp_force[i]
                                               : std::array<double, 2>{};
       csv.print("{},{:.9e},{},{:.6e},{:.6e},{},{},{},{:.9e},{:.9e},{:.9e},{:."
-                "9e},{:.9e}\n",
+                "9e},{:.9e},{:.9e},{:.6e},{:.6e}\n",
                 i + 1, c.time, c.iterations, c.residual, c.relative_residual,
                 c.converged ? 1 : 0, c.fluid_subiterations,
                 c.fluid_converged ? 1 : 0, c.fluid_work, c.film_energy,
-                c.dissipation, clamp[0], clamp[1]);
+                c.dissipation, clamp[0], clamp[1], c.gas_side_work,
+                c.interface_velocity_mismatch, c.film_face_velocity_max);
     }
   }
   if (!r.snapshots.empty() && fr.grid)

@@ -36,7 +36,8 @@ inline constexpr const char* coupling_header
     = "step,time_s,coupling_iterations,residual_m,relative_residual,"
       "converged,fluid_subiterations,fluid_converged,fluid_work_j,"
       "film_energy_j,structural_dissipation_j,clamp_force_x_n,"
-      "clamp_force_z_n";
+      "clamp_force_z_n,fluid_work_gas_side_j,interface_velocity_mismatch_m_s,"
+      "film_face_velocity_max_m_s";
 /// @return results.json text of a run
 std::string results_json(const scene::Scene& scene,
                          const driver::RunResult& result);

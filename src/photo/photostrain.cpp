@@ -101,4 +101,19 @@ Resultants resultants(const Material& material, std::array<double, 2> moments,
   return r;
 }
 
+double free_curvature_x(const Material& material, double thickness,
+                        const std::array<double, 3>& moment)
+{
+  const double nu = material.poisson_ratio;
+  return -12.0 * (moment[0] - nu * moment[1])
+         / (material.youngs_modulus * thickness * thickness * thickness);
+}
+
+double arc_over_linear_tip(double theta)
+{
+  if (std::abs(theta) < 1e-4)
+    return 1.0 - theta * theta / 12.0; // the series: cos's next term
+  return 2.0 * (1.0 - std::cos(theta)) / (theta * theta);
+}
+
 } // namespace lcefsi::photo

@@ -84,4 +84,16 @@ struct Resultants
 Resultants resultants(const Material& material, std::array<double, 2> moments,
                       double theta);
 
+/// @brief Curvature w_xx [1/m] of a free film of thickness h under a
+/// uniform photo-moment M_ph (no other load): D kappa = -M_ph with the
+/// plate's bending stiffness, kappa_xx = -12 (M_xx - nu M_yy) / (E h^3)
+/// (a film clamped along x = 0 bends so away from the clamp's edge layer).
+double free_curvature_x(const Material& material, double thickness,
+                        const std::array<double, 3>& moment);
+
+/// @return The exact circular arc's tip deflection over the linear plate's
+/// (kappa L^2 / 2) at the tip slope theta = kappa L [-]: 2 (1 - cos theta) /
+/// theta^2 (a uniform photo-moment bends a film into an arc of length L)
+double arc_over_linear_tip(double theta);
+
 } // namespace lcefsi::photo

@@ -174,6 +174,10 @@ std::string describe_coupling(const Scene& scene)
 
 } // namespace
 
+/// The largest slope [rad] at which the linear plate's tip is within 0.4 %
+/// of an exact arc's (photo::arc_over_linear_tip(0.2) = 0.9967)
+constexpr double max_linear_slope = 0.2;
+
 std::string describe(const Scene& scene)
 {
   std::string out = fmt::format("scene {}\n", scene.file.string());
@@ -266,6 +270,23 @@ std::string describe(const Scene& scene)
       out += fmt::format("  photo-moment M_ph      = ({:.6g}, {:.6g}, {:.6g}) "
                          "N at full light\n",
                          m.moment[0], m.moment[1], m.moment[2]);
+      // the linear plate's range: the static tip slope kappa L of the film
+      // under full light, and what an exact arc of that slope would say
+      const double theta = std::abs(
+          photo::free_curvature_x({f.youngs_modulus, nu}, f.thickness, m.moment)
+          * f.length);
+      const double arc = photo::arc_over_linear_tip(theta);
+      out += fmt::format("  static tip slope       = {:.4g} rad at full light "
+                         "(kappa L)\n",
+                         theta);
+      if (theta > max_linear_slope)
+        out += fmt::format(
+            "  warning: the static tip slope {:.3g} rad exceeds {} rad, the "
+            "linear (Kirchhoff) plate's range: an exact circular arc of that "
+            "slope puts the tip {:.1f} % lower than the linear plate does, "
+            "and a film lit at resonance swings further; weaken the light "
+            "(light.surface_strain) or read the tip as an overestimate\n",
+            theta, max_linear_slope, 100.0 * (1.0 - arc));
     }
     if (f.thickness > 0.1 * std::min(f.length, f.width))
       out += fmt::format("  note: h / min(length, width) = {:.3g} > 0.1; the "

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: MIT
 //
 // [coupling] The interface map between the plate and the fluid grid: the
-// fluid's virtual work on any plate motion is the plate's (to round-off),
+// fluid's work over the face-centre motion its grid performs is the
+// plate's (to round-off),
 // the face loads of a uniform pressure converge to the plate's consistent
 // pressure load at second order, and the node displacements are the
 // plate's w there; spline and FE plates, 3-D and 2-D (span) surfaces, on 1
@@ -10,6 +11,7 @@
 #include "../common/plate_helpers.h"
 #include "common/error.h"
 #include "coupling/InterfaceMap.h"
+#include "fluid/Grid.h"
 #include "fluid/generators.h"
 #include "plate/FePlate.h"
 #include "plate/SplinePlate.h"
@@ -93,40 +95,115 @@ std::string name(const ::testing::TestParamInfo<std::tuple<bool, bool>>& i)
 }
 } // namespace
 
-// F . (H_f dw) = (H_f^T F) . dw for random F and dw: the load handed to the
-// plate does the fluid's work on every plate motion.
-TEST_P(InterfaceMapTest, FluidVirtualWorkIsThePlates)
+// The fluid's work over the motion it performs is the plate's: on a grid
+// stretched along the film (and across it in 3-D) and deflected by a bent
+// plate w0, a further plate motion dw moves the fluid's face centres
+// (fluid::Grid, the mean of a face's corners) by dx_f; for random face
+// forces F, F . dx_f (the work the gas does, as the fluid's grid moves)
+// equals (H_f^T F) . dw (the work the film receives) to round-off. The
+// face centres come from the fluid's own grid, not from the map.
+TEST_P(InterfaceMapTest, FaceCentreWorkIsThePlates)
 {
   const auto [fe, span] = GetParam();
   auto plate = make(fe);
-  const GridSurface s = setup(16, span);
+  const int n = 16, m = span ? 1 : 4;
+  GridSurface s = setup(n, span);
+  // stretched: x = L (t + 0.6 sin(2 pi t) / (2 pi)), the same across
+  const fluid::NodeFunction flat = s.nodes;
+  auto stretch = [](double t)
+  { return t + 0.6 * std::sin(2.0 * M_PI * t) / (2.0 * M_PI); };
+  s.nodes = [=](std::int64_t i, std::int64_t j, std::int64_t k)
+  {
+    fluid::Vec3 x = flat(i, j, k);
+    x[0] = 0.1 + flap.length * stretch(double(i) / n);
+    if (!span)
+      x[1] = -0.2 + flap.width * stretch(double(j) / m);
+    return x;
+  };
   const coupling::InterfaceMap map(*plate, s.surface, s.nodes);
+  // w0: the static deflection under a uniform pressure, 2 mm at the tip;
+  // dw: a different shape, 0.5 mm
+  dolfinx::la::petsc::Vector f(plate->create_vector().release(), false);
+  plate->pressure_load([](plate::Point) { return 1.0; }, f.vec());
+  auto w0 = test::solve_static(*plate, f.vec());
+  plate->pressure_load([](plate::Point p) { return std::cos(150.0 * p[0]); },
+                       f.vec());
+  auto dw = test::solve_static(*plate, f.vec());
+  const plate::Point tip = {flap.length, 0.5 * flap.width};
+  VecScale(w0.vec(), 2e-3 / std::abs(plate->evaluate(w0.vec(), tip)));
+  VecScale(dw.vec(), 5e-4 / std::abs(plate->evaluate(dw.vec(), tip)));
+  dolfinx::la::petsc::Vector w1(plate->create_vector().release(), false);
+  VecWAXPY(w1.vec(), 1.0, w0.vec(), dw.vec());
+  // the grid's interface nodes moved by H_n w, the others where they were
+  auto moved = [&](Vec w)
+  {
+    const Eigen::VectorXd d = map.node_displacements(w);
+    return [&map, d, nodes = s.nodes](std::int64_t i, std::int64_t j,
+                                      std::int64_t k)
+    {
+      fluid::Vec3 x = nodes(i, j, k);
+      if (k == 1 && i <= 16)
+        x[2] += map.motion(d)(x, i, j, k)[2];
+      return x;
+    };
+  };
+  fluid::Grid grid(MPI_COMM_WORLD, {n, m, 2}, {false, false, false},
+                   moved(w0.vec()));
+  std::vector<fluid::Vec3> before;
+  const auto& o = grid.owned();
+  auto each_face = [&](auto&& visit)
+  {
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+        if (o.contains(i, j, 1))
+          visit(i, j);
+  };
+  each_face([&](std::int32_t i, std::int32_t j)
+            { before.push_back(grid.face_centre(2, i, j, 1)); });
+  grid.move(moved(w1.vec()));
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::VectorXd force(map.faces());
   for (auto& x : force)
     x = u(gen);
-  dolfinx::la::petsc::Vector dw(plate->create_vector().release(), false);
-  dolfinx::la::petsc::Vector f(plate->create_vector().release(), false);
-  // a motion that is the same whatever the layout: w = sin of the row
-  PetscInt lo, hi;
-  VecGetOwnershipRange(dw.vec(), &lo, &hi);
-  for (PetscInt r = lo; r < hi; ++r)
-    VecSetValue(dw.vec(), r, 1e-3 * std::sin(0.7 * r + 0.3), INSERT_VALUES);
-  VecAssemblyBegin(dw.vec());
-  VecAssemblyEnd(dw.vec());
-  map.plate_load(force, f.vec());
-  const Eigen::VectorXd hw = map.face_values(dw.vec());
-  const double fluid_work = force.dot(hw);
-  const double plate_work = vec_dot(f.vec(), dw.vec());
-  const double scale = force.cwiseAbs().dot(hw.cwiseAbs());
-  EXPECT_NEAR(fluid_work, plate_work, 1e-14 * scale)
+  double fluid_work = 0.0, scale = 0.0;
+  std::size_t at = 0;
+  each_face(
+      [&](std::int32_t i, std::int32_t j)
+      {
+        const double dz = grid.face_centre(2, i, j, 1)[2] - before[at++][2];
+        const double fz = force[map.face_row({i, j, 1})];
+        fluid_work += fz * dz;
+        scale += std::abs(fz * dz);
+      });
+  MPI_Allreduce(MPI_IN_PLACE, &fluid_work, 1, MPI_DOUBLE, MPI_SUM,
+                MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &scale, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  dolfinx::la::petsc::Vector load(plate->create_vector().release(), false);
+  map.plate_load(force, load.vec());
+  const double plate_work = vec_dot(load.vec(), dw.vec());
+  ASSERT_GT(scale, 0.0);
+  // the face centre's position is a sum of four node positions of about
+  // 0.1 m moved by 1e-3 m: round-off of 1e-16 x 0.1 m on a motion of 5e-4
+  // m, 1e-12 of the work
+  EXPECT_NEAR(fluid_work, plate_work, 1e-11 * scale)
       << "fluid " << fluid_work << " J, plate " << plate_work << " J";
+  // and the map's face values are that motion, face by face
+  const Eigen::VectorXd hdw = map.face_values(dw.vec());
+  at = 0;
+  each_face(
+      [&](std::int32_t i, std::int32_t j)
+      {
+        const double dz = grid.face_centre(2, i, j, 1)[2] - before[at++][2];
+        EXPECT_NEAR(dz, hdw[map.face_row({i, j, 1})], 1e-14)
+            << "face (" << i << ", " << j << ")";
+      });
 }
 
-// A uniform pressure p on the faces, F_i = p A_i: H_f^T F is the midpoint
-// rule for int p phi dA, the plate's consistent pressure load, so the
-// difference falls at second order in the face size.
+// A uniform pressure p on the faces, F_i = p A_i: H_f^T F (H_f the mean of
+// a face's corner values) is the trapezoidal rule for int p phi dA, the
+// plate's consistent pressure load, so the difference falls at second order
+// in the face size.
 TEST_P(InterfaceMapTest, UniformPressureLoadConvergesAtSecondOrder)
 {
   const auto [fe, span] = GetParam();

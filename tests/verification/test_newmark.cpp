@@ -288,3 +288,55 @@ TEST(Newmark, TransactionalStepsRepeatExactly)
     EXPECT_EQ(max_diff(tried.u(), u10.vec()), 0.0);
   }
 }
+
+// Newmark's discrete energy identity, the balance a coupled run's film side
+// sums: with average acceleration and any loads f_n, step by step
+//   E_(n+1) - E_n = (f_n + f_(n+1)) / 2 . (u_(n+1) - u_n)
+//                   - (u_(n+1) - u_n) . C (u_(n+1) - u_n) / dt
+// (E = v M v / 2 + u K u / 2) exactly, so a run's film-side energy balance
+// closes to round-off whatever the loads are: it checks the integrator,
+// not where the loads came from. Damped film, loads of changing shape and
+// sign each step (a gas's load would be one such sequence).
+TEST(Newmark, EnergyChangeIsTheLoadsWorkLessTheDissipation)
+{
+  SplinePlate p(film(2.5e-4), {8, 4});
+  Vector u0(p.create_vector().release(), false),
+      v0(p.create_vector().release(), false),
+      f0(p.create_vector().release(), false),
+      f1(p.create_vector().release(), false),
+      du(p.create_vector().release(), false),
+      work(p.create_vector().release(), false);
+  time::Newmark nm(p.mass(), p.damping(), p.stiffness());
+  nm.initialize(u0.vec(), v0.vec(), f0.vec());
+  const double omega1 = natural_modes(p, 1)[0].omega;
+  const double dt = 2 * std::numbers::pi / omega1 / 30;
+  double e_prev = test::energy(p, nm.u(), nm.v());
+  double loads = 0.0, damped = 0.0, worst = 0.0, scale = 0.0;
+  for (int n = 1; n <= 200; ++n)
+  {
+    const double a = std::sin(0.37 * n), b = std::cos(1.3 * n);
+    p.pressure_load([&](Point x) { return a + 3e3 * b * x[0]; }, f1.vec());
+    VecCopy(nm.u(), du.vec());
+    nm.step(dt, f1.vec());
+    VecAYPX(du.vec(), -1.0, nm.u());
+    PetscScalar w0, w1, c;
+    VecDot(f0.vec(), du.vec(), &w0);
+    VecDot(f1.vec(), du.vec(), &w1);
+    MatMult(p.damping(), du.vec(), work.vec());
+    VecDot(du.vec(), work.vec(), &c);
+    const double step_loads = 0.5 * (w0 + w1), step_damped = c / dt;
+    loads += step_loads;
+    damped += step_damped;
+    const double e = test::energy(p, nm.u(), nm.v());
+    worst = std::max(worst, std::abs(e - e_prev - step_loads + step_damped));
+    scale = std::max(scale, std::abs(step_loads) + std::abs(step_damped) + e);
+    e_prev = e;
+    VecCopy(f1.vec(), f0.vec());
+  }
+  std::printf("energy identity: worst step %.2e of the step's terms; "
+              "loads %.4e J, damped %.4e J\n",
+              worst / scale, loads, damped);
+  ASSERT_GT(damped, 0.0);
+  // a step's terms are sums of a few hundred products: 1e-12 of them
+  EXPECT_LT(worst, 1e-12 * scale);
+}
