@@ -5,6 +5,9 @@
 // natural frequency, against the steady-state harmonic solution of the same
 // discrete system and against the one-mode estimate.
 #include "../common/petsc_eigen.h"
+#include "../common/plate_helpers.h"
+#include "driver/shared.h"
+#include "plate/SplinePlate.h"
 #include "driver/run.h"
 #include "photo/photostrain.h"
 #include "plate/Plate.h"
@@ -174,4 +177,38 @@ TEST(FilmVacuum, VelocityScaleFromTheFilm)
   scene::Scene dark = in_gas;
   dark.effects.light = false;
   EXPECT_EQ(scene::fluid_velocity_scale(dark), 0.0);
+}
+
+// The linear plate's range (results.json max_slope_rad, max_surface_strain)
+// on a film bent by a uniform photo-moment M_xx alone with nu = 0: pure
+// bending into w = kappa x^2 / 2, kappa = 12 M / (E h^3) (no anticlastic
+// curvature, so the clamp does not disturb it), which cubic B-splines hold
+// exactly. The tip slope kappa L and the surface strain kappa h / 2 come out
+// to round-off (the differences are exact on a parabola), and
+// photo::free_curvature_x, which lcefsi check uses, is that kappa.
+TEST(FilmVacuum, LinearRangeOfAPureBend)
+{
+  const plate::PlateGeometry g{5e-3, 1e-3, 50e-6, 1000.0, 2e9, 0.0, 0.0};
+  plate::SplinePlate p(g, {8, 2});
+  const std::array<double, 3> moment = {1e-3, 0.0, 0.0}; // N
+  dolfinx::la::petsc::Vector f(p.create_vector().release(), false);
+  p.photo_moment_load(moment, f.vec());
+  auto w = test::solve_static(p, f.vec());
+  driver::LinearRange range(p, g.thickness);
+  range.update(w.vec());
+  const double kappa = 12.0 * moment[0] / (g.youngs_modulus * std::pow(g.thickness, 3));
+  std::printf("pure bend: slope %.9e rad (kappa L %.9e), strain %.9e (%.9e)\n",
+              range.max_slope_rad(), kappa * g.length,
+              range.max_surface_strain(), 0.5 * kappa * g.thickness);
+  EXPECT_NEAR(range.max_slope_rad() / (kappa * g.length), 1.0, 1e-9);
+  EXPECT_NEAR(range.max_surface_strain() / (0.5 * kappa * g.thickness), 1.0,
+              1e-9);
+  EXPECT_NEAR(std::abs(photo::free_curvature_x({g.youngs_modulus, 0.0},
+                                               g.thickness, moment))
+                  / kappa,
+              1.0, 1e-15);
+  // the exact arc against the linear plate at the main job's slope: 4.7 %
+  // lower at 0.76 rad, 0.33 % at 0.2 rad (2 (1 - cos t) / t^2)
+  EXPECT_NEAR(photo::arc_over_linear_tip(0.76), 0.952784, 1e-6);
+  EXPECT_NEAR(photo::arc_over_linear_tip(0.2), 0.996671, 1e-6);
 }
