@@ -31,6 +31,8 @@ lcefsi_add_test(NAME verification_interface_map_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Coupling*/InterfaceMap*:CouplingInterfaceMap.* NP 2)
 lcefsi_add_test(NAME verification_coupled_run LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRun.*)
+lcefsi_add_test(NAME regression_coupled_run LABELS regression
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRunRegression.*)
 # the 3-D ring-down on 2 ranks only (the benchmark configuration; 1 against
 # 2 ranks is regression_film_3d_mpi_same_answer)
 add_test(NAME verification_film_3d_np2

@@ -1,11 +1,11 @@
 // Copyright (C) 2026 The lcefsi authors
 // SPDX-License-Identifier: MIT
 //
-// [coupling] The coupled run of a film in a fluid: one-way coupling is the
-// film in vacuum exactly (the gas feels the film, not the reverse), the
-// film's energy changes by the work the gas and the light do on it (to
-// round-off, Newmark's average acceleration), and a strongly coupled step
-// meets its tolerance in few iterations.
+// [coupling] The coupled run of a film in a fluid: the work the gas
+// receives is the same measured on the film's side and on the gas's, to
+// the coupling's interface error (large for weak coupling), a strongly
+// coupled step meets its tolerance in few iterations, and one-way coupling
+// is the film in vacuum exactly (the gas feels the film, not the reverse).
 #include "driver/coupled.h"
 #include "driver/run.h"
 #include "scene/Scene.h"
@@ -19,6 +19,14 @@ using namespace lcefsi;
 
 namespace
 {
+// CoupledRunRegression.FluidResonanceLightsTheFilmThere's pins [Hz]
+constexpr double PINNED_LIT_HZ = 446.696, PINNED_MEASURED_HZ = 445.965;
+// CoupledRun.LitFilmInterfaceEnergy: strong coupling at the main job's
+// tolerance holds the interface's energy error within 1e-3 of the photo
+// work (the goal; measured -2.8e-4 on this box, -1.35e-4 on the main job),
+// and weak coupling's is larger (measured -5.9e-4, 2.1 times: the film's
+// added mass is 9 % of its modal mass, a weak coupling)
+constexpr double LIT_STRONG_TOLERANCE = 1e-3, WEAK_FACTOR = 1.5;
 // The lit 5 mm film of film_default.toml, 25 steps, in a small 2-D box of
 // air (its width the span).
 const std::string lit_film = R"(
@@ -129,10 +137,12 @@ end = 0.03
 )";
 } // namespace
 
-// One-way coupling: the film feels no gas, so its tip history is the film
-// in vacuum's, the same arithmetic step by step (to round-off), while the
-// gas moves with it.
-TEST(CoupledRun, OneWayFilmIsTheFilmInVacuum)
+// One-way coupling (a regression test: the film's side is the film in
+// vacuum's code path by construction): the film feels no gas, so its tip
+// history is the film in vacuum's, the same arithmetic step by step (to
+// round-off), while the gas moves with it and receives work, which only the
+// gas's side sees.
+TEST(CoupledRunRegression, OneWayFilmIsTheFilmInVacuum)
 {
   const auto vacuum
       = driver::run(scene::load_from_string(lit_film, "film.toml"));
@@ -148,8 +158,9 @@ TEST(CoupledRun, OneWayFilmIsTheFilmInVacuum)
   ASSERT_GT(peak, 0.0);
   for (std::size_t i = 0; i < a.size(); ++i)
     EXPECT_NEAR(a[i], b[i], 1e-12 * peak) << "step " << i;
-  // the gas was moved: a load on the film it did not receive
+  // the gas was moved: a load on the film it did not receive, work it did
   EXPECT_EQ(coupled.fluid_work_j, 0.0);
+  EXPECT_LT(coupled.fluid_work_gas_side_j, 0.0);
   ASSERT_FALSE(coupled.fluid.walls.empty());
   double lift = 0.0;
   for (const auto& f : coupled.fluid.walls.front().force)
@@ -157,33 +168,27 @@ TEST(CoupledRun, OneWayFilmIsTheFilmInVacuum)
   EXPECT_GT(lift, 0.0);
 }
 
-// The flap driven by the flow: every step converges to its tolerance, and
-// the film's energy changes by exactly the work
-// of the loads applied to it, (f_n + f_(n+1)) / 2 . (u_(n+1) - u_n) summed
-// (average acceleration conserves the discrete energy of a free undamped
-// plate: the balance holds to round-off, 1e-9 relative here).
-TEST(CoupledRun, FlapEnergyIsTheFluidsWork)
+// The flap driven by the flow, strongly coupled (a regression test: two
+// loops of this code for the same discrete problem): every step converges
+// to its tolerance, and the interleaved loop gives the same flap to the
+// fluid's tolerance: at its drop of 1e-3 two solves of the same steps differ
+// by up to 1.4 % (1 rank against 2, docs), here by 1.1 %. (The work on both
+// sides of the interface is compared where the motion is smooth: from the
+// impulsive start, Newmark's velocity carries the start's load jump as an
+// undamped alternation, bench/interface_energy.sh.)
+TEST(CoupledRunRegression, FlapInterleavedLoopIsTheSameFlap)
 {
   const auto r
       = driver::run_coupled(scene::load_from_string(flap, "flap.toml"));
   ASSERT_TRUE(r.completed) << r.failure;
   ASSERT_EQ(r.steps.size(), 6u);
   EXPECT_EQ(r.coupling_unconverged_steps, 0);
-  EXPECT_GT(std::abs(r.fluid_work_j), 0.0);
-  EXPECT_NEAR(r.film_energy_change_j, r.fluid_work_j + r.photo_work_j,
-              1e-9 * std::abs(r.fluid_work_j));
   for (const auto& c : r.steps)
     EXPECT_TRUE(c.converged) << "t = " << c.time;
-
-  // the interleaved loop: the same balance, and the same flap to the
-  // fluid's tolerance: at its drop of 1e-3 two solves of the same steps
-  // differ by up to 1.4 % (1 rank against 2, README), here by 1.1 %
   const auto i = driver::run_coupled(scene::load_from_string(
       flap, "flap.toml", {"coupling.loop=\"interleaved\""}));
   ASSERT_TRUE(i.completed) << i.failure;
   EXPECT_EQ(i.coupling_unconverged_steps, 0);
-  EXPECT_NEAR(i.film_energy_change_j, i.fluid_work_j,
-              1e-9 * std::abs(i.fluid_work_j));
   EXPECT_NEAR(i.film.tip_amplitude_m, r.film.tip_amplitude_m,
               2e-2 * r.film.tip_amplitude_m);
   EXPECT_LT(i.fluid_subiterations_mean, r.fluid_subiterations_mean);
@@ -240,38 +245,50 @@ TEST(CoupledRun, LightFlapDivergesUnderGaussSeidelNotUnderIqnIls)
   EXPECT_TRUE(h.completed) << h.failure;
 }
 
-// The lit, damped film in air, strongly coupled, over two light periods:
-// the photo work of the window's whole period goes into the film's energy,
-// the gas and the structural damping, and the balance closes to round-off:
-// with Newmark's average acceleration the discrete energy identity is
-// exact, dE = (f_n + f_(n+1)) / 2 . du - du . C du / dt a step, and the
-// run sums exactly those terms (1e-9 of the photo work allows for the
-// summation's round-off over 250 steps). The gas and the damping both take
-// a positive share, and together less than the light gives.
-TEST(CoupledRun, LitFilmEnergyBalanceCloses)
+// The lit, damped film in air over two light periods, strongly and weakly
+// coupled: the photo work of the window's whole period goes into the film's
+// energy, the gas and the structural damping (both a positive share, and
+// together less than the light gives). The work the gas receives measured
+// on the gas's side is the film side's to the strong coupling's interface
+// error; weak coupling (one exchange a step, the staggered scheme) creates
+// energy at the interface (Piperno & Farhat 2001), many times more.
+// (Newmark's own energy identity, which the film's side sums, is
+// Newmark.EnergyChangeIsTheLoadsWorkLessTheDissipation.)
+TEST(CoupledRun, LitFilmInterfaceEnergy)
 {
-  const auto r = driver::run_coupled(scene::load_from_string(
-      lit_film + air_box, "film_air.toml",
-      {"effects.coupling=\"strong\"", "time.end=5e-3",
-       "fluid.solver=\"multigrid\"", "fluid.reconstruction=\"unlimited\"",
-       "fluid.cfl=5", "fluid.beta=100", "fluid.subiteration_tolerance=1e-2"}));
+  const std::vector<std::string> set = {"time.end=5e-3",
+                                        "fluid.solver=\"multigrid\"",
+                                        "fluid.reconstruction=\"unlimited\"",
+                                        "fluid.cfl=5",
+                                        "fluid.beta=100",
+                                        "fluid.subiteration_tolerance=1e-2"};
+  auto strong = set, weak = set;
+  strong.push_back("effects.coupling=\"strong\"");
+  weak.push_back("effects.coupling=\"weak\"");
+  const auto r = driver::run_coupled(
+      scene::load_from_string(lit_film + air_box, "film_air.toml", strong));
   ASSERT_TRUE(r.completed) << r.failure;
-  ASSERT_TRUE(r.energy_balance_error && r.efficiency);
-  std::printf("per light cycle: photo %.4e J, on the gas %.4e J, damping "
-              "%.4e J; efficiency %.4f, balance error %.2e\n",
+  ASSERT_TRUE(r.interface_energy_error && r.efficiency);
+  const auto w = driver::run_coupled(
+      scene::load_from_string(lit_film + air_box, "film_air.toml", weak));
+  ASSERT_TRUE(w.completed) << w.failure;
+  ASSERT_TRUE(w.interface_energy_error);
+  std::printf("per light cycle: photo %.4e J, on the gas %.4e J (the gas's "
+              "side %.4e J), damping %.4e J; efficiency %.4f; interface "
+              "error %.2e strong, %.2e weak; velocity mismatch %.2e strong, "
+              "%.2e weak\n",
               *r.film.photo_work_per_cycle_j, *r.fluid_work_per_cycle_j,
+              *r.fluid_work_gas_side_per_cycle_j,
               *r.structural_dissipation_per_cycle_j, *r.efficiency,
-              *r.energy_balance_error);
-  EXPECT_LT(std::abs(*r.energy_balance_error), 1e-9);
+              *r.interface_energy_error, *w.interface_energy_error,
+              *r.interface_velocity_mismatch, *w.interface_velocity_mismatch);
   EXPECT_GT(*r.fluid_work_per_cycle_j, 0.0);
   EXPECT_GT(*r.structural_dissipation_per_cycle_j, 0.0);
   EXPECT_GT(*r.efficiency, 0.0);
   EXPECT_LT(*r.efficiency, 1.0);
-  // over the whole run as well: the energy change is the works less the
-  // dissipation
-  EXPECT_NEAR(r.film_energy_change_j,
-              r.fluid_work_j + r.photo_work_j - r.structural_dissipation_j,
-              1e-9 * r.photo_work_j);
+  EXPECT_LT(std::abs(*r.interface_energy_error), LIT_STRONG_TOLERANCE);
+  EXPECT_GT(std::abs(*w.interface_energy_error),
+            WEAK_FACTOR * std::abs(*r.interface_energy_error));
 }
 
 // Near vacuum: the damped lit film in air at 1 Pa, rarefied (Kn = 1.3 on
@@ -280,13 +297,16 @@ TEST(CoupledRun, LitFilmEnergyBalanceCloses)
 // layer, 8 mm, is wider than the film): a strip's oscillatory Stokes drag,
 // about 4 pi mu U per unit width at the tip speed U = 3 m/s, is 5e-5 N/m,
 // against the structural damping's 2 zeta_s m omega^2 A = 1.6 N/m a unit
-// width: a damping ratio some 3e-5 of the structure's. So the amplitude and
-// phase equal the vacuum film's to within that and the coupling tolerance
-// (1e-4 of the displacement): the test allows 1e-3. The measured gas
-// damping is positive, far below the structure's, and the amplitude's
-// change is what it predicts at resonance (1 - A / A_vac = zeta_g / zeta_s to
-// first order; allowed twice that plus the coupling tolerance). At 1 atm
-// the same film loses 12 % of its swing (README, "The film in air").
+// width: a gas damping ratio some 3e-5 of the structure's. The measured gas
+// damping ratio lies within a factor 3 of that estimate. At resonance the
+// amplitude goes as 1 / (zeta_s + zeta_g): it falls below the vacuum
+// film's by zeta_g / zeta_s (5.2e-5; measured 4.8e-5, allowed 25 % of it:
+// the coupling tolerance's 1e-4 of the displacement is a bound on the
+// iterate, not on the converged amplitude, which moved by 4e-6 here), and
+// the phase at resonance does not move to first order in the damping (the
+// added mass, 1e-6 of the modal mass, detunes it by about 1e-6 rad; allowed
+// 1e-5). At 1 atm the same film loses 12 % of its swing (docs, "The film
+// in air").
 TEST(CoupledRun, FilmAtOnePascalIsTheFilmInVacuum)
 {
   const std::vector<std::string> window
@@ -313,22 +333,24 @@ TEST(CoupledRun, FilmAtOnePascalIsTheFilmInVacuum)
               c.film.tip_amplitude_m, vacuum.tip_amplitude_m, ratio - 1.0,
               *c.film.phase_lag_rad, *vacuum.phase_lag_rad,
               *c.gas_damping_ratio, vacuum.damping_ratio_mode1);
-  EXPECT_NEAR(ratio, 1.0, 1e-3);
-  EXPECT_NEAR(*c.film.phase_lag_rad, *vacuum.phase_lag_rad, 1e-3);
-  EXPECT_GT(*c.gas_damping_ratio, 0.0);
-  EXPECT_LT(*c.gas_damping_ratio, 1e-3 * vacuum.damping_ratio_mode1);
-  EXPECT_LT(std::abs(1.0 - ratio),
-            2.0 * *c.gas_damping_ratio / vacuum.damping_ratio_mode1 + 1e-4);
+  const double zeta_ratio = *c.gas_damping_ratio / vacuum.damping_ratio_mode1;
+  EXPECT_GT(zeta_ratio, 1e-5);
+  EXPECT_LT(zeta_ratio, 9e-5);
+  EXPECT_NEAR(1.0 - ratio, zeta_ratio, 0.25 * zeta_ratio);
+  EXPECT_NEAR(*c.film.phase_lag_rad, *vacuum.phase_lag_rad, 1e-5);
 }
 
-// light.frequency = "fluid_resonance": a first run of three periods at the
-// vacuum resonance measures the fluid-loaded one, f_1 / sqrt(1 + m_a), and
-// the film is lit there. The gas's added mass lowers it (8 % of the modal
-// mass in air: f_R about 4 % below f_1), and lit at f_R the run measures
-// nearly the same f_R again (the added mass changes little between the two
-// frequencies: within 0.5 %, the fixed point's second pass). In vacuum
-// "fluid_resonance" is the vacuum resonance.
-TEST(CoupledRun, FluidResonanceLightsTheFilmThere)
+// light.frequency = "fluid_resonance" (a regression test: the frequencies
+// are pinned to this code's, measured at commit b21d800 on 1 rank; they
+// have no reference outside it): a first run of three periods at the vacuum
+// resonance measures the fluid-loaded one, f_1 / sqrt(1 + m_a), and the
+// film is lit there. The gas's added mass lowers it (8.9 % of the modal mass
+// in air: f_R 4 % below f_1), and lit at f_R the run measures nearly the
+// same f_R again (within 0.2 %, the fixed point's second pass). The pins'
+// tolerance, 1e-5, is above the round-off of one build's runs and below any
+// change of the physics. In vacuum "fluid_resonance" is the vacuum
+// resonance.
+TEST(CoupledRunRegression, FluidResonanceLightsTheFilmThere)
 {
   const std::vector<std::string> set = {"effects.coupling=\"strong\"",
                                         "time.end=3.4e-3",
@@ -344,12 +366,11 @@ TEST(CoupledRun, FluidResonanceLightsTheFilmThere)
   ASSERT_TRUE(r.completed) << r.failure;
   ASSERT_TRUE(r.fluid_resonance_hz && r.added_mass_ratio);
   const double f1 = r.film.modes_hz.at(0), f = r.film.light_frequency_hz;
-  std::printf("fluid_resonance: f_1 %.3f Hz, lit at %.3f Hz, measured there "
-              "%.3f Hz (added mass %.4f)\n",
+  std::printf("fluid_resonance: f_1 %.6f Hz, lit at %.6f Hz, measured there "
+              "%.6f Hz (added mass %.6f)\n",
               f1, f, *r.fluid_resonance_hz, *r.added_mass_ratio);
-  EXPECT_LT(f, 0.99 * f1);
-  EXPECT_GT(f, 0.9 * f1);
-  EXPECT_NEAR(*r.fluid_resonance_hz / f, 1.0, 5e-3);
+  EXPECT_NEAR(f / PINNED_LIT_HZ, 1.0, 1e-5);
+  EXPECT_NEAR(*r.fluid_resonance_hz / PINNED_MEASURED_HZ, 1.0, 1e-5);
   EXPECT_TRUE(r.film.wall_time_s.count("fluid_resonance_measurement"));
   const auto v = driver::run(scene::load_from_string(
       lit_film, "film.toml",

@@ -6,11 +6,11 @@
 // discrete system and against the one-mode estimate.
 #include "../common/petsc_eigen.h"
 #include "../common/plate_helpers.h"
-#include "driver/shared.h"
-#include "plate/SplinePlate.h"
 #include "driver/run.h"
+#include "driver/shared.h"
 #include "photo/photostrain.h"
 #include "plate/Plate.h"
+#include "plate/SplinePlate.h"
 #include "plate/modes.h"
 #include "scene/Scene.h"
 
@@ -196,7 +196,8 @@ TEST(FilmVacuum, LinearRangeOfAPureBend)
   auto w = test::solve_static(p, f.vec());
   driver::LinearRange range(p, g.thickness);
   range.update(w.vec());
-  const double kappa = 12.0 * moment[0] / (g.youngs_modulus * std::pow(g.thickness, 3));
+  const double kappa
+      = 12.0 * moment[0] / (g.youngs_modulus * std::pow(g.thickness, 3));
   std::printf("pure bend: slope %.9e rad (kappa L %.9e), strain %.9e (%.9e)\n",
               range.max_slope_rad(), kappa * g.length,
               range.max_surface_strain(), 0.5 * kappa * g.thickness);

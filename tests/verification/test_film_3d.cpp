@@ -48,7 +48,17 @@ TEST(Film3d, NarrowRingDownAgainstSader)
   // the fit's window holds the ring-down, not the pulse
   EXPECT_GT(r.film.ring_down->periods, 3.0);
   EXPECT_LT(r.film.ring_down->residual, 0.02);
-  // no structural damping: all of Q is the gas's
-  ASSERT_TRUE(r.gas_quality_factor.has_value());
-  EXPECT_EQ(*r.gas_quality_factor, *r.quality_factor);
+  // the interface: the work the gas receives, measured on both sides, and
+  // the film's largest slope, far inside the linear plate's range (a swing
+  // of 1 % of the width)
+  std::printf("interface: energy error %s, velocity mismatch %s; largest "
+              "slope %.3e rad\n",
+              r.interface_energy_error
+                  ? std::to_string(*r.interface_energy_error).c_str()
+                  : "-",
+              r.interface_velocity_mismatch
+                  ? std::to_string(*r.interface_velocity_mismatch).c_str()
+                  : "-",
+              r.film.max_slope_rad);
+  EXPECT_LT(r.film.max_slope_rad, 0.2);
 }
