@@ -67,13 +67,24 @@ Eigen::VectorXd gather_all(Vec v)
 }
 } // namespace
 
+std::array<std::int64_t, 3> surface_node(const InterfaceSurface& s,
+                                         std::int64_t p, std::int64_t q)
+{
+  const int d = s.direction;
+  std::array<std::int64_t, 3> c{};
+  c[d] = s.index;
+  c[(d + 1) % 3] = s.range[0][0] + p;
+  c[(d + 2) % 3] = s.range[1][0] + q;
+  return c;
+}
+
 InterfaceMap::InterfaceMap(const plate::Plate& plate,
                            const InterfaceSurface& surface,
                            const fluid::NodeFunction& nodes)
     : _s(surface)
 {
   const int d = _s.direction;
-  const int a1 = (d + 1) % 3, a2 = (d + 2) % 3;
+  const int a2 = (d + 2) % 3;
   const auto [length, width] = plate.extent();
   _width = width;
   const auto& r = _s.range;
@@ -90,18 +101,13 @@ InterfaceMap::InterfaceMap(const plate::Plate& plate,
   _n_nodes = _rows[0] * _rows[1];
   _n_faces = n1 * (_s.span ? 1 : n2);
 
-  auto node = [&](std::int64_t p, std::int64_t q)
-  {
-    std::array<std::int64_t, 3> c{};
-    c[d] = _s.index;
-    c[a1] = p;
-    c[a2] = q;
-    return nodes(c[0], c[1], c[2]);
-  };
   std::vector<std::array<double, 2>> at_nodes;
   for (std::int64_t q = 0; q < _rows[1]; ++q)
     for (std::int64_t p = 0; p < _rows[0]; ++p)
-      at_nodes.push_back(film_point(node(r[0][0] + p, r[1][0] + q)));
+    {
+      const auto c = surface_node(_s, p, q);
+      at_nodes.push_back(film_point(nodes(c[0], c[1], c[2])));
+    }
   for (std::size_t k = 0; k < at_nodes.size(); ++k)
   {
     auto& pt = at_nodes[k];

@@ -42,6 +42,11 @@ struct InterfaceSurface
   bool span = false;
 };
 
+/// @return The grid index (i, j, k) of the surface's node (p, q): p along
+/// the film's length, q across it, from the film's corner (0, 0)
+std::array<std::int64_t, 3> surface_node(const InterfaceSurface& surface,
+                                         std::int64_t p, std::int64_t q);
+
 /// @brief The map between the plate's unknowns and the fluid grid's
 /// interface (docs/theory.md, "Interface map"): built once from
 /// Plate::evaluation_matrix, it lives between the solvers (neither knows

@@ -52,6 +52,7 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
     }
     out.iterations = k + 1;
     out.residuals.push_back(s.residual);
+    out.interface_met = s.converged;
     // the norm is reduced, so every rank sees the same value and throws
     // together
     if (!std::isfinite(s.residual))

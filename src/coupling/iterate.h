@@ -41,6 +41,10 @@ struct IterationResult
   std::vector<double> residuals;
   /// Whether (C8) was met within max_iterations
   bool converged = false;
+  /// Whether the last iteration's interface residual met (C8), whatever
+  /// the inner solve did (the interleaved loop's fluid may have used up its
+  /// budget while the interface met its tolerance)
+  bool interface_met = false;
   /// x̃ of the last iteration: the structure's state the step ends in
   /// [unit of x]
   Eigen::VectorXd x;

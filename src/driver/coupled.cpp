@@ -9,20 +9,19 @@
 #include "common/signal.h"
 #include "coupling/InterfaceMap.h"
 #include "coupling/interface_vector.h"
-#include "coupling/iterate.h"
 #include "driver/checkpoint_state.h"
+#include "driver/ledger.h"
+#include "driver/participants.h"
+#include "driver/scheme.h"
 #include "driver/shared.h"
 #include "fluid/FluidSolver.h"
 #include "mesh_motion/MeshMover.h"
-#include "photo/photostrain.h"
 #include "plate/Plate.h"
 #include "plate/modes.h"
-#include "time/Newmark.h"
 
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <deque>
 #include <numbers>
 #include <span>
 
@@ -34,40 +33,168 @@ namespace
 {
 using dolfinx::la::petsc::Vector;
 
-/// x^T A y
-double form(Mat a, Vec x, Vec y, Vec work)
+/// Where the film lies on the fluid grid: its plate body as snapped (the
+/// internal wall that moves with the grid), the interface surface of the
+/// map (its clamp corner the wall's first node) and the mover's surface
+/// @throws lcefsi::Error when the snapped wall is not the film's size
+struct FilmOnGrid
 {
-  LCEFSI_PETSC_CHECK(MatMult(a, y, work));
-  return dot(x, work);
-}
+  fluid::InternalWall wall;
+  coupling::InterfaceSurface surface;
+  mesh_motion::MovingSurface moving;
 
-/// The extrapolated interface displacement of the next step from the last
-/// accepted ones (newest first), at order p or less when fewer are known:
-/// 0: d_n; 1: 2 d_n - d_(n-1); 2: 3 d_n - 3 d_(n-1) + d_(n-2)
-Eigen::VectorXd predict(const std::deque<Eigen::VectorXd>& d, int p)
-{
-  const int order = std::min<int>(p, static_cast<int>(d.size()) - 1);
-  switch (order)
+  FilmOnGrid(const Scene& s, FluidSetup& setup, const plate::Plate& plate)
   {
-  case 1:
-    return 2.0 * d[0] - d[1];
-  case 2:
-    return 3.0 * d[0] - 3.0 * d[1] + d[2];
-  default:
-    return d[0];
+    const FluidBody& body = *film_bodies(s).at(0);
+    fluid::InternalWall* w = nullptr;
+    for (auto& iw : setup.p.internal_walls)
+      if (iw.name == body.name)
+        w = &iw;
+    LCEFSI_CHECK(w, "{}: no plate body is the film", s.file.string());
+    w->moving = true;
+    wall = *w;
+    surface.direction = wall.direction;
+    surface.index = wall.index;
+    surface.range = wall.range;
+    surface.span = setup.cells[1] == 1;
+    auto node = [&](std::int64_t p, std::int64_t q)
+    {
+      const auto c = coupling::surface_node(surface, p, q);
+      return setup.nodes(c[0], c[1], c[2]);
+    };
+    surface.origin = node(0, 0);
+    // the snapped wall must be the film's length (and width in 3-D)
+    const int a1 = (wall.direction + 1) % 3, a2 = (wall.direction + 2) % 3;
+    const auto x0 = surface.origin;
+    const auto x1 = node(wall.range[0][1] - wall.range[0][0],
+                         wall.range[1][1] - wall.range[1][0]);
+    const auto [length, width] = plate.extent();
+    LCEFSI_CHECK(std::abs(x1[a1] - x0[a1] - length) <= 1e-6 * length
+                     && (surface.span
+                         || std::abs(x1[a2] - x0[a2] - width) <= 1e-6 * width),
+                 "{}: the film's plate body '{}' lies on the grid lines from "
+                 "({:.6g}, {:.6g}) m to ({:.6g}, {:.6g}) m, not on the film's "
+                 "{} m x {} m (film.length, film.width); allowed: a body on "
+                 "grid lines (refine fluid.grid.cells or move the body)",
+                 s.file.string(), wall.name, x0[a1], x0[a2], x1[a1], x1[a2],
+                 length, width);
+    moving.direction = wall.direction;
+    moving.index = wall.index;
+    for (int t = 0; t < 2; ++t)
+      moving.range[t] = {wall.range[t][0], wall.range[t][1]};
   }
-}
+};
 
-/// The film's plate body among the scene's fluid bodies, as snapped
-fluid::InternalWall& film_wall(const Scene& s, fluid::FluidParameters& p)
+/// The fluid participant of the coupled run: the fluid on its grid, the
+/// mover that carries the grid with the film's interface displacement, and
+/// the film wall's face loads handed to the film through the map.
+class GasSide
 {
-  for (auto& w : p.internal_walls)
-    for (const FluidBody& b : s.fluid.bodies)
-      if (b.type == FluidBodyType::Plate && b.name == w.name
-          && (s.coupling.wall.empty() || b.name == s.coupling.wall))
-        return w;
-  throw Error(fmt::format("{}: no plate body is the film", s.file.string()));
-}
+public:
+  GasSide(const Scene& s, FluidParticipant& fluid,
+          mesh_motion::MeshMover& mover, const coupling::InterfaceMap& map,
+          const std::string& wall, FluidRunResult& r, Vector load,
+          Vector load_n)
+      : _s(s), _fluid(fluid), _mover(mover), _map(map), _wall(wall), _r(r),
+        _load(std::move(load)), _load_n(std::move(load_n))
+  {
+    _dp.rtol = s.fluid.subiteration_tolerance;
+    _dp.atol = s.fluid.absolute_tolerance;
+    _dp.extrapolate = s.fluid.extrapolate;
+  }
+
+  /// @brief A new time step n: no solve yet, its sub-iteration limit, the
+  /// load of the accepted level kept (the work's trapezoid)
+  void begin_step(long n)
+  {
+    _evaluations = _subiterations = 0;
+    _work_units = 0.0;
+    _dp.max_subiterations = fluid_subiteration_limit(_s, n);
+    LCEFSI_PETSC_CHECK(VecCopy(_load.vec(), _load_n.vec()));
+  }
+  /// @brief The grid to the interface displacement x and the fluid's step
+  /// on it (at most `chunk` sub-iterations if > 0: the interleaved loop)
+  void move_and_solve(const Eigen::VectorXd& x, long n, double t, int chunk)
+  {
+    t_mesh.start();
+    mesh_motion::MoveResult mr;
+    const fluid::NodeFunction nodes = _mover.move(_map.motion(x), &mr);
+    mesh_move_outcome(_s, _mover, mr,
+                      fmt::format("at time step {} (t = {:.6g} s), coupling "
+                                  "iteration {}",
+                                  n, t, _evaluations + 1),
+                      _r);
+    _fluid.move(nodes);
+    t_mesh.stop();
+    t_fluid.start();
+    _dp.warm_start = _evaluations > 0;
+    fluid::DualTimeParameters dq = _dp;
+    if (chunk > 0)
+      dq.max_subiterations = chunk;
+    _last = _fluid.solve_step(_s.time.dt, dq);
+    t_fluid.stop();
+    ++_evaluations;
+    _subiterations += _last.subiterations;
+    _work_units += _last.work_units;
+  }
+  /// @brief The film wall's face loads of the last solve, to the film
+  void hand_loads()
+  {
+    _faces = _fluid.solver().wall_face_forces(_wall);
+    _map.plate_load(_map.face_normal_forces(_faces, MPI_COMM_WORLD),
+                    _load.vec());
+  }
+  /// @brief Keep the step: the fluid's level and its histories
+  void accept_step(double t)
+  {
+    _fluid.accept_step();
+    _fluid.record(_s, t, _last, _subiterations, _work_units);
+  }
+  /// @return The power of the gas's forces on the film wall as it moves,
+  /// sum F . v over the last solve's faces and wall velocities [W]
+  /// @note Collective
+  double power() const
+  {
+    double p = 0.0;
+    for (const auto& f : _faces)
+      for (int c = 0; c < 3; ++c)
+        p += f.force[c] * f.velocity[c];
+    MPI_Allreduce(MPI_IN_PLACE, &p, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return p;
+  }
+  /// @return The wall velocities the last solve used along the film's
+  /// normal, by face row [m/s]
+  /// @note Collective
+  Eigen::VectorXd wall_velocities() const
+  {
+    return _map.face_normal_velocities(_faces, MPI_COMM_WORLD);
+  }
+
+  /// The gas's load on the film [N], of the last solve and of the accepted
+  /// level
+  Vec load() const { return _load.vec(); }
+  Vec load_n() const { return _load_n.vec(); }
+  const fluid::StepResult& last() const { return _last; }
+  int subiterations() const { return _subiterations; }
+  const fluid::DualTimeParameters& parameters() const { return _dp; }
+  FluidParticipant& fluid() { return _fluid; }
+  Timer t_fluid, t_mesh;
+
+private:
+  const Scene& _s;
+  FluidParticipant& _fluid;
+  mesh_motion::MeshMover& _mover;
+  const coupling::InterfaceMap& _map;
+  std::string _wall;
+  FluidRunResult& _r;
+  Vector _load, _load_n;
+  fluid::DualTimeParameters _dp;
+  int _evaluations = 0, _subiterations = 0;
+  double _work_units = 0.0;
+  fluid::StepResult _last;
+  std::vector<fluid::FaceForce> _faces;
+};
+
 /// The clamp force's statistics and the gas load on the first mode over the
 /// window's whole light periods (CoupledRunResult documents them). The
 /// series hold one value a step; `time` has the initial sample first.
@@ -146,6 +273,327 @@ void ring_down_load(const Scene& s, RunResult& film, const plate::Mode& mode,
   for (const char* k : {"gas_damping_ratio", "gas_quality_factor"})
     film.not_computed.erase(k);
 }
+/// What a coupled run records beside the participants' own histories: the
+/// interface's velocity mismatch, the clamp force, the gas load on the
+/// first mode and the field snapshots.
+class Diagnostics
+{
+public:
+  Diagnostics(const Scene& s, const FilmParticipant& film,
+              const coupling::InterfaceMap& map,
+              const fluid::InternalWall& wall, CoupledRunResult& res)
+      : _film(film), _map(map), _wall(wall), _res(res),
+        _m_phi(wrap(film.plate().create_vector())),
+        _inertia_weights(wrap(film.plate().create_vector()))
+  {
+    // the first mode's modal mass weights M phi, and int rho h N_i dA: the
+    // film's inertia force int rho h w'' dA = r^T a
+    const plate::Plate& plate = film.plate();
+    LCEFSI_PETSC_CHECK(
+        MatMult(plate.mass(), film.modes()[0].shape.vec(), _m_phi.vec()));
+    plate.pressure_load([](plate::Point) { return 1.0; },
+                        _inertia_weights.vec());
+    LCEFSI_PETSC_CHECK(
+        VecScale(_inertia_weights.vec(), s.film.density * s.film.thickness));
+    MPI_Comm_rank(MPI_COMM_WORLD, &_rank);
+  }
+
+  /// @brief After an accepted step: the wall velocity the fluid used
+  /// against the film's (H_f v), the clamp force and the modal load
+  /// @note Collective
+  void step(CouplingStep& cs, const GasSide& gas, FluidParticipant& fluid)
+  {
+    const Eigen::VectorXd v_film = _map.face_values(_film.v());
+    const Eigen::VectorXd v_gas = gas.wall_velocities();
+    cs.interface_velocity_mismatch = (v_gas - v_film).cwiseAbs().maxCoeff();
+    cs.film_face_velocity_max = v_film.cwiseAbs().maxCoeff();
+    const auto force = fluid.solver().wall_force(_wall.name).total();
+    const double inertia = dot(_inertia_weights.vec(), _film.a());
+    _res.clamp_force.push_back({force[0], force[2] - inertia});
+    modal_q.push_back(dot(_m_phi.vec(), _film.u()));
+    modal_g.push_back(dot(_film.modes()[0].shape.vec(), gas.load()));
+  }
+
+  /// @brief The fluid and the film at time t for the XDMF series
+  /// (output.field_interval; rank 0 keeps them)
+  /// @note Collective
+  void snapshot(double t, FluidParticipant& fluid)
+  {
+    std::vector<double> cells = fluid.solver().gather();
+    const Eigen::VectorXd d = _map.node_displacements(_film.u());
+    if (_rank != 0)
+      return;
+    FieldSnapshot f;
+    f.time = t;
+    f.cells = std::move(cells);
+    const fluid::Grid& g = fluid.grid();
+    const auto& n = g.n_cells();
+    f.nodes.reserve(3 * std::size_t(n[0] + 1) * (n[1] + 1) * (n[2] + 1));
+    for (std::int64_t k = 0; k <= n[2]; ++k)
+      for (std::int64_t j = 0; j <= n[1]; ++j)
+        for (std::int64_t i = 0; i <= n[0]; ++i)
+          for (double x : g.node(i, j, k))
+            f.nodes.push_back(x);
+    // the film's surface: the grid nodes the mover put on it
+    const auto& sf = _map.surface();
+    f.film_n = {sf.range[0][1] - sf.range[0][0] + 1,
+                sf.range[1][1] - sf.range[1][0] + 1};
+    for (std::int64_t q = 0; q < f.film_n[1]; ++q)
+      for (std::int64_t p = 0; p < f.film_n[0]; ++p)
+      {
+        const auto c = coupling::surface_node(sf, p, q);
+        for (double x : g.node(c[0], c[1], c[2]))
+          f.film_xyz.push_back(x);
+        f.film_w.push_back(d[_map.node_row(c[0], c[1], c[2])]);
+      }
+    _res.snapshots.push_back(std::move(f));
+  }
+
+  /// The modal displacement phi^T M u and gas force phi^T f_gas, a step each
+  std::vector<double> modal_q, modal_g;
+
+private:
+  const FilmParticipant& _film;
+  const coupling::InterfaceMap& _map;
+  const fluid::InternalWall& _wall;
+  CoupledRunResult& _res;
+  Vector _m_phi, _inertia_weights;
+  int _rank = 0;
+};
+
+/// light.frequency = "fluid_resonance": the fluid-loaded resonance measured
+/// at the vacuum resonance over three light periods (the last two whole
+/// ones), then the run lit there
+CoupledRunResult fluid_resonance_study(const Scene& s,
+                                       const checkpoint::Control* checkpoints)
+{
+  const double f1 = film_modes_hz(s).at(0);
+  Scene m = s;
+  m.light.fluid_resonance = false;
+  m.light.frequency.reset();
+  m.time.end = std::ceil(3.0 / f1 / s.time.dt - 1e-9) * s.time.dt;
+  m.output.analysis_start = m.time.end - 2.0 / f1;
+  m.output.field_interval = 0;
+  log::info("light.frequency = \"fluid_resonance\": measuring it over three "
+            "periods at the vacuum resonance {:.6g} Hz ({} steps)",
+            f1, std::llround(m.time.end / s.time.dt));
+  Timer measure;
+  measure.start();
+  const CoupledRunResult pre = run_coupled(m);
+  measure.stop();
+  if (pre.interrupted_by != 0)
+    return pre; // stopped by the user while measuring: what it has
+  if (!pre.completed || !pre.fluid_resonance_hz)
+    throw Error(fmt::format(
+        "light.frequency = \"fluid_resonance\": the measuring run at {:.6g} "
+        "Hz {}",
+        f1,
+        pre.completed ? "gave no gas load (no whole light period)"
+                      : "failed: " + pre.failure));
+  log::info("fluid-loaded resonance {:.6g} Hz (added mass {:.4g} of the "
+            "modal mass); the run is lit there",
+            *pre.fluid_resonance_hz, pre.added_mass_ratio.value_or(0.0));
+  Scene r = s;
+  r.light.fluid_resonance = false;
+  r.light.frequency = *pre.fluid_resonance_hz;
+  CoupledRunResult res = run_coupled(r, checkpoints);
+  res.film.wall_time_s["fluid_resonance_measurement"] = measure.seconds();
+  res.film.wall_time_s["total"] += measure.seconds();
+  res.fluid.wall_time_s = res.film.wall_time_s;
+  return res;
+}
+
+/// The fluid's properties in the run's result: density, viscosity, beta,
+/// the velocity scale and reference length, the Reynolds number
+void fluid_properties(const Scene& s, const FluidSetup& setup,
+                      FluidRunResult& fr)
+{
+  fr.unsteady = fr.moving = true;
+  fr.density = setup.p.density;
+  fr.viscosity = setup.p.viscosity;
+  fr.beta = setup.p.beta;
+  fr.velocity_scale = setup.p.velocity_scale;
+  fr.reference_length = fluid_reference_length(s);
+  fr.reynolds
+      = fr.velocity_scale * fr.reference_length * fr.density / fr.viscosity;
+}
+
+/// @return The accepted step's record: the scheme's iterations and
+/// residual, the fluid's sub-iterations, the works on both sides of the
+/// interface so far, the film's energy and the damping's dissipation
+CouplingStep coupling_step(double t, const SchemeStep& st, const GasSide& gas,
+                           const FilmParticipant& film,
+                           const EnergyLedger& ledger)
+{
+  CouplingStep cs;
+  cs.time = t;
+  cs.iterations = st.iterations;
+  cs.residual = st.residual;
+  cs.relative_residual = st.relative_residual;
+  cs.converged = st.converged;
+  cs.fluid_subiterations = gas.subiterations();
+  cs.fluid_converged = gas.last().converged;
+  cs.fluid_work = ledger.film_side;
+  cs.gas_side_work = ledger.gas_side;
+  cs.film_energy = film.energy();
+  cs.dissipation = film.dissipation();
+  return cs;
+}
+
+/// A coupled run's progress line every 5 s on rank 0: the step, the
+/// iterations, the tip and the time left at the mean cost so far
+class CoupledProgress
+{
+public:
+  explicit CoupledProgress(long n_steps)
+      : _n_steps(n_steps), _start(std::chrono::steady_clock::now()),
+        _last(_start)
+  {
+  }
+  void report(long n, double t, const CouplingStep& cs, double tip)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - _last <= std::chrono::seconds(5))
+      return;
+    _last = now;
+    const double elapsed = std::chrono::duration<double>(now - _start).count();
+    log::info("coupled: step {} of {}, t = {:.6g} s, {} coupling iterations "
+              "(residual {:.2e}), {} fluid sub-iterations, tip {:.4e} m; "
+              "{:.0f} s so far, about {:.0f} s left",
+              n, _n_steps, t, cs.iterations, cs.relative_residual,
+              cs.fluid_subiterations, tip, elapsed,
+              elapsed / n * (_n_steps - n));
+  }
+
+private:
+  long _n_steps;
+  std::chrono::steady_clock::time_point _start, _last;
+};
+
+/// @brief The policies of a step short of a tolerance: the coupling's and
+/// the fluid's (last coupling iteration)
+void step_misses(const Scene& s, long n, double t, const SchemeStep& st,
+                 const GasSide& gas, CoupledRunResult& res)
+{
+  if (!st.converged)
+  {
+    ++res.coupling_unconverged_steps;
+    step_short_of_tolerance(
+        s.coupling.on_unconverged_step,
+        fmt::format("coupling: time step {} (t = {:.6g} s) missed its "
+                    "tolerance after {} iterations: residual {:.3e} m, {:.3e} "
+                    "of |x~| (coupling.tolerance {:.1e}, absolute {:.1e} m)",
+                    n, t, st.iterations, st.residual, st.relative_residual,
+                    s.coupling.iteration.rtol, s.coupling.iteration.atol),
+        "raise coupling.max_iterations or coupling.tolerance, or set "
+        "coupling.on_unconverged_step = \"warn\"");
+  }
+  if (!gas.last().converged)
+  {
+    ++res.fluid_unconverged_steps;
+    fluid_step_short(s, n, t, gas.last(), gas.parameters(),
+                     " (last coupling iteration)");
+  }
+}
+
+/// @brief The run's numbers over its analysis window (the second half
+/// unless the scene starts it): iteration means, the film's statistics,
+/// where the photo work went on both sides of the interface, the gas load
+/// on the first mode and the velocity mismatch
+void window_statistics(const Scene& s, const FilmParticipant& film,
+                       const Diagnostics& diag, double energy0,
+                       CoupledRunResult& res)
+{
+  RunResult& fr = res.film;
+  double sum_it = 0.0, sum_sub = 0.0;
+  for (const auto& c : res.steps)
+  {
+    sum_it += c.iterations;
+    sum_sub += c.fluid_subiterations;
+    res.coupling_iterations_max
+        = std::max(res.coupling_iterations_max, c.iterations);
+  }
+  res.coupling_iterations_mean = sum_it / res.steps.size();
+  res.fluid_subiterations_mean = sum_sub / res.steps.size();
+  film_statistics(s, film.light(), fr.probes, fr);
+  const auto [t0, t1] = fr.steady_window_s;
+  const double dt = s.time.dt;
+  res.fluid.analysis_window_s = {t0, t1};
+  {
+    // the velocity mismatch over the window, against the film's largest
+    // face velocity there
+    double mismatch = 0.0, scale = 0.0;
+    for (const auto& c : res.steps)
+      if (c.time >= t0 - 1e-9 * dt && c.time <= t1 + 1e-9 * dt)
+      {
+        mismatch = std::max(mismatch, c.interface_velocity_mismatch);
+        scale = std::max(scale, c.film_face_velocity_max);
+      }
+    if (scale > 0.0)
+      res.interface_velocity_mismatch = mismatch / scale;
+    else
+      fr.not_computed["interface_velocity_mismatch"]
+          = "the film did not move in the window";
+  }
+  const auto i0 = static_cast<std::size_t>(std::llround(t0 / dt));
+  const WindowEnergy w
+      = window_energy(res.steps, i0, res.steps.size(), energy0);
+  res.interface_energy_error_j = w.on_gas - w.on_gas_gas_side;
+  if (fr.photo_work_per_cycle_j)
+  {
+    // where the photo work of the window's whole light periods went
+    const double cycles = std::round((t1 - t0) * fr.light_frequency_hz);
+    const double photo = *fr.photo_work_per_cycle_j * cycles;
+    res.fluid_work_per_cycle_j = w.on_gas / cycles;
+    res.fluid_work_gas_side_per_cycle_j = w.on_gas_gas_side / cycles;
+    if (s.effects.coupling != Coupling::OneWay)
+      res.interface_energy_error = (w.on_gas - w.on_gas_gas_side) / photo;
+    else
+      fr.not_computed["interface_energy_error"]
+          = "one-way coupling: the film does not feel the gas";
+    res.structural_dissipation_per_cycle_j = w.damped / cycles;
+    res.efficiency = w.on_gas / photo;
+    res.energy_balance_error
+        = (w.change - (photo - w.on_gas - w.damped)) / photo;
+    gas_load_statistics(s, fr, film.modes()[0], fr.probes.time, diag.modal_q,
+                        diag.modal_g, res);
+  }
+  else
+  {
+    for (const char* k :
+         {"fluid_work_per_cycle_j", "structural_dissipation_per_cycle_j",
+          "efficiency", "energy_balance_error",
+          "fluid_work_gas_side_per_cycle_j", "interface_energy_error",
+          "clamp_force_x_mean_n", "clamp_force_x_amplitude_n",
+          "clamp_force_z_mean_n", "clamp_force_z_amplitude_n",
+          "added_mass_ratio", "gas_damping_ratio", "fluid_resonance_hz",
+          "quality_factor", "gas_quality_factor"})
+      fr.not_computed[k] = fr.not_computed.count("photo_work_per_cycle_j")
+                               ? fr.not_computed["photo_work_per_cycle_j"]
+                               : "no photo work in the window";
+    if (fr.ring_down)
+      ring_down_load(s, fr, film.modes()[0], res);
+  }
+  wall_statistics(res.fluid, t0, t1);
+}
+/// @brief The run's totals and its window's statistics, the final field
+void finish(const Scene& s, const FilmParticipant& film,
+            const Diagnostics& diag, FluidParticipant& fluid,
+            const EnergyLedger& ledger, double energy0, CoupledRunResult& res)
+{
+  res.film.steps = static_cast<long>(res.steps.size());
+  res.fluid.converged = res.fluid_unconverged_steps == 0;
+  res.fluid_work_j = ledger.film_side;
+  res.fluid_work_gas_side_j = ledger.gas_side;
+  res.photo_work_j = film.photo_work();
+  res.structural_dissipation_j = film.dissipation();
+  res.film_energy_change_j
+      = res.steps.empty() ? 0.0 : res.steps.back().film_energy - energy0;
+  if (!res.steps.empty())
+    window_statistics(s, film, diag, energy0, res);
+  res.fluid.grid = fluid.grid_ptr();
+  res.fluid.field = fluid.solver().gather();
+}
 } // namespace
 
 CoupledRunResult run_coupled(const Scene& s,
@@ -157,673 +605,158 @@ CoupledRunResult run_coupled(const Scene& s,
                "coupling",
                s.file.string());
   if (s.light.fluid_resonance)
-  {
-    // the fluid-loaded resonance, measured at the vacuum resonance over
-    // three light periods (the last two whole ones), then the run lit there
-    const double f1 = film_modes_hz(s).at(0);
-    Scene m = s;
-    m.light.fluid_resonance = false;
-    m.light.frequency.reset();
-    m.time.end = std::ceil(3.0 / f1 / s.time.dt - 1e-9) * s.time.dt;
-    m.output.analysis_start = m.time.end - 2.0 / f1;
-    m.output.field_interval = 0;
-    log::info("light.frequency = \"fluid_resonance\": measuring it over three "
-              "periods at the vacuum resonance {:.6g} Hz ({} steps)",
-              f1, std::llround(m.time.end / s.time.dt));
-    Timer measure;
-    measure.start();
-    const CoupledRunResult pre = run_coupled(m);
-    measure.stop();
-    if (pre.interrupted_by != 0)
-      return pre; // stopped by the user while measuring: what it has
-    if (!pre.completed || !pre.fluid_resonance_hz)
-      throw Error(fmt::format(
-          "light.frequency = \"fluid_resonance\": the measuring run at {:.6g} "
-          "Hz {}",
-          f1,
-          pre.completed ? "gave no gas load (no whole light period)"
-                        : "failed: " + pre.failure));
-    log::info("fluid-loaded resonance {:.6g} Hz (added mass {:.4g} of the "
-              "modal mass); the run is lit there",
-              *pre.fluid_resonance_hz, pre.added_mass_ratio.value_or(0.0));
-    Scene r = s;
-    r.light.fluid_resonance = false;
-    r.light.frequency = *pre.fluid_resonance_hz;
-    CoupledRunResult res = run_coupled(r, checkpoints);
-    res.film.wall_time_s["fluid_resonance_measurement"] = measure.seconds();
-    res.film.wall_time_s["total"] += measure.seconds();
-    res.fluid.wall_time_s = res.film.wall_time_s;
-    return res;
-  }
+    return fluid_resonance_study(s, checkpoints);
   CoupledRunResult res;
-  RunResult& film = res.film;
   FluidRunResult& fr = res.fluid;
-  Timer total, t_setup, t_fluid, t_plate, t_mesh;
+  Timer total, t_setup, t_plate;
   total.start();
   t_setup.start();
 
-  // the fluid, its film wall moving with the grid
+  // the participants: the film, and the fluid whose film wall moves with
+  // the grid, between them the interface map
   FluidSetup setup = fluid_setup(s);
-  fluid::FluidParameters& p = setup.p;
-  film_wall(s, p).moving = true;
-  const fluid::InternalWall wall = film_wall(s, p);
-  fr.unsteady = fr.moving = true;
-  fr.density = p.density;
-  fr.viscosity = p.viscosity;
-  fr.beta = p.beta;
-  fr.velocity_scale = p.velocity_scale;
-  fr.reference_length = fluid_reference_length(s);
-  fr.reynolds
-      = fr.velocity_scale * fr.reference_length * fr.density / fr.viscosity;
-
-  // the film
-  auto plate = make_plate(s);
-  film.plate_unknowns = plate->size();
-  const auto tips = plate->tip_points();
-  const plate::Point tip = tips[tips.size() / 2];
-
-  // where the film lies on the grid: its clamp corner is the wall's first
-  // node, as snapped
-  coupling::InterfaceSurface surface;
-  surface.direction = wall.direction;
-  surface.index = wall.index;
-  surface.range = wall.range;
-  surface.span = setup.cells[1] == 1;
-  {
-    std::array<std::int64_t, 3> c{};
-    c[wall.direction] = wall.index;
-    c[(wall.direction + 1) % 3] = wall.range[0][0];
-    c[(wall.direction + 2) % 3] = wall.range[1][0];
-    surface.origin = setup.nodes(c[0], c[1], c[2]);
-    // the snapped wall must be the film's length (and width in 3-D)
-    std::array<std::int64_t, 3> e = c;
-    e[(wall.direction + 1) % 3] = wall.range[0][1];
-    e[(wall.direction + 2) % 3] = wall.range[1][1];
-    const auto x0 = surface.origin, x1 = setup.nodes(e[0], e[1], e[2]);
-    const auto [length, width] = plate->extent();
-    const int a1 = (wall.direction + 1) % 3, a2 = (wall.direction + 2) % 3;
-    LCEFSI_CHECK(std::abs(x1[a1] - x0[a1] - length) <= 1e-6 * length
-                     && (surface.span
-                         || std::abs(x1[a2] - x0[a2] - width) <= 1e-6 * width),
-                 "{}: the film's plate body '{}' lies on the grid lines from "
-                 "({:.6g}, {:.6g}) m to ({:.6g}, {:.6g}) m, not on the film's "
-                 "{} m x {} m (film.length, film.width); allowed: a body on "
-                 "grid lines (refine fluid.grid.cells or move the body)",
-                 s.file.string(), wall.name, x0[a1], x0[a2], x1[a1], x1[a2],
-                 length, width);
-  }
-  const coupling::InterfaceMap map(*plate, surface, setup.nodes);
-
+  FilmParticipant film(s, res.film);
+  const FilmOnGrid on_grid(s, setup, film.plate());
+  const coupling::InterfaceMap map(film.plate(), on_grid.surface, setup.nodes);
   res.interface_nodes = map.nodes();
   res.interface_faces = map.faces();
-
-  // the mover of the film's grid surface
-  mesh_motion::MovingSurface ms;
-  ms.direction = wall.direction;
-  ms.index = wall.index;
-  for (int t = 0; t < 2; ++t)
-    ms.range[t] = {wall.range[t][0], wall.range[t][1]};
-  const std::unique_ptr<mesh_motion::MeshMover> mover
-      = make_mover(s, setup, ms);
-
-  auto grid = std::make_shared<fluid::Grid>(MPI_COMM_WORLD, setup.cells,
-                                            setup.periodic, setup.nodes);
-  fr.cells = grid->size();
-  fr.grid_quality_worst = grid->quality();
-  fluid::FluidSolver solver(grid, p);
+  const auto mover = make_mover(s, setup, on_grid.moving);
+  FluidParticipant fluid(s, setup, setup.nodes, fr);
+  fluid_properties(s, setup, fr);
+  fr.grid_quality_worst = fluid.grid().quality();
   log::info("coupled: {} x {} x {} cells, Re {:.6g}, film '{}' on {} node "
             "and {} face rows, {} plate unknowns, coupling {}",
             setup.cells[0], setup.cells[1], setup.cells[2], fr.reynolds,
-            wall.name, map.nodes(), map.faces(), plate->size(),
+            on_grid.wall.name, map.nodes(), map.faces(), film.plate().size(),
             to_string(s.effects.coupling));
-
-  // the light's photo-moment load and the film's modes
-  Vector f_photo = wrap(plate->create_vector());
-  const auto moment = full_light_moment(s);
-  if (s.effects.light)
-  {
-    plate->photo_moment_load(moment, f_photo.vec());
-    film.tip_static_m = static_tip(*plate, f_photo.vec(), tip);
-  }
-  const auto modes = plate::natural_modes(*plate, s.plate.modes);
-  for (const auto& m : modes)
-    film.modes_hz.push_back(m.frequency);
-  if (!surface.span)
+  if (!on_grid.surface.span)
     res.sader = fluid::stokes::sader_cantilever(
-        p.density, p.viscosity, s.film.width,
-        s.film.density * s.film.thickness * s.film.width, modes[0].frequency);
-  film.damping_ratio_mode1 = s.effects.structural_damping
-                                 ? 0.5 * s.film.damping * modes[0].omega
-                                 : 0.0;
-  // the first mode's modal mass weights M phi, and int rho h N_i dA: the
-  // film's inertia force int rho h w'' dA = r^T a
-  Vector m_phi = wrap(plate->create_vector()),
-         inertia_weights = wrap(plate->create_vector());
-  LCEFSI_PETSC_CHECK(MatMult(plate->mass(), modes[0].shape.vec(), m_phi.vec()));
-  plate->pressure_load([](plate::Point) { return 1.0; }, inertia_weights.vec());
-  LCEFSI_PETSC_CHECK(
-      VecScale(inertia_weights.vec(), s.film.density * s.film.thickness));
-  std::vector<double> modal_q, modal_g;
-  film.light_frequency_hz = s.light.frequency.value_or(modes[0].frequency);
-  const photo::LightSchedule light = light_schedule(s, film.light_frequency_hz);
-  auto light_at
-      = [&](double t) { return s.effects.light ? light.value(t) : 0.0; };
-
-  // the film's integrator, from rest under the light of t = 0
-  time::Newmark integrator(plate->mass(), plate->damping(), plate->stiffness(),
-                           newmark_parameters(s));
-  Vector u0 = wrap(plate->create_vector()), v0 = wrap(plate->create_vector());
-  Vector f = wrap(plate->create_vector()),
-         f_fluid = wrap(plate->create_vector());
-  Vector f_fluid_prev = wrap(plate->create_vector());
-  Vector u_prev = wrap(plate->create_vector()),
-         work = wrap(plate->create_vector());
-  LCEFSI_PETSC_CHECK(VecCopy(f_photo.vec(), f.vec()));
-  LCEFSI_PETSC_CHECK(VecScale(f.vec(), light_at(0.0)));
-  integrator.initialize(u0.vec(), v0.vec(), f.vec());
-
-  const PointProbe at_tip(*plate, tip);
-  LinearRange range(*plate, s.film.thickness);
-  auto energy = [&]
-  {
-    return 0.5 * form(plate->mass(), integrator.v(), integrator.v(), work.vec())
-           + 0.5
-                 * form(plate->stiffness(), integrator.u(), integrator.u(),
-                        work.vec());
-  };
-  const double energy0 = energy();
-  Probes& pr = film.probes;
-  double photo_work = 0.0, fluid_work = 0.0, dissipation = 0.0;
-  double gas_side_work = 0.0;
-  auto record = [&](double t)
-  {
-    pr.time.push_back(t);
-    pr.tip_displacement.push_back(at_tip(integrator.u()));
-    pr.tip_velocity.push_back(at_tip(integrator.v()));
-    pr.light.push_back(light_at(t));
-    pr.photo_moment_x.push_back(light_at(t) * moment[0]);
-    pr.photo_work.push_back(photo_work);
-  };
-  // snapshots for the XDMF series (output.field_interval)
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  auto snapshot = [&](double t)
-  {
-    std::vector<double> cells = solver.gather();
-    const Eigen::VectorXd d = map.node_displacements(integrator.u());
-    if (rank != 0)
-      return;
-    FieldSnapshot f;
-    f.time = t;
-    f.cells = std::move(cells);
-    const fluid::Grid& g = solver.grid();
-    const auto& n = g.n_cells();
-    f.nodes.reserve(3 * std::size_t(n[0] + 1) * (n[1] + 1) * (n[2] + 1));
-    for (std::int64_t k = 0; k <= n[2]; ++k)
-      for (std::int64_t j = 0; j <= n[1]; ++j)
-        for (std::int64_t i = 0; i <= n[0]; ++i)
-          for (double x : g.node(i, j, k))
-            f.nodes.push_back(x);
-    // the film's surface: the grid nodes the mover put on it
-    const int dir = wall.direction, a1 = (dir + 1) % 3, a2 = (dir + 2) % 3;
-    f.film_n = {wall.range[0][1] - wall.range[0][0] + 1,
-                wall.range[1][1] - wall.range[1][0] + 1};
-    for (std::int64_t q = 0; q < f.film_n[1]; ++q)
-      for (std::int64_t p = 0; p < f.film_n[0]; ++p)
-      {
-        std::array<std::int64_t, 3> c{};
-        c[dir] = wall.index;
-        c[a1] = wall.range[0][0] + p;
-        c[a2] = wall.range[1][0] + q;
-        for (double x : g.node(c[0], c[1], c[2]))
-          f.film_xyz.push_back(x);
-        f.film_w.push_back(d[map.node_row(c[0], c[1], c[2])]);
-      }
-    res.snapshots.push_back(std::move(f));
-  };
+        fr.density, fr.viscosity, s.film.width,
+        s.film.density * s.film.thickness * s.film.width,
+        film.modes()[0].frequency);
+  GasSide gas(s, fluid, *mover, map, on_grid.wall.name, fr,
+              wrap(film.plate().create_vector()),
+              wrap(film.plate().create_vector()));
+  Diagnostics diag(s, film, map, on_grid.wall, res);
+  CouplingScheme scheme(s, map.nodes());
+  EnergyLedger ledger;
+  const double energy0 = film.energy();
   const int field_interval = s.output.field_interval;
   if (field_interval > 0)
-    snapshot(0.0);
-  record(0.0);
+    diag.snapshot(0.0, fluid);
+  film.record(0.0);
   t_setup.stop();
 
-  // one coupling iteration: the grid to the interface displacement x, the
-  // fluid's step on it, its face loads to the film, the film's step: the
-  // film's interface displacement x~ (C1)
   const double dt = s.time.dt;
   const long n_steps
       = static_cast<long>(std::ceil(s.time.end / dt - 1e-9 /* round-off */));
-  fluid::DualTimeParameters dp;
-  dp.rtol = s.fluid.subiteration_tolerance;
-  dp.atol = s.fluid.absolute_tolerance;
-  dp.extrapolate = s.fluid.extrapolate;
   long n = 1; // the step being solved
-  const bool interleaved
-      = s.effects.coupling == Coupling::Strong && s.coupling.interleaved;
-  int evaluations = 0, subiterations = 0;
-  fluid::StepResult last_fluid;
-  double t_next = 0.0;
-  auto move_and_solve_fluid = [&](const Eigen::VectorXd& x)
-  {
-    t_mesh.start();
-    mesh_motion::MoveResult mr;
-    const fluid::NodeFunction nodes = mover->move(map.motion(x), &mr);
-    if (mover->name() == "asmrm")
-    {
-      fr.mesh_iterations.push_back(mr.iterations);
-      if (!mr.converged)
-      {
-        ++fr.mesh_unconverged;
-        const std::string msg = fmt::format(
-            "mesh motion at time step {} (t = {:.6g} s), coupling iteration "
-            "{}: ASMRM did not converge in {} iterations, last node update "
-            "{:.3e} of the local spacing (mesh_motion.tolerance {:.1e})",
-            n, t_next, evaluations + 1, mr.iterations, mr.change,
-            s.mesh_motion.tolerance);
-        if (s.mesh_motion.on_unconverged == UnconvergedStep::Stop)
-          throw Divergence(msg
-                           + "; raise mesh_motion.max_iterations or "
-                             "mesh_motion.tolerance, or set "
-                             "mesh_motion.on_unconverged = \"warn\"");
-        log::warn("{}", msg);
-      }
-    }
-    solver.move_grid(nodes);
-    t_mesh.stop();
-    t_fluid.start();
-    dp.warm_start = evaluations > 0;
-    fluid::DualTimeParameters dq = dp;
-    if (interleaved)
-      dq.max_subiterations = s.coupling.interleaved_subiterations;
-    last_fluid = solver.solve_step(dt, dq);
-    t_fluid.stop();
-    ++evaluations;
-    subiterations += last_fluid.subiterations;
-  };
-  // the last fluid solve's face forces and wall velocities
-  std::vector<fluid::FaceForce> faces;
-  auto fluid_load = [&]
-  {
-    faces = solver.wall_face_forces(wall.name);
-    map.plate_load(map.face_normal_forces(faces, MPI_COMM_WORLD),
-                   f_fluid.vec());
-  };
-  auto solve_plate = [&](bool with_fluid)
+  double t = 0.0;
+  auto solve_film = [&](Vec load)
   {
     t_plate.start();
-    LCEFSI_PETSC_CHECK(VecCopy(f_photo.vec(), f.vec()));
-    LCEFSI_PETSC_CHECK(VecScale(f.vec(), light_at(t_next)));
-    if (with_fluid)
-      LCEFSI_PETSC_CHECK(VecAXPY(f.vec(), 1.0, f_fluid.vec()));
-    const int it = integrator.solve_step(dt, f.vec());
-    film.newton_iterations_max = std::max(film.newton_iterations_max, it);
-    film.newton_residual_max
-        = std::max(film.newton_residual_max, integrator.last_residual());
+    film.solve_step(t, dt, load);
     t_plate.stop();
-    return map.node_displacements(integrator.u());
+    return map.node_displacements(film.u());
   };
-  const coupling::FixedPointMap fluid_then_film = [&](const Eigen::VectorXd& x)
-  {
-    move_and_solve_fluid(x);
-    fluid_load();
-    return solve_plate(true);
-  };
+  const int chunk
+      = s.effects.coupling == Coupling::Strong && s.coupling.interleaved
+            ? s.coupling.interleaved_subiterations
+            : 0;
+  // one coupling iteration: the grid to the interface displacement x, the
+  // fluid's step on it, its face loads to the film, the film's step: the
+  // film's interface displacement x~ (C1)
+  const CouplingMaps maps{[&](const Eigen::VectorXd& x)
+                          {
+                            gas.move_and_solve(x, n, t, chunk);
+                            gas.hand_loads();
+                            return solve_film(gas.load());
+                          },
+                          [&] { return solve_film(nullptr); },
+                          [&](const Eigen::VectorXd& x)
+                          {
+                            gas.move_and_solve(x, n, t, 0);
+                            gas.hand_loads(); // reported, not applied
+                          },
+                          [&] { return gas.last().converged; }};
 
-  std::unique_ptr<coupling::Acceleration> acceleration;
-  if (s.effects.coupling == Coupling::Strong)
-    acceleration
-        = coupling::make_acceleration(s.coupling.iteration, MPI_COMM_SELF);
-  std::deque<Eigen::VectorXd> history = {Eigen::VectorXd::Zero(map.nodes())};
-  auto last_report = std::chrono::steady_clock::now();
-  const auto loop_start = last_report;
-  solver.start_unsteady(0.0);
+  fluid.solver().start_unsteady(0.0);
   // everything the next step needs, for checkpoints: the film's levels, the
-  // fluid's time levels and grids, the mover's last grid, the acceleration's
-  // kept secant pairs, the predictor's history, the fluid load of the last
-  // step (the work's trapezoid) and the histories so far
+  // fluid's time levels and grids, the mover's last grid, the scheme's
+  // secant pairs and predictor history, the gas's load of the last step
+  // (the work's trapezoid) and the histories so far
   auto state = [&](auto& ar)
   {
     constexpr bool reading = std::decay_t<decltype(ar)>::reading;
-    time::NewmarkState st;
     std::vector<double> load;
     if constexpr (!reading)
-    {
-      st = integrator.save();
-      load = petsc::local_values(f_fluid.vec());
-    }
-    ar(st, load);
-    archive::state(ar, solver);
+      load = petsc::local_values(gas.load());
+    film.state(ar);
+    ar(load);
+    archive::state(ar, fluid.solver());
     archive::state(ar, *mover);
-    if (acceleration)
-      archive::state(ar, *acceleration);
-    ar(history, photo_work, fluid_work, dissipation, gas_side_work, modal_q,
-       modal_g, res);
+    scheme.state(ar);
+    ar(ledger.film_side, ledger.gas_side, diag.modal_q, diag.modal_g, res);
     if constexpr (reading)
-    {
-      integrator.restore(st);
-      petsc::set_local_values(f_fluid.vec(), load, "the fluid load");
-    }
+      petsc::set_local_values(gas.load(), load, "the fluid load");
   };
   n = resume_from(checkpoints, "coupled", state);
+  CoupledProgress progress(n_steps);
   try
   {
+    // the coupled time step (docs/theory.md, "Partitioned coupling")
     for (; n <= n_steps; ++n)
     {
-      t_next = n * dt;
-      evaluations = subiterations = 0;
-      dp.max_subiterations
-          = n <= s.fluid.startup_steps
-                ? std::max(s.fluid.subiterations, s.fluid.startup_subiterations)
-                : s.fluid.subiterations;
-      LCEFSI_PETSC_CHECK(VecCopy(integrator.u(), u_prev.vec()));
-      LCEFSI_PETSC_CHECK(VecCopy(f_fluid.vec(), f_fluid_prev.vec()));
-      const double photo_before = dot(f_photo.vec(), integrator.u());
-      CouplingStep cs;
-      cs.time = t_next;
-      Eigen::VectorXd x;
-      const Eigen::VectorXd x0 = predict(history, s.coupling.predictor_order);
-      switch (s.effects.coupling)
-      {
-      case Coupling::OneWay:
-      {
-        // the film alone, then the gas it moves
-        x = solve_plate(false);
-        move_and_solve_fluid(x);
-        fluid_load(); // reported, not applied
-        cs.iterations = 1;
-        break;
-      }
-      case Coupling::Weak:
-      {
-        x = fluid_then_film(x0);
-        cs.iterations = 1;
-        cs.residual = coupling::norm(x - x0, MPI_COMM_SELF);
-        break;
-      }
-      case Coupling::Strong:
-      default:
-      {
-        coupling::IterationResult it;
-        try
-        {
-          if (!interleaved)
-            it = coupling::iterate(fluid_then_film, x0, *acceleration,
-                                   s.coupling.iteration, MPI_COMM_SELF);
-          else
-          {
-            // the fluid's sub-iteration budget of the step over the chunk,
-            // and then the coupling's own limit
-            coupling::CouplingParameters cp = s.coupling.iteration;
-            const int chunk = s.coupling.interleaved_subiterations;
-            cp.max_iterations += (dp.max_subiterations + chunk - 1) / chunk;
-            it = coupling::iterate(fluid_then_film, x0, *acceleration, cp,
-                                   MPI_COMM_SELF,
-                                   [&] { return last_fluid.converged; });
-          }
-        }
-        catch (const Divergence& e)
-        {
-          throw Divergence(fmt::format("coupling: time step {} (t = {:.6g} "
-                                       "s): {}",
-                                       n, t_next, e.what()));
-        }
-        x = it.x;
-        cs.iterations = it.iterations;
-        cs.residual = it.residuals.back();
-        cs.converged = it.converged;
-        // interleaved: an interface that met (C8) while the fluid used up its
-        // budget is the fluid's miss (its own on_unconverged_step decides)
-        if (interleaved && !it.converged && !last_fluid.converged)
-        {
-          const double xt = coupling::norm(it.x, MPI_COMM_SELF);
-          cs.converged = cs.residual <= s.coupling.iteration.rtol * xt
-                         || cs.residual <= s.coupling.iteration.atol;
-        }
-        break;
-      }
-      }
-      const double xn = coupling::norm(x, MPI_COMM_SELF);
-      cs.relative_residual = xn > 0.0 ? cs.residual / xn : 0.0;
-      cs.fluid_subiterations = subiterations;
-      cs.fluid_converged = last_fluid.converged;
-      if (!cs.converged)
-      {
-        ++res.coupling_unconverged_steps;
-        const std::string msg = fmt::format(
-            "coupling: time step {} (t = {:.6g} s) missed its tolerance after "
-            "{} iterations: residual {:.3e} m, {:.3e} of |x~| (coupling."
-            "tolerance {:.1e}, absolute {:.1e} m)",
-            n, t_next, cs.iterations, cs.residual, cs.relative_residual,
-            s.coupling.iteration.rtol, s.coupling.iteration.atol);
-        if (s.coupling.on_unconverged_step == UnconvergedStep::Stop)
-          throw Divergence(msg
-                           + "; raise coupling.max_iterations or "
-                             "coupling.tolerance, or set "
-                             "coupling.on_unconverged_step = \"warn\"");
-        log::warn("{}", msg);
-      }
-      if (!last_fluid.converged)
-      {
-        ++res.fluid_unconverged_steps;
-        const std::string msg = fmt::format(
-            "fluid: time step {} (t = {:.6g} s) missed its tolerance after {} "
-            "sub-iterations (last coupling iteration): residual {:.3e} m/s^2, "
-            "drop {:.2e} of {:.1e} asked, worst cell ({}, {}, {})",
-            n, t_next, last_fluid.subiterations, last_fluid.residual_max,
-            last_fluid.residual_drop, dp.rtol, last_fluid.worst_cell[0],
-            last_fluid.worst_cell[1], last_fluid.worst_cell[2]);
-        if (s.fluid.on_unconverged_step == UnconvergedStep::Stop)
-          throw Divergence(msg
-                           + "; raise fluid.subiterations (or, in the "
-                             "first fluid.startup_steps steps, "
-                             "fluid.startup_subiterations) or "
-                             "fluid.subiteration_tolerance, or set "
-                             "fluid.on_unconverged_step = \"warn\"");
-        log::warn("{}", msg);
-      }
-      // keep the step
-      solver.accept_step();
-      integrator.accept_step();
-      history.push_front(x);
-      if (history.size() > 3)
-        history.pop_back();
-      // work of the loads on the film over the step (trapezoid in time):
-      // Newmark's average acceleration makes the energy change equal it
-      LCEFSI_PETSC_CHECK(VecAYPX(u_prev.vec(), -1.0, integrator.u()));
-      if (s.effects.coupling != Coupling::OneWay)
-        fluid_work += 0.5
-                      * (dot(f_fluid_prev.vec(), u_prev.vec())
-                         + dot(f_fluid.vec(), u_prev.vec()));
-      const double photo_after = dot(f_photo.vec(), integrator.u());
-      photo_work += 0.5 * (light_at(t_next - dt) + light_at(t_next))
-                    * (photo_after - photo_before);
-      // the damping's dissipation, dt v_(n+1/2) . C v_(n+1/2) with
-      // v_(n+1/2) = (u_(n+1) - u_n) / dt (average acceleration)
-      if (s.effects.structural_damping)
-        dissipation
-            += form(plate->damping(), u_prev.vec(), u_prev.vec(), work.vec())
-               / dt;
-      // the same work on the gas's side: dt F . v of the accepted fluid
-      // solve, its face forces and the wall velocities they used
-      {
-        double power = 0.0;
-        for (const auto& ff : faces)
-          for (int c = 0; c < 3; ++c)
-            power += ff.force[c] * ff.velocity[c];
-        MPI_Allreduce(MPI_IN_PLACE, &power, 1, MPI_DOUBLE, MPI_SUM,
-                      MPI_COMM_WORLD);
-        gas_side_work += dt * power;
-        const Eigen::VectorXd v_film = map.face_values(integrator.v());
-        const Eigen::VectorXd v_gas
-            = map.face_normal_velocities(faces, MPI_COMM_WORLD);
-        cs.interface_velocity_mismatch = (v_gas - v_film).cwiseAbs().maxCoeff();
-        cs.film_face_velocity_max = v_film.cwiseAbs().maxCoeff();
-      }
-      cs.gas_side_work = gas_side_work;
-      range.update(integrator.u());
-      film.max_slope_rad = std::max(film.max_slope_rad, range.max_slope_rad());
-      film.max_surface_strain
-          = std::max(film.max_surface_strain, range.max_surface_strain());
-      cs.fluid_work = fluid_work;
-      cs.film_energy = energy();
-      cs.dissipation = dissipation;
+      t = n * dt;
+      gas.begin_step(n);
+      // predict, solve the participants until the interface converges
+      const SchemeStep st
+          = scheme.solve(maps, n, t, gas.parameters().max_subiterations);
+      step_misses(s, n, t, st, gas, res);
+      // accept: both participants and the scheme keep the step
+      gas.accept_step(t);
+      film.accept_step(t, dt);
+      scheme.accept(st.x);
+      // the interface's energy on both sides
+      ledger.add(s.effects.coupling == Coupling::OneWay
+                     ? 0.0
+                     : film.step_work(gas.load_n(), gas.load()),
+                 dt * gas.power());
+      CouplingStep cs = coupling_step(t, st, gas, film, ledger);
+      diag.step(cs, gas, fluid);
       res.steps.push_back(cs);
-      record(t_next);
+      film.record(t);
       if (field_interval > 0 && n % field_interval == 0)
-        snapshot(t_next);
-      fr.time.push_back(t_next);
-      fr.subiterations.push_back(subiterations);
-      fr.step_residual.push_back(last_fluid.residual_max);
-      fr.step_converged.push_back(last_fluid.converged);
-      fr.iterations += subiterations;
-      fr.residual = last_fluid.residual;
-      record_wall_forces(s, solver, fr);
-      {
-        const auto gas = solver.wall_force(wall.name).total();
-        const double inertia = dot(inertia_weights.vec(), integrator.a());
-        res.clamp_force.push_back({gas[0], gas[2] - inertia});
-        modal_q.push_back(dot(m_phi.vec(), integrator.u()));
-        modal_g.push_back(dot(modes[0].shape.vec(), f_fluid.vec()));
-      }
-      const fluid::GridQuality q = solver.grid().quality();
-      auto& w = fr.grid_quality_worst;
-      w.min_volume = std::min(w.min_volume, q.min_volume);
-      w.max_skewness = std::max(w.max_skewness, q.max_skewness);
-      w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
+        diag.snapshot(t, fluid);
       // a checkpoint when due; a user's SIGINT or SIGTERM (lcefsi run
       // catches them): every rank stops after this step, which is kept
-      if (const int sig = end_of_step(checkpoints, "coupled", n, t_next, state))
+      if (const int sig = end_of_step(checkpoints, "coupled", n, t, state))
       {
-        mark_interrupted(res, sig, n, n_steps, t_next, checkpoints);
+        mark_interrupted(res, sig, n, n_steps, t, checkpoints);
         break;
       }
-      if (std::chrono::steady_clock::now() - last_report
-          > std::chrono::seconds(5))
-      {
-        last_report = std::chrono::steady_clock::now();
-        // the time left at the mean cost of the steps so far
-        const double elapsed
-            = std::chrono::duration<double>(last_report - loop_start).count();
-        const double left = elapsed / n * (n_steps - n);
-        log::info("coupled: step {} of {}, t = {:.6g} s, {} coupling "
-                  "iterations (residual {:.2e}), {} fluid sub-iterations, tip "
-                  "{:.4e} m; {:.0f} s so far, about {:.0f} s left",
-                  n, n_steps, t_next, cs.iterations, cs.relative_residual,
-                  subiterations, pr.tip_displacement.back(), elapsed, left);
-      }
+      progress.report(n, t, cs, res.film.probes.tip_displacement.back());
     }
   }
   catch (const Divergence& e)
   {
     // keep the histories so far; the caller writes them and says
-    // completed: false
+    // completed: false; back to the last accepted step: its fields are
+    // finite, the failed trial's need not be
     res.completed = false;
     res.failure = e.what();
     log::error("{}", e.what());
-    // back to the last accepted step: its fields are finite, the failed
-    // trial's need not be
-    solver.reject_step();
-    integrator.reject_step();
+    fluid.reject_step();
+    film.reject_step();
   }
-  film.steps = static_cast<long>(res.steps.size());
-  fr.converged = res.fluid_unconverged_steps == 0;
-  res.fluid_work_j = fluid_work;
-  res.fluid_work_gas_side_j = gas_side_work;
-  res.photo_work_j = photo_work;
-  res.structural_dissipation_j = dissipation;
-  res.film_energy_change_j
-      = res.steps.empty() ? 0.0 : res.steps.back().film_energy - energy0;
-
-  // statistics over the analysis window (the second half of the run
-  // unless the scene starts it)
-  if (!res.steps.empty())
-  {
-    double sum_it = 0.0, sum_sub = 0.0;
-    for (const auto& c : res.steps)
-    {
-      sum_it += c.iterations;
-      sum_sub += c.fluid_subiterations;
-      res.coupling_iterations_max
-          = std::max(res.coupling_iterations_max, c.iterations);
-    }
-    res.coupling_iterations_mean = sum_it / res.steps.size();
-    res.fluid_subiterations_mean = sum_sub / res.steps.size();
-    film_statistics(s, light, pr, film);
-    const auto [t0, t1] = film.steady_window_s;
-    fr.analysis_window_s = {t0, t1};
-    {
-      // the velocity mismatch over the window, against the film's largest
-      // face velocity there
-      double mismatch = 0.0, scale = 0.0;
-      for (const auto& c : res.steps)
-        if (c.time >= t0 - 1e-9 * dt && c.time <= t1 + 1e-9 * dt)
-        {
-          mismatch = std::max(mismatch, c.interface_velocity_mismatch);
-          scale = std::max(scale, c.film_face_velocity_max);
-        }
-      if (scale > 0.0)
-        res.interface_velocity_mismatch = mismatch / scale;
-      else
-        film.not_computed["interface_velocity_mismatch"]
-            = "the film did not move in the window";
-    }
-    // where the photo work of the window's whole light periods went
-    if (film.photo_work_per_cycle_j)
-    {
-      const double cycles = std::round((t1 - t0) * film.light_frequency_hz);
-      const auto i0 = static_cast<std::size_t>(std::llround(t0 / dt));
-      auto at = [&](std::size_t i, auto member, double initial)
-      { return i == 0 ? initial : res.steps[i - 1].*member; };
-      const std::size_t i1 = res.steps.size();
-      const double on_gas = -(at(i1, &CouplingStep::fluid_work, 0.0)
-                              - at(i0, &CouplingStep::fluid_work, 0.0));
-      const double damped = at(i1, &CouplingStep::dissipation, 0.0)
-                            - at(i0, &CouplingStep::dissipation, 0.0);
-      const double change = at(i1, &CouplingStep::film_energy, energy0)
-                            - at(i0, &CouplingStep::film_energy, energy0);
-      const double on_gas_gas_side
-          = -(at(i1, &CouplingStep::gas_side_work, 0.0)
-              - at(i0, &CouplingStep::gas_side_work, 0.0));
-      const double photo = *film.photo_work_per_cycle_j * cycles;
-      res.fluid_work_per_cycle_j = on_gas / cycles;
-      res.fluid_work_gas_side_per_cycle_j = on_gas_gas_side / cycles;
-      if (s.effects.coupling != Coupling::OneWay)
-        res.interface_energy_error = (on_gas - on_gas_gas_side) / photo;
-      else
-        film.not_computed["interface_energy_error"]
-            = "one-way coupling: the film does not feel the gas";
-      res.structural_dissipation_per_cycle_j = damped / cycles;
-      res.efficiency = on_gas / photo;
-      res.energy_balance_error = (change - (photo - on_gas - damped)) / photo;
-      gas_load_statistics(s, film, modes[0], pr.time, modal_q, modal_g, res);
-    }
-    else
-    {
-      for (const char* k :
-           {"fluid_work_per_cycle_j", "structural_dissipation_per_cycle_j",
-            "efficiency", "energy_balance_error",
-            "fluid_work_gas_side_per_cycle_j", "interface_energy_error",
-            "clamp_force_x_mean_n", "clamp_force_x_amplitude_n",
-            "clamp_force_z_mean_n", "clamp_force_z_amplitude_n",
-            "added_mass_ratio", "gas_damping_ratio", "fluid_resonance_hz",
-            "quality_factor", "gas_quality_factor"})
-        film.not_computed[k] = film.not_computed.count("photo_work_per_cycle_j")
-                                   ? film.not_computed["photo_work_per_cycle_j"]
-                                   : "no photo work in the window";
-      if (film.ring_down)
-        ring_down_load(s, film, modes[0], res);
-    }
-    wall_statistics(fr, t0, t1);
-  }
-  fr.grid = grid;
-  fr.field = solver.gather();
+  finish(s, film, diag, fluid, ledger, energy0, res);
   total.stop();
-  film.wall_time_s = {{"setup", t_setup.seconds()},
-                      {"fluid", t_fluid.seconds()},
-                      {"plate", t_plate.seconds()},
-                      {"mesh_motion", t_mesh.seconds()},
-                      {"total", total.seconds()}};
-  fr.wall_time_s = film.wall_time_s;
+  res.film.wall_time_s = {{"setup", t_setup.seconds()},
+                          {"fluid", gas.t_fluid.seconds()},
+                          {"plate", t_plate.seconds()},
+                          {"mesh_motion", gas.t_mesh.seconds()},
+                          {"total", total.seconds()}};
+  fr.wall_time_s = res.film.wall_time_s;
   return res;
 }
 

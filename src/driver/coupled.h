@@ -88,6 +88,9 @@ struct CoupledRunResult
   /// & Farhat, Comput. Methods Appl. Mech. Engrg. 190, 2001), from the
   /// coupling residual and from the two sides' time integrators
   std::optional<double> fluid_work_gas_side_per_cycle_j, interface_energy_error;
+  /// The interface's energy error over the window in joules (film-side
+  /// minus gas-side work on the gas), also without light (Wall's flap)
+  double interface_energy_error_j = 0.0;
   /// Over the window: the largest interface velocity mismatch over the
   /// largest film face velocity [-] (CouplingStep)
   std::optional<double> interface_velocity_mismatch;

@@ -10,6 +10,7 @@
 #include "common/signal.h"
 #include "common/solver.h"
 #include "driver/checkpoint_state.h"
+#include "driver/participants.h"
 #include "driver/shared.h"
 #include "fluid/FluidSolver.h"
 #include "fluid/generators.h"
@@ -405,12 +406,13 @@ void place_bodies(const Scene& s, const fluid::NodeFunction& nodes,
 
 /// Dual time stepping over [time] with the force history of every named
 /// wall and, over the second half of the run, its statistics.
-void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
+void run_unsteady(const Scene& s, FluidParticipant& fluid, FluidRunResult& r,
                   const std::function<fluid::NodeFunction(double)>& nodes_at,
                   mesh_motion::MeshMover* mover,
                   const checkpoint::Control* checkpoints)
 {
   r.unsteady = true;
+  fluid::FluidSolver& solver = fluid.solver();
   const double dt = s.time.dt;
   const long n_steps
       = static_cast<long>(std::ceil(s.time.end / dt - 1e-9 /* round-off */));
@@ -435,49 +437,17 @@ void run_unsteady(const Scene& s, fluid::FluidSolver& solver, FluidRunResult& r,
   const long first = resume_from(checkpoints, "fluid", state);
   for (long n = first; n <= n_steps; ++n)
   {
+    // the grid at the end of the step
     if (nodes_at)
-    {
-      // the grid at the end of the step, and its quality
-      solver.move_grid(nodes_at(n * dt));
-      const fluid::GridQuality q = solver.grid().quality();
-      auto& w = r.grid_quality_worst;
-      w.min_volume = std::min(w.min_volume, q.min_volume);
-      w.max_skewness = std::max(w.max_skewness, q.max_skewness);
-      w.max_aspect_change = std::max(w.max_aspect_change, q.max_aspect_change);
-    }
-    // the start's allowance (fluid.startup_steps)
-    dp.max_subiterations
-        = n <= s.fluid.startup_steps
-              ? std::max(s.fluid.subiterations, s.fluid.startup_subiterations)
-              : s.fluid.subiterations;
-    const fluid::StepResult st = solver.advance(dt, dp);
-    r.time.push_back(st.time);
-    r.subiterations.push_back(st.subiterations);
-    r.step_residual.push_back(st.residual_max);
-    r.step_converged.push_back(st.converged);
-    r.iterations += st.subiterations;
-    r.work_units += st.work_units;
-    r.residual = st.residual;
+      fluid.move(nodes_at(n * dt));
+    dp.max_subiterations = fluid_subiteration_limit(s, n);
+    const fluid::StepResult st = fluid.advance(dt, dp);
+    fluid.record(s, st.time, st, st.subiterations, st.work_units);
     if (!st.converged)
     {
       ++unconverged;
-      const std::string msg = fmt::format(
-          "fluid: time step {} (t = {:.6g} s) missed its tolerance after {} "
-          "sub-iterations: residual {:.3e} m/s^2, drop {:.2e} of {:.1e} asked "
-          "(floor {:.1e}), worst cell ({}, {}, {})",
-          st.step, st.time, st.subiterations, st.residual_max, st.residual_drop,
-          dp.rtol, dp.atol, st.worst_cell[0], st.worst_cell[1],
-          st.worst_cell[2]);
-      if (s.fluid.on_unconverged_step == UnconvergedStep::Stop)
-        throw Divergence(msg
-                         + "; raise fluid.subiterations (or, in the first "
-                           "fluid.startup_steps steps, "
-                           "fluid.startup_subiterations) or "
-                           "fluid.subiteration_tolerance, or set "
-                           "fluid.on_unconverged_step = \"warn\"");
-      log::warn("{}", msg);
+      fluid_step_short(s, st.step, st.time, st, dp, "");
     }
-    record_wall_forces(s, solver, r);
     if (std::chrono::steady_clock::now() - last_report
         > std::chrono::seconds(5))
     {
@@ -719,9 +689,7 @@ FluidRunResult run_fluid(const Scene& s, const checkpoint::Control* checkpoints)
     const double x = mo.amplitude;
     auto* rr = &r;
     const double dt = s.time.dt;
-    const bool stop = s.mesh_motion.on_unconverged == UnconvergedStep::Stop;
-    const double tolerance = s.mesh_motion.tolerance;
-    nodes_at = [mover, e, omega, x, rr, dt, stop, tolerance](double t)
+    nodes_at = [&s, mover, e, omega, x, rr, dt](double t)
     {
       const double a = x * std::cos(omega * t);
       const mesh_motion::SurfaceMotion m
@@ -731,36 +699,18 @@ FluidRunResult run_fluid(const Scene& s, const checkpoint::Control* checkpoints)
       };
       mesh_motion::MoveResult res;
       fluid::NodeFunction f = mover->move(m, &res);
-      if (mover->name() != "asmrm")
-        return f;
-      rr->mesh_iterations.push_back(res.iterations);
-      if (!res.converged)
-      {
-        ++rr->mesh_unconverged;
-        const std::string msg = fmt::format(
-            "mesh motion {}: ASMRM did not converge in {} iterations, last "
-            "node update {:.3e} of the local spacing (mesh_motion.tolerance "
-            "{:.1e})",
-            t == 0.0 ? std::string("of the initial grid (t = 0 s)")
-                     : fmt::format("at time step {} (t = {:.6g} s)",
-                                   std::lround(t / dt), t),
-            res.iterations, res.change, tolerance);
-        if (stop)
-          throw Divergence(msg
-                           + "; raise mesh_motion.max_iterations or "
-                             "mesh_motion.tolerance, or set "
-                             "mesh_motion.on_unconverged = \"warn\"");
-        log::warn("{}", msg);
-      }
+      mesh_move_outcome(s, *mover, res,
+                        t == 0.0 ? std::string("of the initial grid (t = 0 s)")
+                                 : fmt::format("at time step {} (t = {:.6g} s)",
+                                               std::lround(t / dt), t),
+                        *rr);
       return f;
     };
     r.moving = true;
   }
   t_grid.start();
-  auto grid = std::make_shared<fluid::Grid>(
-      MPI_COMM_WORLD, setup.cells, periodic, nodes_at ? nodes_at(0.0) : nodes);
+  FluidParticipant fluid(s, setup, nodes_at ? nodes_at(0.0) : nodes, r);
   t_grid.stop();
-  r.cells = grid->size();
   r.body_size = sg.type == FluidGridType::OGrid ? 2.0 * sg.radius
                                                 : fluid_reference_length(s);
   const double l_ref = r.reference_length = fluid_reference_length(s);
@@ -769,12 +719,11 @@ FluidRunResult run_fluid(const Scene& s, const checkpoint::Control* checkpoints)
             "Re {:.6g}, beta {:.6g} m^2/s^2, CFL {}",
             sg.cells[0], sg.cells[1], sg.cells[2], r.density, r.viscosity,
             r.reynolds, r.beta, p.cfl);
-  fluid::FluidSolver solver(grid, p);
-  r.levels = solver.levels();
+  fluid::FluidSolver& solver = fluid.solver();
 
   t_solve.start();
   if (s.fluid.mode == FluidMode::Unsteady)
-    run_unsteady(s, solver, r, nodes_at, mover.get(), checkpoints);
+    run_unsteady(s, fluid, r, nodes_at, mover.get(), checkpoints);
   else
   {
     const auto sr = solver.solve_steady();
@@ -819,7 +768,7 @@ FluidRunResult run_fluid(const Scene& s, const checkpoint::Control* checkpoints)
     r.lines.push_back(std::move(ls));
   }
   t_probe.stop();
-  r.grid = grid;
+  r.grid = fluid.grid_ptr();
   r.field = solver.gather();
   total.stop();
   r.wall_time_s = {{"grid", t_grid.seconds()},
@@ -963,113 +912,43 @@ RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
                "(effects.structure = true, effects.fluid = false)",
                s.file.string());
   RunResult r;
-  Timer total, t_assembly, t_modes, t_time;
+  Timer total, t_time;
   total.start();
-
-  t_assembly.start();
-  auto plate = make_plate(s);
-  r.plate_unknowns = plate->size();
-  // the middle of the free edge farthest from the clamp
-  const auto tips = plate->tip_points();
-  const plate::Point tip = tips[tips.size() / 2];
-  Vector f_photo = wrap(plate->create_vector());
-  const auto moment = full_light_moment(s);
-  if (s.effects.light)
-    plate->photo_moment_load(moment, f_photo.vec());
-  t_assembly.stop();
-
-  t_modes.start();
-  const auto modes = plate::natural_modes(*plate, s.plate.modes);
-  for (auto& m : modes)
-    r.modes_hz.push_back(m.frequency);
-  t_modes.stop();
-  r.damping_ratio_mode1 = s.effects.structural_damping
-                              ? 0.5 * s.film.damping * modes[0].omega
-                              : 0.0;
-
-  r.light_frequency_hz = s.light.frequency.value_or(modes[0].frequency);
-  const photo::LightSchedule light = light_schedule(s, r.light_frequency_hz);
-  if (s.effects.light)
-    r.tip_static_m = static_tip(*plate, f_photo.vec(), tip);
-
-  // Newmark from rest.
+  // the film from rest under its light
+  FilmParticipant film(s, r);
   t_time.start();
-  time::Newmark integrator(plate->mass(), plate->damping(), plate->stiffness(),
-                           newmark_parameters(s));
-  Vector u0 = wrap(plate->create_vector()), v0 = wrap(plate->create_vector());
-  Vector f = wrap(plate->create_vector());
   const double dt = s.time.dt;
   const long n_steps
       = static_cast<long>(std::ceil(s.time.end / dt - 1e-9 /* round-off */));
-  auto load_at = [&](double t)
-  {
-    LCEFSI_PETSC_CHECK(VecCopy(f_photo.vec(), f.vec()));
-    LCEFSI_PETSC_CHECK(VecScale(f.vec(), light.value(t)));
-  };
-  load_at(0.0);
-  integrator.initialize(u0.vec(), v0.vec(), f.vec());
-
-  const PointProbe at_tip(*plate, tip);
-  LinearRange range(*plate, s.film.thickness);
-  Probes& pr = r.probes;
-  double work = 0.0;
-  double fu_prev = dot(f_photo.vec(), integrator.u());
-  auto record = [&](double t)
-  {
-    pr.time.push_back(t);
-    pr.tip_displacement.push_back(at_tip(integrator.u()));
-    pr.tip_velocity.push_back(at_tip(integrator.v()));
-    pr.light.push_back(light.value(t));
-    pr.photo_moment_x.push_back(light.value(t) * moment[0]);
-    pr.photo_work.push_back(work);
-  };
-  record(0.0);
+  film.record(0.0);
   // everything the next step needs, for checkpoints
   auto state = [&](auto& ar)
   {
-    time::NewmarkState st;
-    if constexpr (!std::decay_t<decltype(ar)>::reading)
-      st = integrator.save();
-    ar(st, work, fu_prev, r);
-    if constexpr (std::decay_t<decltype(ar)>::reading)
-      integrator.restore(st);
+    film.state(ar);
+    ar(r);
   };
   const long first = resume_from(checkpoints, "film", state);
   Progress progress(n_steps);
   for (long n = first; n <= n_steps; ++n)
   {
     const double t = n * dt;
-    load_at(t);
-    const int it = integrator.step(dt, f.vec());
-    // Work of the photo load, trapezoid in time: f(t) = s(t) F_ph.
-    const double fu = dot(f_photo.vec(), integrator.u());
-    work += 0.5 * (light.value(t - dt) + light.value(t)) * (fu - fu_prev);
-    fu_prev = fu;
-    r.newton_iterations_max = std::max(r.newton_iterations_max, it);
-    r.newton_residual_max
-        = std::max(r.newton_residual_max, integrator.last_residual());
-    range.update(integrator.u());
-    // (the maxima of a resumed run include those before its checkpoint)
-    r.max_slope_rad = std::max(r.max_slope_rad, range.max_slope_rad());
-    r.max_surface_strain
-        = std::max(r.max_surface_strain, range.max_surface_strain());
-    record(t);
-    progress.update(n, t, it, integrator.last_residual());
+    const int it = film.solve_step(t, dt, nullptr);
+    film.accept_step(t, dt);
+    film.record(t);
+    progress.update(n, t, it, film.last_residual());
     if (const int sig = end_of_step(checkpoints, "film", n, t, state))
     {
       mark_interrupted(r, sig, n, n_steps, t, checkpoints);
       break;
     }
   }
-  r.steps = static_cast<long>(pr.time.size()) - 1;
+  r.steps = static_cast<long>(r.probes.time.size()) - 1;
   t_time.stop();
 
-  film_statistics(s, light, pr, r);
+  film_statistics(s, film.light(), r.probes, r);
   total.stop();
-  r.wall_time_s = {{"assembly", t_assembly.seconds()},
-                   {"modes", t_modes.seconds()},
-                   {"time_integration", t_time.seconds()},
-                   {"total", total.seconds()}};
+  r.wall_time_s["time_integration"] = t_time.seconds();
+  r.wall_time_s["total"] = total.seconds();
   return r;
 }
 

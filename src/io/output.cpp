@@ -403,6 +403,7 @@ void write_coupled_run(const std::filesystem::path& dir, const scene::Scene& s,
   j["fluid_work_gas_side_per_cycle_j"]
       = optional_value(r.fluid_work_gas_side_per_cycle_j);
   j["interface_energy_error"] = optional_value(r.interface_energy_error);
+  j["interface_energy_error_j"] = r.interface_energy_error_j;
   j["interface_velocity_mismatch"]
       = optional_value(r.interface_velocity_mismatch);
   j["clamp_force_x_mean_n"] = optional_value(r.clamp_force_x_mean_n);

@@ -564,4 +564,9 @@ inline constexpr std::array<const char*, 6> face_names
 /// @return The light schedule of the scene at a given light frequency [Hz]
 photo::LightSchedule light_schedule(const Scene& scene, double frequency);
 
+/// @return The plate bodies of the scene's fluid that can be its film: those
+/// named coupling.wall, or every plate body if it is empty (a valid coupled
+/// scene has exactly one)
+std::vector<const FluidBody*> film_bodies(const Scene& scene);
+
 } // namespace lcefsi::scene

@@ -245,11 +245,7 @@ void film_in_fluid_checks(const Scene& s, const std::string& where,
         "flexible film cannot share the grid's mover; allowed: no "
         "[fluid.motion] with a film",
         where, s.fluid.motion.wall));
-  std::vector<const FluidBody*> plates;
-  for (const FluidBody& b : s.fluid.bodies)
-    if (b.type == FluidBodyType::Plate
-        && (s.coupling.wall.empty() || b.name == s.coupling.wall))
-      plates.push_back(&b);
+  const std::vector<const FluidBody*> plates = film_bodies(s);
   if (plates.size() != 1)
   {
     std::string names;

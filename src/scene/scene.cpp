@@ -646,4 +646,14 @@ photo::LightSchedule light_schedule(const Scene& scene, double frequency)
   return s;
 }
 
+std::vector<const FluidBody*> film_bodies(const Scene& s)
+{
+  std::vector<const FluidBody*> plates;
+  for (const FluidBody& b : s.fluid.bodies)
+    if (b.type == FluidBodyType::Plate
+        && (s.coupling.wall.empty() || b.name == s.coupling.wall))
+      plates.push_back(&b);
+  return plates;
+}
+
 } // namespace lcefsi::scene
