@@ -7,9 +7,11 @@
 #   film: the main job (scenes/film_air.toml) over its analysis window, the
 #         error as a fraction of the photo work (results.json
 #         interface_energy_error);
-#   flap: Wall's flap (scenes/wall_flap.toml) over its first 0.5 s, the
-#         difference of the two sides' work over the run, as a fraction of
-#         the film-side work.
+#   flap: Wall's flap (scenes/wall_flap.toml) over its first 0.5 s (no
+#         light), the difference of the two sides' work over the window
+#         0.25-0.5 s as a fraction of the flap's largest energy there.
+# Both: the velocity mismatch is the largest difference between the wall
+# velocity the fluid used and the film's, over the film's largest velocity.
 # Prints one table row a case (2 ranks each); the runs go to WORKDIR.
 # Usage: bash bench/interface_energy.sh [BUILD_DIR] [WORKDIR] [film|flap|all]
 set -euo pipefail
@@ -34,8 +36,12 @@ def v(key):
     return k[key]["value"] if key in k else "-"
 def f(x, fmt):
     return "-" if x is None else format(x, fmt)
-film, gas = j["fluid_work_j"], j["fluid_work_gas_side_j"]
-run_err = (film - gas) / abs(film) if film else None
+import csv
+t0, t1 = j["analysis_window_s"] if "analysis_window_s" in j else (0.0, 1e300)
+rows = [r for r in csv.DictReader(open(d + "/coupling.csv"))
+        if t0 - 1e-12 <= float(r["time_s"]) <= t1 + 1e-12]
+energy = max(float(r["film_energy_j"]) for r in rows) if rows else 0.0
+run_err = j["interface_energy_error_j"] / energy if energy > 0 else None
 print(f"| {name} | {v('effects.coupling')} | {v('time.dt')} | {v('coupling.tolerance')} | "
       f"{j['coupling_iterations_mean']:.2f} | {f(j.get('interface_energy_error'), '+.2e')} | "
       f"{f(run_err, '+.2e')} | {f(j.get('interface_velocity_mismatch'), '.2e')} | "
@@ -43,7 +49,7 @@ print(f"| {name} | {v('effects.coupling')} | {v('time.dt')} | {v('coupling.toler
       + ("" if j["completed"] else " stopped"))
 PY
 }
-echo "| case | coupling | dt s | tolerance | its a step | error / photo work (window) | (film - gas) / film work (run) | velocity mismatch | efficiency | tip amplitude m | wall s |"
+echo "| case | coupling | dt s | tolerance | its a step | error / photo work | error / film's largest energy | velocity mismatch | efficiency | tip amplitude m | wall s |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
 if [[ $which == film || $which == all ]]; then
   row film_air.toml film_strong_1e-4
@@ -55,7 +61,7 @@ if [[ $which == film || $which == all ]]; then
   row film_air.toml film_weak_dt1e-5 --set 'effects.coupling="weak"' --set time.dt=1e-5
 fi
 if [[ $which == flap || $which == all ]]; then
-  flap=(--set time.end=0.5)
+  flap=(--set time.end=0.5 --set output.analysis_start=0.25)
   row wall_flap.toml flap_strong_1e-4 "${flap[@]}"
   row wall_flap.toml flap_strong_1e-3 "${flap[@]}" --set coupling.tolerance=1e-3
   row wall_flap.toml flap_strong_1e-5 "${flap[@]}" --set coupling.tolerance=1e-5

@@ -21,11 +21,13 @@ ConvergenceMeasure::ConvergenceMeasure(double rtol, double atol, MPI_Comm comm)
 
 ConvergenceStatus
 ConvergenceMeasure::measure(const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& x_tilde) const
+                            const Eigen::VectorXd& x_tilde,
+                            const Eigen::VectorXd* x_n) const
 {
   // both squared norms in one reduction
   const std::array<double, 2> local
-      = {(x_tilde - x).squaredNorm(), x_tilde.squaredNorm()};
+      = {(x_tilde - x).squaredNorm(),
+         x_n ? (x_tilde - *x_n).squaredNorm() : x_tilde.squaredNorm()};
   std::array<double, 2> global{};
   MPI_Allreduce(local.data(), global.data(), 2, MPI_DOUBLE, MPI_SUM, _comm);
 

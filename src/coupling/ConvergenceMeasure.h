@@ -13,7 +13,7 @@ struct ConvergenceStatus
 {
   /// ||x̃ - x||_2 [unit of x]
   double residual = 0.0;
-  /// ||x̃||_2 [unit of x]
+  /// ||x̃||_2, or ||x̃ - x_n||_2 [unit of x]
   double reference = 0.0;
   /// residual / reference [-]; +inf when reference = 0 and residual > 0,
   /// 0 when both are 0
@@ -49,8 +49,11 @@ public:
 
   /// @brief Measure one iteration's pair.
   /// @note Collective (one reduction of two values)
+  /// @param[in] x_n If given, the reference is ||x̃ - x_n|| (the step's
+  /// increment from the last accepted x_n) instead of ||x̃||
   ConvergenceStatus measure(const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& x_tilde) const;
+                            const Eigen::VectorXd& x_tilde,
+                            const Eigen::VectorXd* x_n = nullptr) const;
 
   /// @return rtol [-]
   double rtol() const { return _rtol; }

@@ -38,6 +38,13 @@ enum class QrFilter
 /// interface displacement [m]; any consistent unit works: atol is in the
 /// unit of x). Defaults are preCICE's IQN-ILS defaults as gathered in
 /// notes/coupling.md unless stated.
+/// What the relative tolerance of (C8) measures the residual against
+enum class ToleranceReference
+{
+  Iterate,  ///< ||x̃||: the interface displacement itself (preCICE's)
+  Increment ///< ||x̃ - x_n||: the step's change, from the last accepted x_n
+};
+
 struct CouplingParameters
 {
   /// Acceleration of the coupling iteration
@@ -66,6 +73,12 @@ struct CouplingParameters
   /// the solids4foam Turek-Hron FSI2 setting (notes/coupling.md); keep the
   /// inner solvers' tolerances two orders below
   double rtol = 1e-6;
+  /// ... against ||x̃|| or the step's increment ||x̃ - x_n|| (iterate() then
+  /// needs x_n): the wall velocity the fluid derives from the interface
+  /// moves with the residual over dt, so a residual relative to ||x̃|| is a
+  /// velocity error of rtol ||x̃|| / dt, growing as the step shrinks; one
+  /// relative to the increment stays rtol of the velocity
+  ToleranceReference reference = ToleranceReference::Iterate;
   /// Absolute tolerance [unit of x] of ||x̃ - x||_2 <= atol (C8): the floor
   /// for an interface at rest, where the relative test cannot pass. 0 = only
   /// an exactly zero residual; set it far below rtol times the expected

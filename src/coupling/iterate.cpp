@@ -13,9 +13,15 @@ namespace lcefsi::coupling
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm,
-                        const std::function<bool()>& inner_converged)
+                        const std::function<bool()>& inner_converged,
+                        const Eigen::VectorXd* x_n)
 {
   validate(p);
+  LCEFSI_CHECK(p.reference == ToleranceReference::Iterate || x_n,
+               "coupling: a tolerance against the step's increment needs the "
+               "last accepted interface state");
+  const Eigen::VectorXd* reference
+      = p.reference == ToleranceReference::Increment ? x_n : nullptr;
   const ConvergenceMeasure measure(p.rtol, p.atol, comm);
   IterationResult out;
   Eigen::VectorXd x = x0;
@@ -39,7 +45,7 @@ IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
   for (int k = 0; k < p.max_iterations; ++k)
   {
     Eigen::VectorXd x_tilde = map(x);
-    const ConvergenceStatus s = measure.measure(x, x_tilde);
+    const ConvergenceStatus s = measure.measure(x, x_tilde, reference);
     bool restarted = false;
     if (!inner && inner_converged())
     {

@@ -72,10 +72,14 @@ struct IterationResult
 ///            secant pairs gathered before the inner solve first converged
 ///            are dropped then (the acceleration restarts), and (C9)
 ///            counts from there; before, phase1_growth guards
+/// @param[in] x_n The last accepted interface state: needed when
+///            p.reference is Increment (the tolerance's reference is then
+///            ||x̃ - x_n||)
 IterationResult iterate(const FixedPointMap& map, const Eigen::VectorXd& x0,
                         Acceleration& acceleration, const CouplingParameters& p,
                         MPI_Comm comm,
-                        const std::function<bool()>& inner_converged = {});
+                        const std::function<bool()>& inner_converged = {},
+                        const Eigen::VectorXd* x_n = nullptr);
 
 /// @brief iterate() with a fresh acceleration made from p: a single step,
 /// nothing carried over.

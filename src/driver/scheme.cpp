@@ -64,7 +64,7 @@ SchemeStep CouplingScheme::solve(const CouplingMaps& maps, long n, double t,
     {
       if (!_interleaved)
         it = coupling::iterate(maps.fluid_then_film, x0, *_acceleration, _p,
-                               MPI_COMM_SELF);
+                               MPI_COMM_SELF, {}, &_history.front());
       else
       {
         // the fluid's sub-iteration budget of the step over the chunk,
@@ -72,7 +72,8 @@ SchemeStep CouplingScheme::solve(const CouplingMaps& maps, long n, double t,
         coupling::CouplingParameters cp = _p;
         cp.max_iterations += (fluid_budget + _chunk - 1) / _chunk;
         it = coupling::iterate(maps.fluid_then_film, x0, *_acceleration, cp,
-                               MPI_COMM_SELF, maps.fluid_converged);
+                               MPI_COMM_SELF, maps.fluid_converged,
+                               &_history.front());
       }
     }
     catch (const Divergence& e)
@@ -91,7 +92,12 @@ SchemeStep CouplingScheme::solve(const CouplingMaps& maps, long n, double t,
     break;
   }
   }
-  const double xn = coupling::norm(st.x, MPI_COMM_SELF);
+  // relative to what the tolerance measures against
+  const double xn = coupling::norm(
+      _p.reference == coupling::ToleranceReference::Increment
+          ? Eigen::VectorXd(st.x - _history.front())
+          : st.x,
+      MPI_COMM_SELF);
   st.relative_residual = xn > 0.0 ? st.residual / xn : 0.0;
   return st;
 }

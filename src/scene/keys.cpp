@@ -630,7 +630,16 @@ std::vector<KeySpec> make_specs()
                        LCEFSI_REF(coupling.iteration.rtol), "",
                        Bounds{Bounds::Kind::Open, 0.0, 1.0},
                        "strong: a step converges when |x~ - x| <= tolerance "
-                       "|x~| (interface displacements)"));
+                       "|x~| (interface displacements; coupling."
+                       "tolerance_reference)"));
+  k.push_back(enum_key<coupling::ToleranceReference>(
+      "coupling.tolerance_reference", tolerance_references,
+      [](Draft& d, coupling::ToleranceReference r)
+      { d.scene.coupling.iteration.reference = r; },
+      [](const Draft& d) { return d.scene.coupling.iteration.reference; },
+      "strong: what coupling.tolerance is relative to: the displacement "
+      "|x~|, or the step's increment |x~ - x_n| (the wall velocity's error "
+      "then stays tolerance of the velocity at any time step)"));
   k.push_back(real_key("coupling.absolute_tolerance",
                        LCEFSI_REF(coupling.iteration.atol), "m",
                        Bounds{Bounds::Kind::NonNegative, 0.0, 0.0},

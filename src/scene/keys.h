@@ -520,6 +520,9 @@ const Choices<coupling::QrFilter> qr_filters
        {"none", coupling::QrFilter::None}};
 
 const Choices<bool> loops = {{"nested", false}, {"interleaved", true}};
+const Choices<coupling::ToleranceReference> tolerance_references
+    = {{"displacement", coupling::ToleranceReference::Iterate},
+       {"increment", coupling::ToleranceReference::Increment}};
 
 const Choices<FluidGridType> grid_types
     = {{"box", FluidGridType::Box},

@@ -53,12 +53,12 @@ PY
 }
 check one_pascal complete --set gas.pressure=1 --set fluid.beta=1e5
 check ten_atmospheres complete --set gas.pressure=1013250
-check swing_40_percent either --set light.surface_strain=0.02
+check swing_40_percent stop --set light.surface_strain=0.02
 check large_dt complete --set time.dt=2e-4 --set time.end=4.4e-3
-check light_film_iqn_ils either --set film.density=10
-check light_film_aitken either --set film.density=10 --set 'coupling.acceleration="aitken"'
-check light_film_constant either --set film.density=10 --set 'coupling.acceleration="constant"'
-check stretched_1000 either --set "fluid.grid.focus=[0,0,0]" --set "fluid.grid.focus_clustering=[0,0,5.3]"
+check light_film_iqn_ils complete --set film.density=10
+check light_film_aitken complete --set film.density=10 --set 'coupling.acceleration="aitken"'
+check light_film_constant complete --set film.density=10 --set 'coupling.acceleration="constant"'
+check stretched_1000 complete --set "fluid.grid.focus=[0,0,0]" --set "fluid.grid.focus_clustering=[0,0,5.3]"
 /usr/bin/python3 - "$work/stretched_1000" <<'PY' || fail "stretched_1000: the grid is not stretched to 1000"
 import csv, sys
 x = {(int(r["i"]), int(r["k"])): (float(r["x_m"]), float(r["z_m"]))
