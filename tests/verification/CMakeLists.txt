@@ -88,12 +88,12 @@ add_test(NAME verification_fluid_cylinder_re100
           ${CMAKE_CURRENT_BINARY_DIR}/cylinder_re100)
 set_tests_properties(verification_fluid_cylinder_re100 PROPERTIES
   LABELS verification ENVIRONMENT "${LCEFSI_MPI_ENV}")
-add_test(NAME verification_fluid_rigid_flap
+add_test(NAME regression_fluid_rigid_flap
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flap_shedding.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/wall_rigid_flap.toml
           ${CMAKE_CURRENT_BINARY_DIR}/rigid_flap)
-set_tests_properties(verification_fluid_rigid_flap PROPERTIES
-  LABELS verification ENVIRONMENT "${LCEFSI_MPI_ENV}")
+set_tests_properties(regression_fluid_rigid_flap PROPERTIES
+  LABELS regression ENVIRONMENT "${LCEFSI_MPI_ENV}")
 add_test(NAME verification_fluid_heave_added_mass
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/heave_added_mass.sh $<TARGET_FILE:lcefsi>
           ${PROJECT_SOURCE_DIR}/scenes/plate_heave.toml
