@@ -65,5 +65,6 @@ if [[ $which == flap || $which == all ]]; then
   row wall_flap.toml flap_strong_1e-4 "${flap[@]}"
   row wall_flap.toml flap_strong_1e-3 "${flap[@]}" --set coupling.tolerance=1e-3
   row wall_flap.toml flap_strong_1e-5 "${flap[@]}" --set coupling.tolerance=1e-5
-  row wall_flap.toml flap_strong_dt2.5e-3 "${flap[@]}" --set time.dt=2.5e-3
+  row wall_flap.toml flap_strong_dt5e-3 "${flap[@]}" --set time.dt=5e-3
+  row wall_flap.toml flap_strong_dt1.25e-3 "${flap[@]}" --set time.dt=1.25e-3
 fi

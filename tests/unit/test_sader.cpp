@@ -3,12 +3,14 @@
 //
 // [fluid] Sader's hydrodynamic function of a thin blade and his cantilever
 // theory (the reference of the 3-D film in a fluid).
+#include "../common/potential_plate.h"
 #include "fluid/stokes_cylinder.h"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -80,4 +82,50 @@ TEST(FluidSader, CantileverTheory)
                 rho, c.mass_ratio, c.resonance_hz, c.resonance_hz / f_vac,
                 c.reynolds, c.gamma.real(), c.gamma.imag(), c.quality_factor);
   }
+}
+
+// The potential-flow reference of the 2-D coupled verification (the clamped
+// film's added mass, tests/common/potential_plate.h) on shapes with a
+// closed form: a rigid film (phi = 1) has the half of the flat plate's
+// classic rho pi L^2 per width (Lamb, Hydrodynamics, Sec. 71; Newman 1977,
+// Sec. 4.13); phi(x) = 4 (x / L)^2 - 1 is U_2 of the image plate, b pi rho
+// L^2 / 6; their sum 4 (x / L)^2 the sum of both (U_0 and U_2 are
+// orthogonal). To 1e-12: the quadrature is exact on these polynomials. And
+// the clamped beam's first mode (Euler-Bernoulli, the main job's film,
+// 5 mm x 1 mm x 50 um, 1000 kg/m^3, in air of 1.2041 kg/m^3): 0.08966 of
+// its modal mass, converged in the series to 1e-8 (10 terms to 80).
+TEST(FluidPotentialPlate, ClampedFilmAddedMass)
+{
+  const double L = 5e-3, b = 1e-3, rho = 1.2041, pi = std::numbers::pi;
+  const double rigid = lcefsi::test::clamped_plate_added_mass(
+      [](double) { return 1.0; }, L, b, rho);
+  EXPECT_NEAR(rigid / (0.5 * rho * pi * L * L * b), 1.0, 1e-12);
+  const double u2 = lcefsi::test::clamped_plate_added_mass(
+      [&](double x) { return 4.0 * (x / L) * (x / L) - 1.0; }, L, b, rho);
+  EXPECT_NEAR(u2 / (rho * pi * L * L * b / 6.0), 1.0, 1e-12);
+  const double both = lcefsi::test::clamped_plate_added_mass(
+      [&](double x) { return 4.0 * (x / L) * (x / L); }, L, b, rho);
+  EXPECT_NEAR(both / (rigid + u2), 1.0, 1e-12);
+  // the beam's first mode, beta L = 1.87510407
+  const double bl = 1.8751040687119611;
+  const double s
+      = (std::cosh(bl) + std::cos(bl)) / (std::sinh(bl) + std::sin(bl));
+  auto mode = [&](double x)
+  {
+    const double k = bl / L;
+    return std::cosh(k * x) - std::cos(k * x)
+           - s * (std::sinh(k * x) - std::sin(k * x));
+  };
+  // the beam mode's integral of phi^2 over [0, L] is L (tip value 2)
+  const double modal_mass = 1000.0 * 50e-6 * b * L;
+  const double ratio
+      = lcefsi::test::clamped_plate_added_mass(mode, L, b, rho) / modal_mass;
+  const double coarse
+      = lcefsi::test::clamped_plate_added_mass(mode, L, b, rho, 10)
+        / modal_mass;
+  std::printf("clamped film: added mass %.8f of the modal mass (10 terms "
+              "%.8f)\n",
+              ratio, coarse);
+  EXPECT_NEAR(ratio, 0.0896578, 1e-6);
+  EXPECT_NEAR(coarse, ratio, 1e-7);
 }
