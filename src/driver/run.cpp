@@ -99,11 +99,14 @@ LinearRange::LinearRange(const plate::Plate& plate, double thickness)
     : _h(
         [&]
         {
-          const auto [length, width] = plate.extent();
+          // the centre line, from the clamp to the middle of the free edge
+          // (a tapered film's corners are not on the film)
+          const auto tips = plate.tip_points();
+          const double y = tips[tips.size() / 2][1];
+          const double length = plate.extent()[0];
           std::vector<plate::Point> pts;
-          for (int l = 0; l < lines; ++l)
-            for (int i = 0; i <= intervals; ++i)
-              pts.push_back({length * i / intervals, width * l / (lines - 1)});
+          for (int i = 0; i <= intervals; ++i)
+            pts.push_back({length * i / intervals, y});
           return plate.evaluation_matrix(pts).release();
         }(),
         false),
@@ -130,9 +133,8 @@ void LinearRange::update(Vec w)
                                    SCATTER_FORWARD));
   const std::vector<double> v = petsc::local_values(_all);
   const int n = intervals;
-  for (int l = 0; l < lines; ++l)
   {
-    const double* x = v.data() + l * (n + 1);
+    const double* x = v.data();
     for (int i = 1; i < n; ++i)
       _slope = std::max(_slope, std::abs(x[i + 1] - x[i - 1]) / (2.0 * _dx));
     _slope = std::max(_slope, std::abs(3.0 * x[n] - 4.0 * x[n - 1] + x[n - 2])

@@ -97,8 +97,9 @@ private:
 
 /// @brief The film's largest slope |dw/dx| [rad] and largest bending strain
 /// at its surfaces (h/2) |w_xx| [-] so far: the linear plate's range.
-/// Sampled on 65 stations along the length at three lines across the width
-/// (the edges and the middle), by finite differences of w there (central,
+/// Sampled on 65 stations along the film's centre line (from the clamp to
+/// the middle of the free edge: a bending film's largest slope and strain,
+/// and on any film shape), by finite differences of w there (central,
 /// second-order one-sided at the tip; the curvature at the clamp by linear
 /// extrapolation from the first two interior stations).
 class LinearRange
@@ -112,7 +113,6 @@ public:
   double max_surface_strain() const { return _strain; }
 
   static constexpr int intervals = 64;
-  static constexpr int lines = 3;
 
 private:
   dolfinx::la::petsc::Matrix _h;
