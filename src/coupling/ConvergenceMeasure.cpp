@@ -19,10 +19,9 @@ ConvergenceMeasure::ConvergenceMeasure(double rtol, double atol, MPI_Comm comm)
                "coupling.atol = {} must be finite and 0 or more", atol);
 }
 
-ConvergenceStatus
-ConvergenceMeasure::measure(const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& x_tilde,
-                            const Eigen::VectorXd* x_n) const
+ConvergenceStatus ConvergenceMeasure::measure(const Eigen::VectorXd& x,
+                                              const Eigen::VectorXd& x_tilde,
+                                              const Eigen::VectorXd* x_n) const
 {
   // both squared norms in one reduction
   const std::array<double, 2> local

@@ -93,11 +93,11 @@ SchemeStep CouplingScheme::solve(const CouplingMaps& maps, long n, double t,
   }
   }
   // relative to what the tolerance measures against
-  const double xn = coupling::norm(
-      _p.reference == coupling::ToleranceReference::Increment
-          ? Eigen::VectorXd(st.x - _history.front())
-          : st.x,
-      MPI_COMM_SELF);
+  const double xn
+      = coupling::norm(_p.reference == coupling::ToleranceReference::Increment
+                           ? Eigen::VectorXd(st.x - _history.front())
+                           : st.x,
+                       MPI_COMM_SELF);
   st.relative_residual = xn > 0.0 ? st.residual / xn : 0.0;
   return st;
 }
