@@ -152,7 +152,6 @@ void FilmParticipant::accept_step(double t, double dt)
   const double photo_after = dot(_f_photo.vec(), u());
   _photo_work
       += 0.5 * (light_at(t - dt) + light_at(t)) * (photo_after - _photo_dot);
-  _photo_dot = photo_after;
   // the damping's dissipation, dt v_(n+1/2) . C v_(n+1/2) with v_(n+1/2) =
   // (u_(n+1) - u_n) / dt (average acceleration)
   if (Mat c = _plate->damping())
@@ -160,7 +159,8 @@ void FilmParticipant::accept_step(double t, double dt)
     LCEFSI_PETSC_CHECK(MatMult(c, _du.vec(), _work.vec()));
     _dissipation += dot(_du.vec(), _work.vec()) / dt;
   }
-  accepted();
+  LCEFSI_PETSC_CHECK(VecCopy(u(), _u_prev.vec()));
+  _photo_dot = photo_after;
   _range->update(u());
   // (the maxima of a resumed run include those before its checkpoint)
   _r.max_slope_rad = std::max(_r.max_slope_rad, _range->max_slope_rad());

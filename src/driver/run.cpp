@@ -73,17 +73,21 @@ time::NewmarkParameters newmark_parameters(const Scene& s)
   return np;
 }
 
+namespace
+{
+/// A vector of a matrix's row layout (its product's), owned
+dolfinx::la::petsc::Vector row_vector(Mat h)
+{
+  Vec v;
+  LCEFSI_PETSC_CHECK(MatCreateVecs(h, nullptr, &v));
+  return dolfinx::la::petsc::Vector(v, false);
+}
+} // namespace
+
 PointProbe::PointProbe(const plate::Plate& plate, plate::Point point)
     : _h(plate.evaluation_matrix(std::array<plate::Point, 1>{point}).release(),
          false),
-      _value(
-          [this]
-          {
-            Vec v;
-            LCEFSI_PETSC_CHECK(MatCreateVecs(_h.mat(), nullptr, &v));
-            return v;
-          }(),
-          false)
+      _value(row_vector(_h.mat()))
 {
 }
 
@@ -110,15 +114,8 @@ LinearRange::LinearRange(const plate::Plate& plate, double thickness)
           return plate.evaluation_matrix(pts).release();
         }(),
         false),
-      _values(
-          [this]
-          {
-            Vec v;
-            LCEFSI_PETSC_CHECK(MatCreateVecs(_h.mat(), nullptr, &v));
-            return v;
-          }(),
-          false),
-      _dx(plate.extent()[0] / intervals), _half_h(0.5 * thickness)
+      _values(row_vector(_h.mat())), _dx(plate.extent()[0] / intervals),
+      _half_h(0.5 * thickness)
 {
   LCEFSI_PETSC_CHECK(
       VecScatterCreateToAll(_values.vec(), _to_all.out(), _all.out()));
