@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -51,6 +55,50 @@ inline double clamped_plate_added_mass(const std::function<double(double)>& phi,
     sum += wn * wn / n;
   }
   return width * 0.5 * pi * rho * length * length * sum;
+}
+
+/// @brief The clamped film's fluid-loaded first mode in the same 2-D
+/// section of an unbounded inviscid fluid: the lowest eigenvalue of
+/// (K, M + M_a) in the film's first n_modes Euler-Bernoulli modes (clamped-
+/// free, beta_n L from Blevins, Formulas for Natural Frequency and Mode
+/// Shape, Van Nostrand 1979, Table 8-1), M_a the added-mass matrix of
+/// clamped_plate_added_mass's bilinear form (by polarization), M the modal
+/// masses rho_s h b L (int phi^2 = L). Returns (omega_vacuum / omega_loaded)^2
+/// - 1, the first mode's effective added mass over its modal mass [-]: what
+/// a ring-down's frequency gives against the film's in vacuum.
+/// @param[in] mass_per_area rho_s h of the film [kg/m^2]
+inline double clamped_plate_loaded_mode(double length, double width,
+                                        double rho, double mass_per_area,
+                                        int n_modes = 4)
+{
+  constexpr std::array<double, 6> beta_l
+      = {1.8751040687119611, 4.6940911329741745, 7.8547574382376126,
+         10.995540734875467, 14.137168391046471, 17.278759532088237};
+  const int n = std::min<int>(n_modes, beta_l.size());
+  auto mode = [&](int i, double x)
+  {
+    const double b = beta_l[i], k = b / length;
+    const double s = (std::cosh(b) + std::cos(b)) / (std::sinh(b) + std::sin(b));
+    return std::cosh(k * x) - std::cos(k * x)
+           - s * (std::sinh(k * x) - std::sin(k * x));
+  };
+  const double modal_mass = mass_per_area * width * length;
+  auto added = [&](const std::function<double(double)>& phi)
+  { return clamped_plate_added_mass(phi, length, width, rho, 80, 800); };
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n), m(n, n);
+  for (int i = 0; i < n; ++i)
+  {
+    k(i, i) = std::pow(beta_l[i] / beta_l[0], 4);
+    for (int j = 0; j < n; ++j)
+    {
+      const double sum = added([&](double x) { return mode(i, x) + mode(j, x); });
+      const double ii = added([&](double x) { return mode(i, x); });
+      const double jj = added([&](double x) { return mode(j, x); });
+      m(i, j) = (i == j ? 1.0 : 0.0) + 0.5 * (sum - ii - jj) / modal_mass;
+    }
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(k, m);
+  return 1.0 / eig.eigenvalues()(0) - 1.0;
 }
 
 } // namespace lcefsi::test

@@ -128,4 +128,19 @@ TEST(FluidPotentialPlate, ClampedFilmAddedMass)
               ratio, coarse);
   EXPECT_NEAR(ratio, 0.0896578, 1e-6);
   EXPECT_NEAR(coarse, ratio, 1e-7);
+  // the fluid-loaded first mode: in one beam mode the Rayleigh quotient
+  // above; the second mode's coupling (m_a12 = 0.0632 of the modal mass)
+  // lowers it further, and more modes change it below 1e-6
+  const double one
+      = lcefsi::test::clamped_plate_loaded_mode(L, b, rho, 1000.0 * 50e-6, 1);
+  const double four
+      = lcefsi::test::clamped_plate_loaded_mode(L, b, rho, 1000.0 * 50e-6, 4);
+  const double six
+      = lcefsi::test::clamped_plate_loaded_mode(L, b, rho, 1000.0 * 50e-6, 6);
+  std::printf("fluid-loaded first mode: (f_vac / f)^2 - 1 = %.7f (one mode "
+              "%.7f, six %.7f)\n",
+              four, one, six);
+  EXPECT_NEAR(one, ratio, 1e-6);
+  EXPECT_GT(four, one + 5e-5);
+  EXPECT_NEAR(six, four, 1e-6);
 }
