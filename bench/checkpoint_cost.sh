@@ -3,7 +3,7 @@
 # What checkpoints cost on the main job's grid (scenes/film_air.toml, 64 x 64,
 # one rank, 60 steps): the size of a checkpoint, and the wall time of the run
 # with a checkpoint every 5 steps against none (farm-bench, medians and the
-# pair-by-pair ratio). The figures are quoted in the README.
+# pair-by-pair ratio). The figures are quoted in docs/reliability.md.
 set -eu
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$src/build}

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The film in 3-D against Sader's theory: what the ring-down's fluid-loaded
 # resonance f_R and quality factor Q cost, and how far they are from the
-# slender-beam theory, over grid, time step and box (README, "The film in
-# 3-D"). Each case is one ring-down on 2 MPI ranks (the benchmark
+# slender-beam theory, over grid, time step and box (docs/cases/film_3d.md).
+# Each case is one ring-down on 2 MPI ranks (the benchmark
 # configuration); the table gives the cells, steps, mean coupling
 # iterations and fluid sub-iterations a step, the wall time and the errors.
 # Usage: bash bench/film_3d_study.sh [BUILD_DIR] [WORKDIR] [CASE ...]

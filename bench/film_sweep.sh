@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The README's study of the film in gas: three film sizes (scale.factor 0.5,
-# 1, 2: 2.5, 5 and 10 mm at the default aspect and thickness ratios) at four
-# ambient pressures and in vacuum, with and without the seed's structural
-# damping (without it the photostrain ten times smaller), as one lcefsi
-# sweep of 30 cases, two at once; then the plots and the table
-# (scripts/plot_film_sweep.py) and the sweep's wall time. A stopped run
-# resumes where it stopped (finished cases are skipped).
+# The study of the film in gas (docs/cases/film_air.md): three film sizes
+# (scale.factor 0.5, 1, 2: 2.5, 5 and 10 mm at the default aspect and
+# thickness ratios) at four ambient pressures and in vacuum, with and
+# without the seed's structural damping (without it the photostrain ten
+# times smaller), as one lcefsi sweep of 30 cases, two at once; then the
+# plots and the table (scripts/plot_film_sweep.py) and the sweep's wall
+# time. A stopped run resumes where it stopped (finished cases are skipped).
 # Usage: bash bench/film_sweep.sh [LCEFSI] [OUT]   (default out/sweep_film_air)
 # Measured (2026-12, this machine's 2 cores): 41.4 min for the 30 cases.
 set -euo pipefail

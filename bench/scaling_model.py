@@ -15,7 +15,7 @@ Per cycle, per rank holding b^3 cells (b = cells / ranks^(1/3)):
 and the cycles of the whole solve grow by `cycle_growth` per doubling of the
 subdomains along a direction (the AF-ADI lines cut at subdomain boundaries;
 measured from 1 to 2 ranks by bench/strong_scaling.sh). The defaults are the
-measured ones of this machine (README, "Multigrid" and "Strong scaling"):
+measured ones of this machine (docs/cost.md, "Strong scaling"):
 1.3 us per cell and work unit and 2.9 work units a cycle on the 32^3 cube
 cavity (66 cycles to a drop of 1e-8), 1.6 kB a cell (the memory model of
 `lcefsi check`); latency and bandwidth are those of a commodity InfiniBand

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""The film-in-gas study of the README (paper Fig. 7): SWEEP_DIR/sweep.csv of
-`lcefsi sweep scenes/film_air.toml --vary scale.factor=... --vary
-gas.pressure:fluid.beta:effects.fluid=... --vary
+"""The film-in-gas study of docs/cases/film_air.md (paper Fig. 7):
+SWEEP_DIR/sweep.csv of `lcefsi sweep scenes/film_air.toml --vary
+scale.factor=... --vary gas.pressure:fluid.beta:effects.fluid=... --vary
 effects.structural_damping:light.surface_strain=...` ->
 
   SWEEP_DIR/film_histories.png  tip history per pressure, a panel per size
@@ -10,7 +10,7 @@ effects.structural_damping:light.surface_strain=...` ->
   SWEEP_DIR/film_pressure.png   tip amplitude over the vacuum one, phase lag,
                                 efficiency, fluid-loaded resonance over f_1
                                 and the gas's quality factor against pressure
-  SWEEP_DIR/film_table.md       the table of the README
+  SWEEP_DIR/film_table.md       the table of docs/cases/film_air.md
 
 Usage: /usr/bin/python3 scripts/plot_film_sweep.py SWEEP_DIR
 """
@@ -132,7 +132,7 @@ if axes[0][0].get_legend_handles_labels()[0]:
 fig.tight_layout()
 fig.savefig(os.path.join(out, "film_pressure.png"), dpi=110)
 
-# the README's table
+# the table of docs/cases/film_air.md
 lines = ["| L [mm] | damping | pressure [Pa] | amplitude [mm] | / vacuum | phase lag [rad] "
          "| efficiency | added mass | f_R [Hz] | Q gas | Q | clamp x mean [N] | case wall [s] |",
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]

@@ -38,7 +38,7 @@
 // ## Expected output
 //
 //   The film rings at 86.3 Hz with Q 11.8 (Sader: 85.4 Hz, Q 11.9, Re 8.9);
-//   the air adds 16 % to its first mode's mass (README, "The film in 3-D").
+//   the air adds 16 % to its first mode's mass (docs/cases/film_3d.md).
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/rank0.h"

@@ -39,7 +39,7 @@
 //   In air the tip swings 0.990 mm against 1.128 mm in vacuum (-12 %), 0.09
 //   rad later; 8.6 % of the light's work per cycle goes into the air; the
 //   gas adds 8 % to the first mode's mass (fluid-loaded resonance 447 Hz)
-//   and damps it with a quality factor near 9 (README, "The film in air").
+//   and damps it with a quality factor near 9 (docs/cases/film_air.md).
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/rank0.h"

@@ -41,7 +41,7 @@
 //   The published band (seed Table 1): period 0.31-0.36 s, tip amplitude
 //   1.10-1.34 cm. The shipped run: amplitude 1.293 cm, period 0.3045 s
 //   (0.3084 s with Poisson ratio 0, the beam of the published runs), 3.10
-//   coupling iterations a step (README, "Wall's flap").
+//   coupling iterations a step (docs/cases/wall_flap.md).
 #include "common/Runtime.h"
 #include "common/error.h"
 #include "common/rank0.h"

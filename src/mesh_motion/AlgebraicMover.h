@@ -9,7 +9,7 @@
 #include <functional>
 
 /// Grid motion: node positions of a structured fluid grid that follow a
-/// moving wall (ARCHITECTURE.md Sec. 4, paper Sec. 5).
+/// moving wall (docs/architecture.md, "Mesh motion"; paper Sec. 5).
 namespace lcefsi::mesh_motion
 {
 

@@ -29,9 +29,10 @@ struct MoveResult
 };
 
 /// @brief The one interface the driver holds for carrying a fluid grid
-/// with its moving surface (ARCHITECTURE.md Sec. 4): the algebraic mover or
-/// ASMRM. A coupled step asks for the grid several times with nearby
-/// surface positions, so an iterative mover starts from its last answer.
+/// with its moving surface (docs/architecture.md, "Mesh motion"): the
+/// algebraic mover or ASMRM. A coupled step asks for the grid several times
+/// with nearby surface positions, so an iterative mover starts from its last
+/// answer.
 class MeshMover
 {
 public:

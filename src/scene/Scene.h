@@ -117,7 +117,7 @@ enum class Coupling
   Strong
 };
 
-/// The effects a scene switches on (ARCHITECTURE.md Sec. 5).
+/// The effects a scene switches on (docs/architecture.md, "Effects").
 struct Effects
 {
   bool light = true;
@@ -416,7 +416,8 @@ struct CouplingSceneParameters
   /// shipped tolerances (68 against 107 fluid sub-iterations a step, the tip
   /// amplitude within 1 %, bench/flap_coupling.sh), but a diverging coupling
   /// can blow the fluid up before the interface residual shows it, and IQN-ILS
-  /// fed by a fluid still converging can stall at tight tolerances (README)
+  /// fed by a fluid still converging can stall at tight tolerances
+  /// (docs/cases/wall_flap.md)
   bool interleaved = false;
   int interleaved_subiterations = 10;
 };

@@ -19,7 +19,7 @@
 # relaxation 0.5) except the 40 % swing, which folds this coarse grid next to
 # the tip at step 44 and stops naming the step and the cell (the shipped
 # 64 x 64 grid carries the sweep's largest swing, 61 % of the film's
-# length, README).
+# length, docs/cases/film_air.md).
 set -u
 lcefsi=$1 scene=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"

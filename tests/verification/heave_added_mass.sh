@@ -8,7 +8,8 @@
 # is not a source). The oscillatory Reynolds number omega c^2 / nu is about
 # 4800, so the Stokes layers add O(Re^-1/2) ~ 1.4 %, and the edges' vortices
 # at KC 0.31 a few per cent more: measured +4.4 % on 64 x 64 and +1.5 % on
-# 128 x 128 (README, "Multigrid"): toward the potential value as the grid
+# 128 x 128 (docs/flow_solver.md, "The multigrid in unsteady flow"): toward
+# the potential value as the grid
 # is refined; 6 % is allowed.
 # Usage: heave_added_mass.sh LCEFSI SCENE WORKDIR
 set -euo pipefail

@@ -237,7 +237,8 @@ TEST(CoupledRun, LightFlapDivergesUnderGaussSeidelNotUnderIqnIls)
   EXPECT_EQ(q.coupling_unconverged_steps, 0);
 
   // the threshold: at 50 kg/m^3 Gauss-Seidel converges (9 iterations a step
-  // on the shipped flap), at 30 it diverges (README, "Wall's flap")
+  // on the shipped flap), at 30 it diverges (docs/coupling.md, "What the
+  // tests hold the coupled code to")
   auto heavier = gs;
   heavier.front() = "film.density=50";
   const auto h = driver::run_coupled(

@@ -16,7 +16,7 @@ using namespace lcefsi;
 
 // The scene on a grid of 18 x 20 x 20 cells (cells of 35 um at the film's
 // edges and plane, 0.14 mm at its tip) and 23 steps a period: the cheapest
-// setting of the study (README, "The film in 3-D") within the goal,
+// setting of the study (docs/cases/film_3d.md) within the goal,
 // f_R within 2 % and Q within 10 % of the theory, which is itself good to
 // a few per cent at L/b = 10 (the 3-D correction raises Q by 1.6-3 %). The
 // study's converged answer lies at +0.4 % and -0.1 %; this grid's error is

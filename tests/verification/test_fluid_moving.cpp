@@ -748,7 +748,8 @@ TEST(FluidGcl, InvertedCellStopsTheStep)
 // -0.006 rad; they add to about 3 %, so the test allows 5 % on each part
 // and 0.03 rad. Both refinements lower the force: the converged answer may
 // lie 3-4 % below the formula (the strip's edges, where the pressure is
-// singular, converge slowly) -- an open point (README, "The gas load").
+// singular, converge slowly) -- an open point (docs/cases/film_air.md,
+// "The gas load against Sader's theory").
 namespace
 {
 /// Sader's Omega polynomials as the data file gives them

@@ -21,7 +21,8 @@ void block_thomas(const std::vector<Block>& a, std::vector<Block>& b,
 {
   // Closed-form 4 x 4 inverses (Eigen's cofactor kernel): the blocks carry
   // the pseudo-time diagonal V / dtau and are well conditioned; a pivoted
-  // LU per block cost 3x more (profile in the README).
+  // LU per block cost 3x more (profile in docs/flow_solver.md, "Throughput
+  // and where the time goes").
   Block inv = b[0].inverse();
   c[0] = inv * c[0];
   r[0] = inv * r[0];
