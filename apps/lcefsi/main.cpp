@@ -634,9 +634,16 @@ int main(int argc, char** argv)
       ->take_all()
       ->allow_extra_args(false);
 
+  bool keys_markdown = false;
+  auto* keys = app.add_subcommand(
+      "keys", "Every scene key with its unit, default, allowed values and "
+              "meaning, by table (docs/keys.md is `lcefsi keys --markdown`).");
+  keys->add_flag("--markdown", keys_markdown,
+                 "Print the reference as Markdown tables");
+
   // a mistyped command: name it and the commands there are
   const std::vector<std::string> commands
-      = {"check", "run", "resume", "modes", "sweep"};
+      = {"check", "run", "resume", "modes", "sweep", "keys"};
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -671,6 +678,12 @@ int main(int argc, char** argv)
     return app.exit(e);
   }
 
+  if (*keys)
+  {
+    // the key table alone: no scene, no MPI
+    fmt::print("{}", lcefsi::scene::keys_reference(keys_markdown));
+    return 0;
+  }
   if (*sweep)
   {
     // the cases are child processes with their own MPI: the sweep itself

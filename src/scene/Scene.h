@@ -513,6 +513,11 @@ Scene load_from_string(const std::string& toml_text, const std::string& name,
 ///         source, then the effects and the solvers they need.
 std::string describe(const Scene& scene);
 
+/// @brief Every scene key with its unit, default, allowed values and
+/// meaning, by table: `lcefsi keys` (text) and `lcefsi keys --markdown`
+/// (docs/keys.md, which a test compares with this).
+std::string keys_reference(bool markdown);
+
 /// @return The resolved scene as a TOML scene file: loading it gives the
 ///         same scene (written next to the results of every run).
 std::string to_toml(const Scene& scene);

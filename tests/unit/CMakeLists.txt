@@ -127,6 +127,13 @@ add_test(NAME cli_rejects_bad_inputs
 set_tests_properties(cli_rejects_bad_inputs PROPERTIES LABELS unit
   ENVIRONMENT "${LCEFSI_MPI_ENV}")
 
+# docs/keys.md, the reference of every scene key, is the code's key table
+# (lcefsi keys --markdown): stale when a key changed and it was not redone.
+add_test(NAME cli_keys_reference_is_current
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/keys_reference.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_keys_reference_is_current PROPERTIES LABELS unit)
+
 # The output folder: a user's files are never overwritten, an earlier run's
 # files do not stay beside the new ones, --out is checked before any work.
 add_test(NAME cli_output_folder
