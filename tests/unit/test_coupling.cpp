@@ -9,6 +9,7 @@
 // counts must agree.
 #include "common/error.h"
 #include "coupling/coupling.h"
+#include "driver/ledger.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -905,4 +906,52 @@ TEST(Coupling, AddedMassInstabilityAndIterationTable)
   // reuse of past steps' columns never costs iterations here
   for (double mu : table_mass_ratios)
     EXPECT_LE(at("iqn-ils reuse 10", mu), at("iqn-ils", mu)) << mu;
+}
+
+// The window's gas-side work is the trapezoid of the gas's power: on a power
+// that grows through the window (a flap still gaining amplitude) it is
+// second order in dt against the exact integral, where the step sums dt
+// P_(n+1) carry the end term (dt / 2) (P(t1) - P(t0)), first order.
+TEST(CouplingEnergyLedger, WindowGasWorkIsTheTrapezoidOfThePower)
+{
+  struct Step
+  {
+    double time, fluid_work, gas_side_work, dissipation, film_energy;
+  };
+  auto power = [](double t) { return t * t * std::sin(20.0 * t); };
+  auto exact = [](double t) // int_0^t power, by parts
+  {
+    const double w = 20.0;
+    return -t * t * std::cos(w * t) / w + 2.0 * t * std::sin(w * t) / (w * w)
+           + 2.0 * (std::cos(w * t) - 1.0) / (w * w * w);
+  };
+  double errors[2][2];
+  for (int r = 0; r < 2; ++r)
+  {
+    const int n = 200 << r;
+    const double dt = 1.0 / n;
+    std::vector<Step> steps;
+    double rectangle = 0.0;
+    for (int k = 1; k <= n; ++k)
+    {
+      rectangle += dt * power(k * dt);
+      // the gas's work on the film: minus the work on the gas
+      steps.push_back({k * dt, 0.0, -rectangle, 0.0, 0.0});
+    }
+    const std::size_t i0 = n / 4, i1 = n;
+    const auto w = lcefsi::driver::window_energy(steps, i0, i1, 0.0);
+    const double integral = exact(1.0) - exact(0.25);
+    const double step_sum
+        = steps[i1 - 1].gas_side_work - steps[i0 - 1].gas_side_work;
+    errors[r][0] = w.on_gas_gas_side - integral;
+    errors[r][1] = -step_sum - integral;
+  }
+  const double trapezoid_order = std::log2(errors[0][0] / errors[1][0]);
+  const double step_sum_order = std::log2(errors[0][1] / errors[1][1]);
+  std::printf("window gas work: trapezoid error %.3e -> %.3e (order %.2f), "
+              "step sums %.3e -> %.3e (order %.2f)\n",
+              errors[0][0], errors[1][0], trapezoid_order, errors[0][1],
+              errors[1][1], step_sum_order);
+  EXPECT_NEAR(trapezoid_order, 2.0, 0.1);
+  EXPECT_NEAR(step_sum_order, 1.0, 0.1);
 }
