@@ -67,9 +67,8 @@ inline double clamped_plate_added_mass(const std::function<double(double)>& phi,
 /// - 1, the first mode's effective added mass over its modal mass [-]: what
 /// a ring-down's frequency gives against the film's in vacuum.
 /// @param[in] mass_per_area rho_s h of the film [kg/m^2]
-inline double clamped_plate_loaded_mode(double length, double width,
-                                        double rho, double mass_per_area,
-                                        int n_modes = 4)
+inline double clamped_plate_loaded_mode(double length, double width, double rho,
+                                        double mass_per_area, int n_modes = 4)
 {
   constexpr std::array<double, 6> beta_l
       = {1.8751040687119611, 4.6940911329741745, 7.8547574382376126,
@@ -78,7 +77,8 @@ inline double clamped_plate_loaded_mode(double length, double width,
   auto mode = [&](int i, double x)
   {
     const double b = beta_l[i], k = b / length;
-    const double s = (std::cosh(b) + std::cos(b)) / (std::sinh(b) + std::sin(b));
+    const double s
+        = (std::cosh(b) + std::cos(b)) / (std::sinh(b) + std::sin(b));
     return std::cosh(k * x) - std::cos(k * x)
            - s * (std::sinh(k * x) - std::sin(k * x));
   };
@@ -91,7 +91,8 @@ inline double clamped_plate_loaded_mode(double length, double width,
     k(i, i) = std::pow(beta_l[i] / beta_l[0], 4);
     for (int j = 0; j < n; ++j)
     {
-      const double sum = added([&](double x) { return mode(i, x) + mode(j, x); });
+      const double sum
+          = added([&](double x) { return mode(i, x) + mode(j, x); });
       const double ii = added([&](double x) { return mode(i, x); });
       const double jj = added([&](double x) { return mode(j, x); });
       m(i, j) = (i == j ? 1.0 : 0.0) + 0.5 * (sum - ii - jj) / modal_mass;

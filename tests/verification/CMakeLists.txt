@@ -30,7 +30,11 @@ lcefsi_add_test(NAME verification_interface_map LABELS verification
 lcefsi_add_test(NAME verification_interface_map_mpi LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=Coupling*/InterfaceMap*:CouplingInterfaceMap.* NP 2)
 lcefsi_add_test(NAME verification_coupled_run LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRun.*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRun.*:-CoupledRun.FluidLoadedModeIsPotentialFlows)
+# the film's fluid-loaded mode against potential flow: three grids, 2 min
+lcefsi_add_test(NAME verification_coupled_potential_flow LABELS verification
+  TIMEOUT 900
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRun.FluidLoadedModeIsPotentialFlows)
 lcefsi_add_test(NAME regression_coupled_run LABELS regression
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=CoupledRunRegression.*)
 # the 3-D ring-down on 2 ranks only (the benchmark configuration; 1 against

@@ -6,6 +6,7 @@
 // the coupling's interface error (large for weak coupling), a strongly
 // coupled step meets its tolerance in few iterations, and one-way coupling
 // is the film in vacuum exactly (the gas feels the film, not the reverse).
+#include "../common/potential_plate.h"
 #include "driver/coupled.h"
 #include "driver/run.h"
 #include "scene/Scene.h"
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 using namespace lcefsi;
@@ -377,4 +379,131 @@ TEST(CoupledRunRegression, FluidResonanceLightsTheFilmThere)
       lit_film, "film.toml",
       {"light.frequency=\"fluid_resonance\"", "time.end=1e-3"}));
   EXPECT_DOUBLE_EQ(v.light_frequency_hz, v.modes_hz.at(0));
+}
+
+// The 2-D coupled verification against an answer from outside the code: the
+// clamped film's fluid-loaded first mode in an unbounded inviscid fluid.
+// The film of film_air.toml, rung down after one light pulse (surface strain
+// 1e-5: a tip swing of 3 um, the gas's response linear; generalised-alpha,
+// so the pulse's unresolved modes do not ring), in a gas of air's density
+// and 1/100 of its viscosity (1/10000 gives the same frequency to 1e-5: the
+// Stokes layer plays no part) in a box of 40 mm x 80 mm, the film at the
+// clamping wall x = 0, far fields on the other sides. The ring-down's
+// frequency against the same film's in vacuum, (f_vac / f)^2 - 1, is the
+// effective added mass of potential flow, 0.089755 of the modal mass
+// (tests/common/potential_plate.h: Chebyshev series, Newman 1977, in four
+// beam modes). The grid's error is large and of low order at the film's
+// sharp tip (the potential's r^(-1/2) edge): on 4, 8, 16 cells along the
+// film (tip cells 1.25, 0.63, 0.31 mm) the ratio is 0.1397, 0.1194, 0.1076
+// (observed order 0.79), and Richardson's extrapolation 0.0914, +1.8 % from
+// potential flow; the finer triple, tip cells 0.6, 0.3, 0.15 mm (0.1186,
+// 0.1071, 0.1002, order 0.72, 5 minutes more), extrapolates to 0.0895, -0.2 %
+// (docs/interface_energy.md, "Against potential flow"). Allowed: 4 %, the
+// coarse triple's measured error and the two triples' difference (2.1 %);
+// the observed order within 0.5-1.2.
+TEST(CoupledRun, FluidLoadedModeIsPotentialFlows)
+{
+  const std::string film = R"(
+[film]
+length = 5.0e-3
+width = 1.0e-3
+thickness = 50.0e-6
+density = 1000.0
+youngs_modulus = 2.0e9
+poisson_ratio = 0.33
+[plate]
+elements = [8, 2]
+[light]
+schedule = "pulse"
+pulses = 1
+frequency = "resonance"
+surface_strain = 1e-5
+[effects]
+structural_damping = false
+[time]
+scheme = "generalized_alpha"
+dt = 4.0e-5
+end = 8.0e-3
+[output]
+analysis_start = 2.0e-3
+)";
+  const std::string gas = R"(
+[gas]
+pressure = 101325.0
+temperature = 293.15
+[coupling]
+tolerance = 1e-3
+tolerance_reference = "increment"
+absolute_tolerance = 1e-13
+[fluid]
+mode = "unsteady"
+viscosity = 1.82e-7
+beta = 100.0
+solver = "multigrid"
+cfl = 5.0
+reconstruction = "unlimited"
+subiterations = 100
+subiteration_tolerance = 1e-2
+velocity_scale = 0.01
+reference_length = 0.005
+[fluid.grid]
+type = "box"
+breaks_x = [0.0, 0.005, 0.04]
+breaks_z = [-0.04, 0.0, 0.04]
+origin = [0.0, 0.0, -0.04]
+length = [0.04, 0.001, 0.08]
+[[fluid.body]]
+name = "film"
+type = "plate"
+min = [0.0, 0.0, 0.0]
+max = [0.005, 0.001, 0.0]
+[fluid.boundary.xmin]
+type = "wall"
+[fluid.boundary.xmax]
+type = "farfield"
+[fluid.boundary.zmin]
+type = "farfield"
+[fluid.boundary.zmax]
+type = "farfield"
+[fluid.boundary.ymin]
+type = "symmetry"
+[fluid.boundary.ymax]
+type = "symmetry"
+)";
+  const auto vacuum = driver::run(scene::load_from_string(film, "film.toml"));
+  ASSERT_TRUE(vacuum.ring_down);
+  const double f_vacuum = vacuum.ring_down->frequency_hz;
+  double ratio[3], reference = 0.0;
+  for (int g = 0; g < 3; ++g)
+  {
+    const int n = 4 << g; // cells along the film: tip cells 1.2, 0.6, 0.3 mm
+    const double h = 5e-3 / n;
+    const std::vector<std::string> grid
+        = {fmt::format("fluid.grid.segments_x=[{},{}]", n, 3 * n / 2),
+           fmt::format("fluid.grid.segments_z=[{},{}]", 2 * n, 2 * n),
+           fmt::format("fluid.grid.break_spacing=[{},0,{}]", h, h),
+           fmt::format("fluid.grid.cells=[{},1,{}]", n + 3 * n / 2, 4 * n),
+           "effects.coupling=\"strong\"",
+           "effects.mesh_motion=\"algebraic\""};
+    const auto s = scene::load_from_string(film + gas, "film_air.toml", grid);
+    reference = lcefsi::test::clamped_plate_loaded_mode(
+        5e-3, 1e-3, scene::fluid_density(s), 1000.0 * 50e-6, 4);
+    const auto c = driver::run_coupled(s);
+    ASSERT_TRUE(c.completed) << c.failure;
+    ASSERT_TRUE(c.film.ring_down);
+    const double f = c.film.ring_down->frequency_hz;
+    ratio[g] = (f_vacuum / f) * (f_vacuum / f) - 1.0;
+    std::printf("tip cells %.2f mm: %.4f Hz, (f_vac / f)^2 - 1 = %.5f\n",
+                1e3 * h, f, ratio[g]);
+  }
+  const double r = (ratio[0] - ratio[1]) / (ratio[1] - ratio[2]);
+  const double order = std::log2(r);
+  const double extrapolated = ratio[2] - (ratio[1] - ratio[2]) / (r - 1.0);
+  std::printf("observed order %.3f, extrapolated %.5f, potential flow %.5f "
+              "(%+.2f %%), vacuum %.4f Hz\n",
+              order, extrapolated, reference,
+              100.0 * (extrapolated / reference - 1.0), f_vacuum);
+  EXPECT_GT(order, 0.5);
+  EXPECT_LT(order, 1.2);
+  EXPECT_NEAR(extrapolated / reference, 1.0, 0.04);
 }
