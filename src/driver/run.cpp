@@ -483,7 +483,8 @@ void run_unsteady(const Scene& s, FluidParticipant& fluid, FluidRunResult& r,
           r.motion_force.push_back(f[0] * e[0] + f[1] * e[1] + f[2] * e[2]);
     const double period = 1.0 / mo.frequency;
     const double k = std::floor(0.5 * t1 / period + 1e-9);
-    if (k >= 1 && r.motion_force.size() == r.time.size())
+    const bool resolved = s.time.dt <= 0.25 * period;
+    if (k >= 1 && resolved && r.motion_force.size() == r.time.size())
     {
       const double omega = 2.0 * std::numbers::pi * mo.frequency;
       const auto h
@@ -495,10 +496,15 @@ void run_unsteady(const Scene& s, FluidParticipant& fluid, FluidRunResult& r,
     }
     else
     {
-      const std::string why = fmt::format(
-          "the run ({:.4g} s) is shorter than two periods of the wall motion "
-          "({:.4g} s)",
-          t1, 2.0 * period);
+      const std::string why
+          = resolved
+                ? fmt::format("the run ({:.4g} s) is shorter than two periods "
+                              "of the wall motion ({:.4g} s)",
+                              t1, 2.0 * period)
+                : fmt::format("time.dt = {:.4g} s is longer than a quarter "
+                              "of the wall motion's period ({:.4g} s): too "
+                              "few samples a period for a harmonic fit",
+                              s.time.dt, period);
       log::warn("fluid: {}: no force amplitude or phase (the force history "
                 "is in forces.csv)",
                 why);
@@ -833,15 +839,24 @@ void film_statistics(const Scene& s, const photo::LightSchedule& light,
   if (periodic)
   {
     const double k = std::floor((t_end - t_start) / period + 1e-9);
-    have_window = k >= 1;
+    // a harmonic fit needs four samples a period at least (a step of a
+    // period or more aliases the light)
+    const bool resolved = s.time.dt <= 0.25 * period;
+    have_window = k >= 1 && resolved;
     if (have_window)
       t0 = t_end - k * period;
     else
     {
-      const std::string why = fmt::format(
-          "the window [{:.4g}, {:.4g}] s holds no whole light period "
-          "({:.4g} s)",
-          t_start, t_end, period);
+      const std::string why
+          = resolved
+                ? fmt::format("the window [{:.4g}, {:.4g}] s holds no whole "
+                              "light period ({:.4g} s)",
+                              t_start, t_end, period)
+                : fmt::format("time.dt = {:.4g} s is longer than a "
+                              "quarter of the light period ({:.4g} s): "
+                              "too few samples a period for a harmonic "
+                              "fit",
+                              s.time.dt, period);
       log::warn("{}: no steady period, phase or work per cycle (the tip "
                 "history is in probes.csv)",
                 why);

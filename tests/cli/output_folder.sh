@@ -11,6 +11,7 @@
 #  4. --out below a file is refused before any time step;
 #  5. a run too short for the harmonic fit keeps its histories and results
 #     and says what it could not compute (null values, "not_computed");
+#     so does a film whose time step is longer than its light period;
 #  6. a refused run (a bad scene, a missing mesh) writes nothing into --out.
 set -u
 lcefsi=$1 film=$2 cavity=$3 work=$4
@@ -70,6 +71,20 @@ r = json.load(open(sys.argv[1]))
 assert r["force_amplitude_n_per_m"] is None, r["force_amplitude_n_per_m"]
 assert "shorter than two periods" in r["not_computed"]["force_amplitude_n_per_m"]
 assert r["cells"] > 0 and r["iterations"] > 0
+PY
+
+# 5b: the film at a step longer than its light period runs to its end and
+# exits 0 with its histories; the fits it cannot make are null, with why
+coarse="$work/coarse_step"
+"$lcefsi" run "$film" --out "$coarse" --set time.dt=1e-2 >"$work/coarse.log" 2>&1 \
+  || fail "the film at dt = 1e-2 s did not end cleanly: $(tail -n 2 "$work/coarse.log")"
+[ -f "$coarse/probes.csv" ] || fail "the film at dt = 1e-2 s left no probes.csv"
+/usr/bin/python3 - "$coarse/results.json" <<'PY' || fail "results.json of the film at dt = 1e-2 s"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["phase_lag_rad"] is None, r["phase_lag_rad"]
+assert "too few samples a period" in r["not_computed"]["phase_lag_rad"], r["not_computed"]
+assert r["completed"] is True
 PY
 
 # 6: a refused run writes nothing into --out: a bad scene neither creates
