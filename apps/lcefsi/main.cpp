@@ -317,6 +317,8 @@ int execute(const lcefsi::scene::Scene& scene, const std::filesystem::path& out,
             ? 1e6 * f.wall_time_s.at("fluid") / (double(f.cells) * f.iterations)
             : 0.0,
         out.string(), f.lines.empty() ? "" : ", line_*.csv"));
+    if (f.interrupted_by != 0)
+      return stopped(f.interrupted_by, f.failure);
     return f.converged ? 0 : 2;
   }
   if (scene.effects.fluid && scene.effects.structure)

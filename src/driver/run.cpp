@@ -4,6 +4,7 @@
 #include "common/Runtime.h"
 #include "common/Timer.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "common/log.h"
 #include "common/petsc.h"
 #include "common/rank0.h"
@@ -737,7 +738,19 @@ FluidRunResult run_fluid(const Scene& s, const checkpoint::Control* checkpoints)
     r.converged = sr.converged;
     r.residual = sr.residual;
     r.history = sr.history;
-    if (!sr.converged)
+    if (sr.interrupted_by != 0)
+    {
+      r.completed = false;
+      r.interrupted_by = sr.interrupted_by;
+      r.failure = fmt::format(
+          "interrupted by {} at pseudo-iteration {} (residual {:.3e}, drop "
+          "asked {:.1e}); the current iterate and the residual history are "
+          "written. A steady run has no checkpoint: run it again to go on",
+          interrupt::name(sr.interrupted_by), sr.iterations,
+          sr.history.back().second, p.rtol);
+      log::warn("{}", r.failure);
+    }
+    else if (!sr.converged)
       log::warn("fluid: not converged after {} pseudo-iterations (residual "
                 "{:.3e}, drop asked {:.1e})",
                 sr.iterations, sr.history.back().second, p.rtol);

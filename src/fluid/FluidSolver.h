@@ -219,6 +219,8 @@ struct SteadyResult
   /// Work in fine-grid AF-ADI iterations (a multigrid cycle counts its
   /// smoothing on every level by the level's share of the cells)
   double work_units = 0.0;
+  /// The signal (SIGINT, SIGTERM) that stopped the iteration early, or 0
+  int interrupted_by = 0;
 };
 
 /// Sub-iteration control of a physical time step (dual time stepping).
@@ -418,6 +420,8 @@ private:
     double worst = 0.0, drop = 1.0;
     /// residual of the first iterate [m/s^2]
     double first = 0.0;
+    /// the signal that stopped a steady iteration (progress = true), or 0
+    int interrupted_by = 0;
   };
   /// Pseudo-iterate until the residual dropped by rtol or fell below atol,
   /// or max_iterations; `history` (optional) receives every residual. The

@@ -6,6 +6,7 @@
 // steps (solve_step as often as asked, accept_step, reject_step).
 #include "common/Timer.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "common/log.h"
 #include "common/petsc.h"
 #include "fluid/FluidSolver.h"
@@ -131,6 +132,17 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       _ql = nullptr;
       break;
     }
+    // a steady solve (the one that reports progress) stops at a signal with
+    // its current iterate: every rank asks every 10 iterations, so all stop
+    // at the same one (a time step's sub-iterations end with their step)
+    if (progress && it > 0 && it % 10 == 0)
+      if (const int sig = interrupt::caught(_grid->comm()))
+      {
+        res.interrupted_by = sig;
+        LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
+        _ql = nullptr;
+        break;
+      }
     if (_p.solver == PseudoSolver::NewtonKrylov)
       res.work_units
           += newton_krylov_update(worst > 0.0 ? res.first / worst : 1.0);
@@ -211,6 +223,7 @@ SteadyResult FluidSolver::solve_steady()
   res.work_units = run.work_units;
   res.converged = run.converged;
   res.residual = run.residual;
+  res.interrupted_by = run.interrupted_by;
   fix_pressure_level();
   timer.stop();
   res.wall_time_s = timer.seconds();

@@ -6,7 +6,8 @@
 # (130, 143: distinct from an error's 1 and a missed tolerance's 2), and its
 # folder holds results.json with completed: false naming the signal and the
 # step, and histories up to that step, one row a step, all finite. No
-# temporary file is left behind.
+# temporary file is left behind. A flow run stops the same way, a steady
+# one at its current pseudo-iteration within a few seconds.
 set -u
 lcefsi=$1 scene=$2 work=$3 fluid_scene=$4
 rm -rf "$work" && mkdir -p "$work"
@@ -70,6 +71,36 @@ for row in steps:
 kept = os.listdir(f"{d}/checkpoints")
 assert kept == [f"step_{len(steps):08d}"], (kept, len(steps))
 print(f"ok: SIGTERM stopped the flow after {len(steps)} steps, checkpoint {kept[0]}")
+PY
+
+# a steady flow (the Re 1000 cavity by AF-ADI, minutes to converge) stopped
+# by one SIGINT: it stops within a few seconds at its current iterate, with
+# its residual history, completed: false, and says it has no checkpoint
+d="$work/steady"
+cavity="$(dirname "$fluid_scene")/cavity_re1000.toml"
+"$lcefsi" run "$cavity" --out "$d" --set 'fluid.solver="af_adi"' >"$work/steady.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do
+  grep -q "fluid: 129 x 1 x 129\|fluid: pseudo-iteration" "$work/steady.log" 2>/dev/null && break
+  sleep 0.2
+done
+sleep 1
+start=$(date +%s%N)
+kill -s INT "$pid"
+wait "$pid"; rc=$?
+took_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+[[ $rc == 130 ]] || fail "steady SIGINT: exit status $rc, expected 130: $(tail -2 "$work/steady.log")"
+(( took_ms < 5000 )) || fail "steady SIGINT: the run took $took_ms ms to stop"
+/usr/bin/python3 - "$d" "$took_ms" <<'PY' || fail "steady SIGINT: results.json / residual history"
+import csv, json, sys
+d, took = sys.argv[1], float(sys.argv[2]) / 1000
+r = json.load(open(f"{d}/results.json"))
+assert r["completed"] is False, r["completed"]
+assert "interrupted by SIGINT at pseudo-iteration" in r["failure"], r["failure"]
+assert "no checkpoint" in r["failure"], r["failure"]
+rows = list(csv.DictReader(open(f"{d}/residual.csv")))
+assert 1 <= len(rows) == r["iterations"] + 1 and r["iterations"] < 16000, (len(rows), r["iterations"])
+print(f"ok: SIGINT stopped the steady cavity in {took:.2f} s at pseudo-iteration {r['iterations']}")
 PY
 
 echo "$fails check(s) failed"
