@@ -134,6 +134,13 @@ add_test(NAME cli_keys_reference_is_current
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_keys_reference_is_current PROPERTIES LABELS unit)
 
+# docs/verification.md names every verification test (what it checks
+# against which reference, the tolerance, the value measured).
+add_test(NAME cli_verification_index_is_complete
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/verification_index.sh ${CMAKE_CTEST_COMMAND}
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_verification_index_is_complete PROPERTIES LABELS unit)
+
 # The output folder: a user's files are never overwritten, an earlier run's
 # files do not stay beside the new ones, --out is checked before any work.
 add_test(NAME cli_output_folder
