@@ -11,7 +11,7 @@
 # cores, at most 2: the 64 x 64 grid gains nothing beyond).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-bash "$root/scripts/setup.sh"
+LCEFSI_BUILD_TARGET=lcefsi bash "$root/scripts/setup.sh"
 build=${LCEFSI_BUILD_DIR:-$root/build}
 out=${LCEFSI_OUT:-$root/out/film_air}
 ranks=${LCEFSI_RANKS:-$(nproc)}

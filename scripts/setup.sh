@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install what lcefsi needs (Debian bookworm packages, only those missing),
-# then configure and build it in ./build. Sourced by scripts/run.sh and
-# scripts/test.sh; safe to run again (an up-to-date build does nothing).
+# then configure and build it in ./build. Called by scripts/run.sh (the
+# program only) and scripts/test.sh (everything); safe to run again (an
+# up-to-date build does nothing).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -31,5 +32,8 @@ build_type=${LCEFSI_BUILD_TYPE:-Release}
 t0=$(date +%s)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >"$build.configure.log" 2>&1 \
   || { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j "$(nproc)"
+# LCEFSI_BUILD_TARGET: only this target and what it needs (scripts/run.sh
+# builds the lcefsi program alone, not the tests); default: everything
+target=${LCEFSI_BUILD_TARGET:-all}
+cmake --build "$build" -j "$(nproc)" --target "$target"
 echo "setup: build ready in $build ($(( $(date +%s) - t0 )) s)"
