@@ -12,6 +12,7 @@
 #include "common/text.h"
 #include "driver/coupled.h"
 #include "driver/run.h"
+#include "init.h"
 #include "io/output.h"
 #include "photo/photostrain.h"
 #include "scene/Scene.h"
@@ -566,12 +567,20 @@ int main(int argc, char** argv)
   Options o;
   app.add_flag("-v,--verbose", o.verbosity, "More log output (repeatable)");
   app.set_version_flag("--version", "lcefsi 0.1.0");
+  app.footer("Example:\n"
+             "  lcefsi init film --out my_film.toml    # a first scene, "
+             "commented\n"
+             "  lcefsi check my_film.toml              # every key resolved\n"
+             "  lcefsi run my_film.toml --out out/my_film\n"
+             "Every scene key: lcefsi keys (docs/keys.md).");
 
   auto* check = app.add_subcommand(
       "check", "Validate a scene and print it resolved: every key with its "
                "value, unit and source, the effects that will run and the "
                "solvers they need. Does no computation.");
   add_scene_options(check, o);
+  check->footer("Example: lcefsi check scenes/film_air.toml --set "
+                "gas.pressure=1013.25");
 
   auto* run = app.add_subcommand(
       "run", "Run a scene; write results.json, probes.csv and fields to the "
@@ -588,11 +597,15 @@ int main(int argc, char** argv)
   run->add_option("--out", o.out_dir,
                   "Output folder (overrides output.dir of the scene)")
       ->check(non_empty);
+  run->footer("Example: mpirun -np 2 lcefsi run scenes/film_air.toml --out "
+              "out/film_air --set time.end=0.02");
 
   auto* modes = app.add_subcommand(
       "modes", "Natural frequencies and mode shapes of the scene's film.");
   add_scene_options(modes, o);
   modes->add_flag("--json", o.json, "Print {\"modes_hz\": [...]} as JSON");
+  modes->footer("Example: lcefsi modes scenes/film_default.toml --set "
+                "plate.elements=[16,16]");
 
   lcefsi::sweep::Options so;
   auto* sweep = app.add_subcommand(
@@ -619,6 +632,9 @@ int main(int argc, char** argv)
   sweep->add_option("--out", so.out_dir, "Sweep folder")
       ->required()
       ->check(non_empty);
+  sweep->footer(
+      "Example: lcefsi sweep scenes/film_air.toml --out "
+      "out/sweep --vary gas.pressure=101325,10132.5,1013.25 --jobs 2");
   sweep->add_option("--jobs", so.jobs,
                     "Cases run at once (default: the cores)");
 
@@ -627,6 +643,7 @@ int main(int argc, char** argv)
                 "folder, from its newest checkpoint (output.checkpoint_interval"
                 "): the outputs are those of the run uninterrupted, bit for "
                 "bit. Run it on as many MPI ranks as the run had.");
+  resume->footer("Example: lcefsi resume out/film_air --set time.end=0.02");
   resume->add_option("dir", o.out_dir, "The run's output folder")
       ->required()
       ->check(non_empty);
@@ -636,16 +653,33 @@ int main(int argc, char** argv)
       ->take_all()
       ->allow_extra_args(false);
 
+  std::string init_kind;
+  std::string init_out;
+  auto* init = app.add_subcommand(
+      "init", "Write a short, commented first scene of one's own: film (a "
+              "lit film in vacuum), gas (the film in air) or flap (Wall's "
+              "flap). It passes check and runs as written; it never "
+              "overwrites a file.");
+  init->add_option("kind", init_kind, "film, gas or flap")
+      ->required()
+      ->check(CLI::IsMember(lcefsi::init::kinds()));
+  init->add_option("--out", init_out, "The scene file to write (new)")
+      ->required()
+      ->check(non_empty);
+  init->footer("Example: lcefsi init gas --out my_film_air.toml && lcefsi "
+               "check my_film_air.toml");
+
   bool keys_markdown = false;
   auto* keys = app.add_subcommand(
       "keys", "Every scene key with its unit, default, allowed values and "
               "meaning, by table (docs/keys.md is `lcefsi keys --markdown`).");
   keys->add_flag("--markdown", keys_markdown,
                  "Print the reference as Markdown tables");
+  keys->footer("Example: lcefsi keys | grep -A1 beta");
 
   // a mistyped command: name it and the commands there are
   const std::vector<std::string> commands
-      = {"check", "run", "resume", "modes", "sweep", "keys"};
+      = {"check", "run", "resume", "modes", "sweep", "keys", "init"};
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -680,6 +714,22 @@ int main(int argc, char** argv)
     return app.exit(e);
   }
 
+  if (*init)
+  {
+    // a file from a template: no scene to read, no MPI
+    try
+    {
+      lcefsi::init::write(init_kind, init_out);
+    }
+    catch (const std::exception& e)
+    {
+      fmt::print(stderr, "error: {}\n", e.what());
+      return 1;
+    }
+    fmt::print("wrote {} ({} scene); next: lcefsi check {}\n", init_out,
+               init_kind, init_out);
+    return 0;
+  }
   if (*keys)
   {
     // the key table alone: no scene, no MPI

@@ -141,6 +141,14 @@ add_test(NAME cli_verification_index_is_complete
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_verification_index_is_complete PROPERTIES LABELS unit)
 
+# lcefsi init: each first scene passes check and runs; an existing file is
+# refused and left as it was.
+add_test(NAME cli_init_scenes_check_and_run
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/init.sh $<TARGET_FILE:lcefsi>
+          ${CMAKE_CURRENT_BINARY_DIR}/init)
+set_tests_properties(cli_init_scenes_check_and_run PROPERTIES LABELS unit
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
 # The output folder: a user's files are never overwritten, an earlier run's
 # files do not stay beside the new ones, --out is checked before any work.
 add_test(NAME cli_output_folder
@@ -211,3 +219,16 @@ add_test(NAME cli_error_on_one_rank_ends_all
           $<TARGET_FILE:lcefsi> ${_film} ${CMAKE_CURRENT_BINARY_DIR}/one_rank)
 set_tests_properties(cli_error_on_one_rank_ends_all PROPERTIES
   LABELS "unit;mpi" PROCESSORS 2 TIMEOUT 60 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The quick label (bash scripts/test.sh -L quick, about 3 minutes): every
+# test of this directory but the four slowest (the leak check of every run
+# kind, 45 bad inputs, checkpoint-resume, the sweep), with the fastest
+# verification of each module (tests/verification/CMakeLists.txt).
+get_property(_unit_dir_tests DIRECTORY PROPERTY TESTS)
+set(_not_quick cli_no_petsc_leaks cli_rejects_bad_inputs
+  cli_checkpoint_resume_is_bitwise cli_sweep)
+foreach(t IN LISTS _unit_dir_tests)
+  if(NOT t IN_LIST _not_quick)
+    set_property(TEST ${t} APPEND PROPERTY LABELS quick)
+  endif()
+endforeach()
