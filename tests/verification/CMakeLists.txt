@@ -104,3 +104,13 @@ add_test(NAME verification_fluid_heave_added_mass
           ${CMAKE_CURRENT_BINARY_DIR}/heave_added_mass)
 set_tests_properties(verification_fluid_heave_added_mass PROPERTIES
   LABELS verification ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The quick label's verification: the fastest of each module (plate, FE
+# plate, Newmark, the film in vacuum, the flow solver, multigrid, moving
+# grids, the interface map), seconds each
+set_property(TEST verification_plate verification_plate_fe verification_newmark
+  verification_film_vacuum verification_fluid_poiseuille
+  verification_fluid_cylinder_steady verification_fluid_cavity_multigrid
+  verification_fluid_manufactured_multigrid verification_fluid_gcl
+  verification_fluid_mesh_motion verification_interface_map
+  APPEND PROPERTY LABELS quick)
