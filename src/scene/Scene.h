@@ -560,8 +560,19 @@ double film_tip_speed(const Scene& scene);
 
 /// @return How fluid.velocity_scale was found (for `lcefsi check`)
 std::string velocity_scale_source(const Scene& scene);
-/// @return beta [m^2/s^2] (given, or 4 U_ref^2)
+/// @return beta [m^2/s^2]: given, or "auto": the larger of 4 U_ref^2 and
+/// (nu / h)^2, nu the kinematic viscosity and h the grid's finest nominal
+/// spacing (fluid_finest_spacing): the pseudo-sound at least as fast as
+/// viscous diffusion across the finest cell, so that a thin gas (low
+/// pressure, a large nu) costs about the sub-iterations of a dense one
 double fluid_beta(const Scene& scene);
+
+/// @return The grid's finest nominal cell size [m]: per direction of more
+/// than one cell the uniform spacing length / cells, or the cells at the
+/// breaks (fluid.grid.break_spacing), times 4 delta exp(-2 delta) with a
+/// tanh clustering delta; an O-grid's first radial cell (or its mean radial
+/// one) and its arc at the circle
+double fluid_finest_spacing(const Scene& scene);
 
 /// Names of the six grid faces, in the order of FluidSceneParameters::boundary
 inline constexpr std::array<const char*, 6> face_names

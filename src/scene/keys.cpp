@@ -182,8 +182,11 @@ std::vector<KeySpec> make_specs()
                                "dynamic viscosity; \"gas\" = gas.viscosity"));
   k.push_back(real_or_word_key("fluid.beta", LCEFSI_REF(fluid.beta), "m^2/s^2",
                                positive, "auto",
-                               "artificial compressibility; \"auto\" = 4 "
-                               "velocity_scale^2"));
+                               "artificial compressibility; \"auto\" = the "
+                               "larger of 4 velocity_scale^2 and (nu / h)^2, "
+                               "nu the kinematic viscosity, h the finest "
+                               "cell (a thin gas costs about the "
+                               "sub-iterations of a dense one)"));
   k.push_back(real_or_word_key(
       "fluid.velocity_scale", LCEFSI_REF(fluid.velocity_scale), "m/s", positive,
       "auto",

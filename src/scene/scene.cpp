@@ -6,6 +6,7 @@
 #include "photo/photostrain.h"
 #include "scene/keys.h"
 
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <unistd.h>
@@ -597,12 +598,48 @@ std::string velocity_scale_source(const Scene& s)
 
 double fluid_beta(const Scene& s)
 {
+  if (s.fluid.beta)
+    return *s.fluid.beta;
   // 4 U_ref^2: inside the working range 1-10 U_ref^2 where the pseudo-time
   // waves neither stiffen the iteration nor decouple p and u
-  // (docs/theory.md, "Dual time stepping")
+  // (docs/theory.md, "Dual time stepping"); and a pseudo-sound c = sqrt(
+  // beta) at least nu / h, a cell Reynolds number c h / nu of one at least,
+  // where the viscous terms would otherwise set the pace of the iteration
   constexpr double beta_factor = 4.0;
   const double u = fluid_velocity_scale(s);
-  return s.fluid.beta.value_or(beta_factor * u * u);
+  const double c_viscous
+      = fluid_viscosity(s) / fluid_density(s) / fluid_finest_spacing(s);
+  return std::max(beta_factor * u * u, c_viscous * c_viscous);
+}
+
+double fluid_finest_spacing(const Scene& s)
+{
+  const FluidGridParameters& g = s.fluid.grid;
+  // the finest cell of a tanh clustering delta, over the uniform one
+  auto clustered = [](double delta)
+  {
+    return delta > 0.0 ? std::min(1.0, 4.0 * delta * std::exp(-2.0 * delta))
+                       : 1.0;
+  };
+  if (g.type == FluidGridType::OGrid)
+  {
+    const double radial = g.first_spacing > 0.0
+                              ? g.first_spacing
+                              : (g.outer_radius - g.radius) / g.cells[2];
+    return std::min(radial, 2.0 * std::numbers::pi * g.radius / g.cells[0]);
+  }
+  double h = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 3; ++d)
+  {
+    if (g.cells[d] == 1)
+      continue; // the span of a 2-D scene
+    double hd = g.length[d] / g.cells[d];
+    if (g.break_spacing[d] > 0.0)
+      hd = std::min(hd, g.break_spacing[d]);
+    hd *= clustered(g.clustering[d]) * clustered(g.focus_clustering[d]);
+    h = std::min(h, hd);
+  }
+  return std::isfinite(h) ? h : g.length[0] / g.cells[0];
 }
 std::string to_string(MeshMotion m)
 {

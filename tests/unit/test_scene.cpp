@@ -373,3 +373,65 @@ velocity = [1.0, 0.0, 0.0]
       base + "[gas]\npressure = 1000.0\nknudsen_length = 5e-4\n", "gas.toml");
   EXPECT_NEAR(gas_state(l).knudsen / 1.323304e-02, 1.0, 1e-6);
 }
+
+// fluid.beta = "auto": 4 U_ref^2 for a dense gas, (nu / h)^2 for a thin one
+// (nu = mu / rho of the gas, h the finest cell: the breaks' spacing of a
+// stretched box, length / cells of a uniform one), so that the pseudo-sound
+// outruns viscous diffusion across a cell at every pressure.
+TEST(Scene, AutoBetaHasTheViscousLimit)
+{
+  const std::string film_in_gas = R"(
+[film]
+length = 5.0e-3
+width = 1.0e-3
+thickness = 50.0e-6
+[gas]
+pressure = 101325.0
+temperature = 293.15
+[effects]
+coupling = "strong"
+[fluid]
+mode = "unsteady"
+velocity_scale = 3.0
+[fluid.grid]
+type = "box"
+cells = [64, 1, 64]
+origin = [0.0, 0.0, -0.005]
+length = [0.01, 0.001, 0.01]
+[[fluid.body]]
+name = "film"
+type = "plate"
+min = [0.0, 0.0, 0.0]
+max = [0.005, 0.001, 0.0]
+[fluid.boundary.xmin]
+type = "wall"
+[fluid.boundary.ymin]
+type = "symmetry"
+[fluid.boundary.ymax]
+type = "symmetry"
+[time]
+dt = 2.0e-5
+end = 1.0e-4
+)";
+  const auto dense = load_from_string(film_in_gas, "gas.toml");
+  EXPECT_DOUBLE_EQ(fluid_finest_spacing(dense), 0.01 / 64);
+  EXPECT_DOUBLE_EQ(fluid_beta(dense), 4.0 * 3.0 * 3.0);
+  const auto thin
+      = load_from_string(film_in_gas, "gas.toml", {"gas.pressure=1"});
+  const double c = fluid_viscosity(thin) / fluid_density(thin) / (0.01 / 64);
+  EXPECT_GT(c * c, 4.0 * 3.0 * 3.0);
+  EXPECT_NEAR(fluid_beta(thin) / (c * c), 1.0, 1e-12);
+  // a stretched box: the cells at the breaks
+  const auto stretched = load_from_string(
+      film_in_gas, "gas.toml",
+      {"gas.pressure=1", "fluid.grid.breaks_x=[0,0.005,0.04]",
+       "fluid.grid.segments_x=[16,24]", "fluid.grid.breaks_z=[-0.04,0,0.04]",
+       "fluid.grid.segments_z=[32,32]",
+       "fluid.grid.break_spacing=[3e-4,0,2e-4]", "fluid.grid.cells=[40,1,64]",
+       "fluid.grid.origin=[0,0,-0.04]", "fluid.grid.length=[0.04,0.001,0.08]"});
+  EXPECT_DOUBLE_EQ(fluid_finest_spacing(stretched), 2e-4);
+  // a given beta is the scene's
+  EXPECT_DOUBLE_EQ(
+      fluid_beta(load_from_string(film_in_gas, "gas.toml", {"fluid.beta=7"})),
+      7.0);
+}
