@@ -86,7 +86,8 @@ tolerance_reference = "increment"
 
 [fluid]
 mode = "unsteady"
-beta = 100.0                # m^2/s^2: artificial compressibility, the pseudo-sound squared
+beta = "auto"               # m^2/s^2: artificial compressibility, 11 velocity_scale^2 or
+beta_factor = 11.0          # (nu / h)^2 in a thin gas, whichever is larger
 solver = "multigrid"
 cfl = 5.0
 reconstruction = "unlimited"

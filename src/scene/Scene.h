@@ -338,8 +338,10 @@ struct FluidSceneParameters
   std::optional<double> density;
   /// Dynamic viscosity [Pa s]; nullopt = gas.viscosity
   std::optional<double> viscosity;
-  /// Artificial-compressibility beta [m^2/s^2]; nullopt = 4 U_ref^2
+  /// Artificial-compressibility beta [m^2/s^2]; nullopt = "auto" (fluid_beta)
   std::optional<double> beta;
+  /// beta = "auto": its velocity part, this times U_ref^2 [-]
+  double beta_factor = 4.0;
   /// Velocity scale U_ref [m/s]; nullopt = largest boundary speed
   std::optional<double> velocity_scale;
   /// Pseudo-time CFL number
@@ -560,7 +562,8 @@ double film_tip_speed(const Scene& scene);
 
 /// @return How fluid.velocity_scale was found (for `lcefsi check`)
 std::string velocity_scale_source(const Scene& scene);
-/// @return beta [m^2/s^2]: given, or "auto": the larger of 4 U_ref^2 and
+/// @return beta [m^2/s^2]: given, or "auto": the larger of beta_factor
+/// U_ref^2 (4 by default) and
 /// (nu / h)^2, nu the kinematic viscosity and h the grid's finest nominal
 /// spacing (fluid_finest_spacing): the pseudo-sound at least as fast as
 /// viscous diffusion across the finest cell, so that a thin gas (low

@@ -183,7 +183,8 @@ std::vector<KeySpec> make_specs()
   k.push_back(real_or_word_key("fluid.beta", LCEFSI_REF(fluid.beta), "m^2/s^2",
                                positive, "auto",
                                "artificial compressibility; \"auto\" = the "
-                               "larger of 4 velocity_scale^2 and (nu / h)^2, "
+                               "larger of beta_factor velocity_scale^2 and "
+                               "(nu / h)^2, "
                                "nu the kinematic viscosity, h the finest "
                                "cell (a thin gas costs about the "
                                "sub-iterations of a dense one)"));
@@ -192,6 +193,11 @@ std::vector<KeySpec> make_specs()
       "auto",
       "velocity scale; \"auto\" = the largest boundary speed, wall motion "
       "speed 2 pi f X or lit film's tip speed 2 pi f_1 |w_static|"));
+  k.push_back(real_key("fluid.beta_factor", LCEFSI_REF(fluid.beta_factor), "",
+                       positive,
+                       "fluid.beta = \"auto\": its velocity part, this times "
+                       "velocity_scale^2 (1-10: the pseudo-waves neither "
+                       "stiffen the iteration nor decouple p and u)"));
   k.push_back(real_key("fluid.cfl", LCEFSI_REF(fluid.cfl), "", positive,
                        "pseudo-time CFL number (AF-ADI)"));
   k.push_back(real_key("fluid.tolerance", LCEFSI_REF(fluid.tolerance), "",

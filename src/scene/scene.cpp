@@ -600,16 +600,16 @@ double fluid_beta(const Scene& s)
 {
   if (s.fluid.beta)
     return *s.fluid.beta;
-  // 4 U_ref^2: inside the working range 1-10 U_ref^2 where the pseudo-time
+  // beta_factor U_ref^2, 4 by default: inside the working range 1-10
+  // U_ref^2 where the pseudo-time
   // waves neither stiffen the iteration nor decouple p and u
   // (docs/theory.md, "Dual time stepping"); and a pseudo-sound c = sqrt(
   // beta) at least nu / h, a cell Reynolds number c h / nu of one at least,
   // where the viscous terms would otherwise set the pace of the iteration
-  constexpr double beta_factor = 4.0;
   const double u = fluid_velocity_scale(s);
   const double c_viscous
       = fluid_viscosity(s) / fluid_density(s) / fluid_finest_spacing(s);
-  return std::max(beta_factor * u * u, c_viscous * c_viscous);
+  return std::max(s.fluid.beta_factor * u * u, c_viscous * c_viscous);
 }
 
 double fluid_finest_spacing(const Scene& s)
