@@ -20,7 +20,7 @@ target_compile_definitions(verification_tests PRIVATE
   LCEFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 lcefsi_add_test(NAME verification_plate LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateSpline.*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateSpline.*:PlateModes.*)
 lcefsi_add_test(NAME verification_plate_fe LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateFe.*)
 lcefsi_add_test(NAME verification_plate_fe_mpi LABELS verification

@@ -677,7 +677,7 @@ TEST(FluidOscillatingCylinder, SceneExtrapolatedStart)
 }
 
 // The same scene with the grid moved by ASMRM (two periods): the force
-// within 3 % of Stokes, the updates converged, their iterations reported.
+// within 1 % of Stokes, the updates converged, their iterations reported.
 TEST(FluidOscillatingCylinder, SceneWithAsmrm)
 {
   const scene::Scene s
