@@ -212,11 +212,31 @@ std::string describe_coupling(const Scene& scene)
     if (b.type != FluidBodyType::Plate || !(c.wall.empty() || b.name == c.wall))
       continue;
     const bool two_d = g.cells[1] == 1;
-    const long nx
-        = std::lround((b.max[0] - b.min[0]) * g.cells[0] / g.length[0]);
-    const long ny
-        = two_d ? 1
-                : std::lround((b.max[1] - b.min[1]) * g.cells[1] / g.length[1]);
+    // cells across the body along d: from the segments between the breaks
+    // at its edges where the grid is given by breaks, else a uniform grid's
+    auto across = [&](int d) -> long
+    {
+      const auto& br = g.breaks[d];
+      long n = 0;
+      for (std::size_t i = 0; i + 1 < br.size(); ++i)
+      {
+        const double tol = 1e-9 * g.length[d];
+        if (br[i] >= b.min[d] - tol && br[i + 1] <= b.max[d] + tol)
+          n += g.segment_cells[d][i];
+      }
+      if (n > 0)
+        return n;
+      return std::lround((b.max[d] - b.min[d]) * g.cells[d] / g.length[d]);
+    };
+    const long nx = across(0);
+    const long ny = two_d ? 1 : across(1);
+    // a clustered axis without breaks: the uniform count is an estimate
+    bool estimated = false;
+    for (int d = 0; d < (two_d ? 1 : 2); ++d)
+      estimated
+          = estimated
+            || (g.breaks[d].empty()
+                && (g.clustering[d] != 0.0 || g.focus_clustering[d] != 0.0));
     const auto& n = scene.plate.elements;
     const long unknowns = scene.plate.model == PlateModel::Spline
                               ? static_cast<long>(n[0] + 1) * (n[1] + 3)
@@ -227,12 +247,7 @@ std::string describe_coupling(const Scene& scene)
         "faces{}, {} plate unknowns{}\n",
         b.name, two_d ? nx + 1 : (nx + 1) * (ny + 1),
         two_d ? "stations along its length (2-D: width means)" : "nodes",
-        nx * ny,
-        g.clustering == std::array<double, 3>{0.0, 0.0, 0.0}
-                && g.focus_clustering == std::array<double, 3>{0.0, 0.0, 0.0}
-            ? ""
-            : " (uniform-grid estimate)",
-        unknowns,
+        nx * ny, !estimated ? "" : " (uniform-grid estimate)", unknowns,
         scene.plate.model == PlateModel::Fe && !scene.plate.mesh.empty()
             ? " (rectangle estimate)"
             : "");
