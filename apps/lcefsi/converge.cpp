@@ -64,6 +64,24 @@ bool is_cost_or_setup(const std::string& key)
   return false;
 }
 
+/// A number that describes how a run was done or checks itself (the
+/// interface map's sizes, grid quality, solver effort, the ring-down fit's
+/// bookkeeping, the round-off-level audits): converge.csv has it, but the
+/// target applies to the answers alone unless --quantity names it
+bool is_diagnostic(const std::string& key)
+{
+  static const std::vector<std::string> prefixes
+      = {"interface.",          "interface_energy_error",
+         "interface_velocity",  "grid_quality.",
+         "fluid_subiterations", "fluid_unconverged",
+         "ring_down.poles",     "ring_down.periods",
+         "ring_down.window_s",  "ring_down.fit_residual"};
+  for (const auto& p : prefixes)
+    if (key.rfind(p, 0) == 0)
+      return true;
+  return false;
+}
+
 /// Every number of a results.json, keyed by its dotted path (array elements
 /// by their index: modes_hz.0)
 void flatten(const json& j, const std::string& prefix,
@@ -485,7 +503,8 @@ int run(const Options& o)
   csv += ",order,extrapolated,gci,uncertainty,type,plausible_order,"
          "asymptotic,iteration_change,iteration_flag\n";
   // the largest GCI over the chosen quantities, per level from the third
-  std::vector<double> worst(n, 0.0);
+  // (-1: no chosen quantity yet; an exact one sets it to 0)
+  std::vector<double> worst(n, -1.0);
   std::vector<std::string> worst_name(n);
   for (const std::string& name : names)
   {
@@ -543,14 +562,21 @@ int run(const Options& o)
                                 && std::abs(change) > 0.1 * g.uncertainty;
     const bool chosen
         = o.quantities.empty()
-          || std::find(o.quantities.begin(), o.quantities.end(), name)
-                 != o.quantities.end();
+              ? !is_diagnostic(name)
+              : std::find(o.quantities.begin(), o.quantities.end(), name)
+                    != o.quantities.end();
     if (chosen)
       for (int k = 2; k < n; ++k)
       {
-        const double gk = std::isfinite(gci_by_level[k])
-                              ? gci_by_level[k]
-                              : std::numeric_limits<double>::infinity();
+        // an exact quantity (the same on every level; zero has no relative
+        // GCI) meets any target
+        const double gk
+            = type_by_level[k]
+                      == analysis::to_string(analysis::ConvergenceType::Exact)
+                  ? 0.0
+              : std::isfinite(gci_by_level[k])
+                  ? gci_by_level[k]
+                  : std::numeric_limits<double>::infinity();
         if (gk > worst[k])
         {
           worst[k] = gk;

@@ -22,7 +22,8 @@ struct Options
   /// The GCI a level must reach on the chosen quantities [-] (0.01 = 1 %)
   double target = 0.01;
   /// --quantity: the results.json scalars the target applies to (empty:
-  /// every scalar)
+  /// every answer, not the diagnostics: interface sizes, grid quality,
+  /// solver effort, the ring-down fit's bookkeeping)
   std::vector<std::string> quantities;
   /// The discretization's formal order, used where the observed one is
   /// implausible

@@ -98,9 +98,9 @@ void print_uncertainty(const std::filesystem::path& out,
   }
   std::string line;
   int shown = 0;
-  for (const char* q :
-       {"tip_amplitude_m", "phase_lag_rad", "added_mass_ratio", "efficiency",
-        "gas_quality_factor", "modes_hz.0", "fluid_work_j"})
+  for (const char* q : {"tip_amplitude_m", "phase_lag_rad", "period_s",
+                        "fluid_resonance_hz", "added_mass_ratio", "efficiency",
+                        "gas_quality_factor", "modes_hz.0", "fluid_work_j"})
   {
     if (!u["quantities"].contains(q))
       continue;
@@ -735,7 +735,8 @@ int main(int argc, char** argv)
   converge
       ->add_option("--quantity", co.quantities,
                    "A results.json scalar the target applies to (repeatable; "
-                   "default: every scalar)")
+                   "default: every answer, not the diagnostics such as "
+                   "interface.* and grid_quality.*)")
       ->take_all()
       ->allow_extra_args(false);
   converge->add_option("--formal-order", co.formal_order,

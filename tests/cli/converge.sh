@@ -89,6 +89,20 @@ assert abs(fine - exact) <= band, (fine, exact, band)
 assert abs(ext - exact) <= band, (ext, exact, band)
 assert c["cheapest_level_under_target"] == 2, c["cheapest_level_under_target"]
 PY
+  # an exact quantity meets any target, zero too (it has no relative GCI):
+  # without structural damping the first mode's damping ratio is 0 on
+  # every level, and the level whose modes_hz.0 meets 0.1 % is the cheapest
+  "$lcefsi" converge "$film" --refine grid --formal-order 4 --quantity modes_hz.0 \
+    --quantity damping_ratio_mode1 --target 0.1% --set "plate.elements=[4,1]" \
+    --set film.poisson_ratio=0 --set film.damping=0 --out "$work/exact" >"$work/exact.log" 2>&1 \
+    || fail "converge, undamped: exit $?: $(tail -n 3 "$work/exact.log")"
+  /usr/bin/python3 - "$work/exact/converge.json" <<'PY' || fail "an exact zero and the target"
+import json, sys
+c = json.load(open(sys.argv[1]))
+q = c["quantities"]["damping_ratio_mode1"]
+assert q["type"] == "exact" and q["values"] == [0.0, 0.0, 0.0], q
+assert c["cheapest_level_under_target"] == 2, c["cheapest_level_under_target"]
+PY
   # a run at the study's finest level carries its uncertainty; a run at
   # other settings gets null and the reason
   "$lcefsi" run "$film" --out "$work/at_level" --set output.uncertainty="$out/converge.json" \
