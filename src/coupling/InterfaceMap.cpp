@@ -122,7 +122,19 @@ InterfaceMap::InterfaceMap(const plate::Plate& plate,
     pt[1] = std::clamp(pt[1], 0.0, width);
   }
   _hn = build(plate, at_nodes);
-  _hf = face_centre_map();
+  _hf = face_centre_map(_hn);
+  if (_s.mirror)
+  {
+    LCEFSI_CHECK(!_s.span, "interface: a 2-D interface has no width to "
+                           "mirror");
+    // the same faces on the film's other half
+    std::vector<std::array<double, 2>> mirrored = at_nodes;
+    for (auto& pt : mirrored)
+      pt[1] = width - pt[1];
+    const petsc::OwnedMat hn_m = build(plate, mirrored);
+    _hf_load = face_centre_map(hn_m);
+    LCEFSI_PETSC_CHECK(MatAXPY(_hf_load, 1.0, _hf, DIFFERENT_NONZERO_PATTERN));
+  }
   LCEFSI_PETSC_CHECK(MatCreateVecs(_hn, nullptr, _node_vec.out()));
   LCEFSI_PETSC_CHECK(MatCreateVecs(_hf, nullptr, _face_vec.out()));
 }
@@ -134,7 +146,7 @@ std::array<double, 2> InterfaceMap::film_point(const fluid::Vec3& x) const
   return {x[a1] - _s.origin[a1], x[a2] - _s.origin[a2]};
 }
 
-petsc::OwnedMat InterfaceMap::face_centre_map() const
+petsc::OwnedMat InterfaceMap::face_centre_map(Mat h) const
 {
   // A: a face centre is the mean of its corners (Grid's face_centre); in
   // 2-D the two span nodes of a station move alike, so a face's centre
@@ -142,9 +154,9 @@ petsc::OwnedMat InterfaceMap::face_centre_map() const
   const std::int64_t n1 = _s.range[0][1] - _s.range[0][0];
   petsc::OwnedMat a;
   PetscInt hn_lo, hn_hi;
-  LCEFSI_PETSC_CHECK(MatGetOwnershipRange(_hn, &hn_lo, &hn_hi));
+  LCEFSI_PETSC_CHECK(MatGetOwnershipRange(h, &hn_lo, &hn_hi));
   LCEFSI_PETSC_CHECK(MatCreateAIJ(
-      PetscObjectComm(reinterpret_cast<PetscObject>(_hn.get())), PETSC_DECIDE,
+      PetscObjectComm(reinterpret_cast<PetscObject>(h)), PETSC_DECIDE,
       hn_hi - hn_lo, static_cast<PetscInt>(_n_faces),
       static_cast<PetscInt>(_n_nodes), 4, nullptr, 4, nullptr, a.out()));
   PetscInt lo, hi;
@@ -168,7 +180,7 @@ petsc::OwnedMat InterfaceMap::face_centre_map() const
   LCEFSI_PETSC_CHECK(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY));
   petsc::OwnedMat hf;
   LCEFSI_PETSC_CHECK(
-      MatMatMult(a, _hn, MAT_INITIAL_MATRIX, PETSC_DEFAULT, hf.out()));
+      MatMatMult(a, h, MAT_INITIAL_MATRIX, PETSC_DEFAULT, hf.out()));
   return hf;
 }
 
@@ -262,7 +274,8 @@ void InterfaceMap::plate_load(const Eigen::VectorXd& face_forces, Vec f) const
     for (PetscInt r = lo; r < hi; ++r)
       a[r - lo] = face_forces[r];
   }
-  LCEFSI_PETSC_CHECK(MatMultTranspose(_hf, _face_vec, f));
+  LCEFSI_PETSC_CHECK(
+      MatMultTranspose(_s.mirror ? _hf_load.get() : _hf.get(), _face_vec, f));
 }
 
 std::int64_t InterfaceMap::node_row(std::int64_t i, std::int64_t j,

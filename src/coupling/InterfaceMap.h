@@ -40,6 +40,10 @@ struct InterfaceSurface
   /// the film's width is the span, and every quantity is its mean over the
   /// width (see InterfaceMap)
   bool span = false;
+  /// The surface is half the film, cut along its centre line by a symmetry
+  /// plane of the grid: the film frame's y of the other half is width - y
+  /// (see InterfaceMap)
+  bool mirror = false;
 };
 
 /// @return The grid index (i, j, k) of the surface's node (p, q): p along
@@ -64,6 +68,12 @@ std::array<std::int64_t, 3> surface_node(const InterfaceSurface& surface,
 ///   virtual work F . dx_f of the fluid over the face-centre motion dx_f =
 ///   A H_n dw it performs is the plate's f . dw, to round-off, on any grid
 ///   (not only where the centres are the film's mid-points).
+///
+/// With a symmetry plane (InterfaceSurface::mirror) the rows are the half
+/// of the film on the grid; the gas's load acts on both halves, f = (H_f +
+/// H_f')^T F with H_f' the same faces mirrored onto the other half (y ->
+/// width - y), so that the plate's f . dw of a symmetric motion is twice
+/// the grid's F . dx_f (copies() = 2: the whole film's power and work).
 ///
 /// In a 2-D scene (InterfaceSurface::span) a row is a station along the
 /// film's length, not a node or face: its H row is the mean of w across the
@@ -99,6 +109,10 @@ public:
   std::int64_t faces() const { return _n_faces; }
   /// @return The surface
   const InterfaceSurface& surface() const { return _s; }
+  /// @return How many copies of the grid's half the film is: 2 with a
+  /// symmetry plane, else 1 (the gas's forces, power and work on the film
+  /// are this times the grid's)
+  int copies() const { return _s.mirror ? 2 : 1; }
 
   /// @return d_n = H_n w [m] on every rank, row node_row(i, j, k)
   /// @note Collective on the plate's communicator
@@ -119,7 +133,7 @@ public:
   Eigen::VectorXd
   face_normal_velocities(std::span<const fluid::FaceForce> forces,
                          MPI_Comm comm) const;
-  /// @brief f = H_f^T F [N].
+  /// @brief f = H_f^T F [N] ((H_f + H_f')^T F with a symmetry plane).
   /// @param[in] face_forces F, replicated, row face_row()
   /// @param[out] f Plate load vector
   /// @note Collective on the plate's communicator
@@ -147,8 +161,9 @@ private:
   petsc::OwnedMat
   build(const plate::Plate& plate,
         const std::vector<std::array<double, 2>>& stations) const;
-  /// H_f = A H_n, A the face-centre mean of the face's corner node rows
-  petsc::OwnedMat face_centre_map() const;
+  /// A H, A the face-centre mean of the face's corner node rows (H_f = A
+  /// H_n)
+  petsc::OwnedMat face_centre_map(Mat h) const;
   /// The film-frame point of a fluid point
   std::array<double, 2> film_point(const fluid::Vec3& x) const;
 
@@ -157,6 +172,8 @@ private:
   std::int64_t _n_nodes = 0, _n_faces = 0;
   std::array<std::int64_t, 2> _rows{}; ///< node rows per transverse direction
   petsc::OwnedMat _hn, _hf;
+  /// With a symmetry plane: H_f + H_f', the load's map
+  petsc::OwnedMat _hf_load;
   petsc::OwnedVec _node_vec, _face_vec;
 };
 

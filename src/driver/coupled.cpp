@@ -57,27 +57,36 @@ struct FilmOnGrid
     surface.index = wall.index;
     surface.range = wall.range;
     surface.span = setup.cells[1] == 1;
+    surface.mirror = s.coupling.symmetry_face >= 0;
     auto node = [&](std::int64_t p, std::int64_t q)
     {
       const auto c = coupling::surface_node(surface, p, q);
       return setup.nodes(c[0], c[1], c[2]);
     };
     surface.origin = node(0, 0);
-    // the snapped wall must be the film's length (and width in 3-D)
+    // the snapped wall must be the film's length (and width in 3-D; half
+    // of it with a symmetry plane)
     const int a1 = (wall.direction + 1) % 3, a2 = (wall.direction + 2) % 3;
     const auto x0 = surface.origin;
     const auto x1 = node(wall.range[0][1] - wall.range[0][0],
                          wall.range[1][1] - wall.range[1][0]);
     const auto [length, width] = plate.extent();
-    LCEFSI_CHECK(std::abs(x1[a1] - x0[a1] - length) <= 1e-6 * length
-                     && (surface.span
-                         || std::abs(x1[a2] - x0[a2] - width) <= 1e-6 * width),
-                 "{}: the film's plate body '{}' lies on the grid lines from "
-                 "({:.6g}, {:.6g}) m to ({:.6g}, {:.6g}) m, not on the film's "
-                 "{} m x {} m (film.length, film.width); allowed: a body on "
-                 "grid lines (refine fluid.grid.cells or move the body)",
-                 s.file.string(), wall.name, x0[a1], x0[a2], x1[a1], x1[a2],
-                 length, width);
+    const double on_grid = surface.mirror ? 0.5 * width : width;
+    // the half beyond ymin's plane: the film frame's corner (0, 0) is the
+    // mirror image's, half a width below the plane
+    if (s.coupling.symmetry_face == 2)
+      surface.origin[a2] -= 0.5 * width;
+    LCEFSI_CHECK(
+        std::abs(x1[a1] - x0[a1] - length) <= 1e-6 * length
+            && (surface.span
+                || std::abs(x1[a2] - x0[a2] - on_grid) <= 1e-6 * width),
+        "{}: the film's plate body '{}' lies on the grid lines from "
+        "({:.6g}, {:.6g}) m to ({:.6g}, {:.6g}) m, not on the film's "
+        "{} m x {} m (film.length, film.width, half of it with a "
+        "symmetry plane); allowed: a body on "
+        "grid lines (refine fluid.grid.cells or move the body)",
+        s.file.string(), wall.name, x0[a1], x0[a2], x1[a1], x1[a2], length,
+        on_grid);
     moving.direction = wall.direction;
     moving.index = wall.index;
     for (int t = 0; t < 2; ++t)
@@ -160,7 +169,7 @@ public:
       for (int c = 0; c < 3; ++c)
         p += f.force[c] * f.velocity[c];
     MPI_Allreduce(MPI_IN_PLACE, &p, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    return p;
+    return _map.copies() * p; // the whole film's, with a symmetry plane
   }
   /// @return The wall velocities the last solve used along the film's
   /// normal, by face row [m/s]
@@ -307,9 +316,13 @@ public:
     const Eigen::VectorXd v_gas = gas.wall_velocities();
     cs.interface_velocity_mismatch = (v_gas - v_film).cwiseAbs().maxCoeff();
     cs.film_face_velocity_max = v_film.cwiseAbs().maxCoeff();
+    // the whole film's (the grid's half twice; the plane's normal
+    // components cancel) with a symmetry plane
     const auto force = fluid.solver().wall_force(_wall.name).total();
+    const double copies = _map.copies();
     const double inertia = dot(_inertia_weights.vec(), _film.a());
-    _res.clamp_force.push_back({force[0], force[2] - inertia});
+    _res.clamp_force.push_back(
+        {copies * force[0], copies * force[2] - inertia});
     modal_q.push_back(dot(_m_phi.vec(), _film.u()));
     modal_g.push_back(dot(_film.modes()[0].shape.vec(), gas.load()));
   }

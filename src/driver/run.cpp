@@ -268,8 +268,11 @@ void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
   }
   const bool two_d = solver.skipped(1);
   const double span = s.fluid.grid.length[1];
+  // a symmetry plane through the film (coupling.symmetry_plane): the grid
+  // is half the scene, the forces the whole's (their y parts cancel)
+  const int copies = !two_d && s.coupling.symmetry_face >= 0 ? 2 : 1;
   const double q_ref = 0.5 * r.density * r.velocity_scale * r.velocity_scale
-                       * r.reference_length * (two_d ? 1.0 : span);
+                       * r.reference_length * (two_d ? 1.0 : copies * span);
   for (auto& w : r.walls)
   {
     const fluid::WallForce f = solver.wall_force(w.name);
@@ -277,6 +280,8 @@ void record_wall_forces(const Scene& s, fluid::FluidSolver& solver,
     if (two_d)
       for (auto& c : ft)
         c /= span;
+    if (copies == 2)
+      ft = {2.0 * ft[0], 0.0, 2.0 * ft[2]};
     w.force.push_back(ft);
     w.q_ref = q_ref;
     w.cd.push_back(ft[0] / q_ref);

@@ -218,7 +218,18 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
                 = Eigen::Matrix3d::Identity() - 2.0 * nn * nn.transpose();
           }
           const Block vis = fbb.nv * ip * (Block::Identity() - mu);
-          if (side == 0)
+          if (bcnd.type == BoundaryType::Symmetry)
+          {
+            // the face's flux is the interior one with the ghost Q_g = M
+            // Q_1 (compute_residual): its upwind linearisation A+ Q_g +
+            // A- Q_1 (lower) or A+ Q_1 + A- Q_g (upper) with M the mirror
+            // (pressure kept, velocity reflected)
+            if (side == 0)
+              b[t] += -fbb.ap * mu + vis - fbb.nv * ip;
+            else
+              b[t] += fbb.am * mu + vis - fbb.nv * ip;
+          }
+          else if (side == 0)
             b[t] += fbb.am - jb + vis - fbb.nv * ip;
           else
             b[t] += -fbb.ap + jb + vis - fbb.nv * ip;

@@ -158,11 +158,41 @@ void FluidSolver::compute_residual()
           const Vec3d s = v3(gr.face(d, i, j, k));
           const bool lower = !per && f == 0, upper = !per && f == n[d];
           State flux;
+          // the upwind flux of the MUSCL states either side of the face,
+          // from P, N and the cells beyond them (PP, NN)
+          auto muscl_flux = [&](const State& qpp, const State& qp,
+                                const State& qn, const State& qnn)
+          {
+            State ql = qp, qr = qn;
+            for (int c = 0; c < 4; ++c)
+            {
+              const double eps = c == 0 ? eps_p : eps_u;
+              ql[c] += ac::increment(_p.reconstruction, qp[c] - qpp[c],
+                                     qn[c] - qp[c], _p.kappa, eps);
+              qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
+                                     qn[c] - qp[c], _p.kappa, eps);
+            }
+            return State(ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta)
+                         - face_viscous_flux(d, i, j, k));
+          };
           if (lower || upper)
           {
             const Idx ci = lower ? cn : cp; // interior cell
-            if (bc(d, lower ? 0 : 1, ci).type == BoundaryType::Wall)
+            const BoundaryType type = bc(d, lower ? 0 : 1, ci).type;
+            if (type == BoundaryType::Wall)
               flux = wall_flux(d, cn, ci, -1).total();
+            else if (type == BoundaryType::Symmetry)
+            {
+              // the face as inside the mirrored flow: its two ghost layers
+              // are the first two cells reflected, so that half a
+              // symmetric flow has the whole one's fluxes (a symmetry
+              // plane through a film, coupling.symmetry_plane)
+              const Idx pp = shifted(cp, d, -1), nn = shifted(cn, d, 1);
+              flux = muscl_flux(local_state(pp[0], pp[1], pp[2]),
+                                local_state(cp[0], cp[1], cp[2]),
+                                local_state(cn[0], cn[1], cn[2]),
+                                local_state(nn[0], nn[1], nn[2]));
+            }
             else
             {
               const Idx ci2 = shifted(ci, d, lower ? 1 : -1);
@@ -222,17 +252,7 @@ void FluidSolver::compute_residual()
                 = _bodies ? behind(cn, 1, qn, qp)
                           : local_state(cn[0] + (d == 0), cn[1] + (d == 1),
                                         cn[2] + (d == 2));
-            State ql = qp, qr = qn;
-            for (int c = 0; c < 4; ++c)
-            {
-              const double eps = c == 0 ? eps_p : eps_u;
-              ql[c] += ac::increment(_p.reconstruction, qp[c] - qpp[c],
-                                     qn[c] - qp[c], _p.kappa, eps);
-              qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
-                                     qn[c] - qp[c], _p.kappa, eps);
-            }
-            flux = ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta)
-                   - face_viscous_flux(d, i, j, k);
+            flux = muscl_flux(qpp, qp, qn, qnn);
           }
           if (o.contains(cp[0], cp[1], cp[2]))
           {

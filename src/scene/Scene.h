@@ -413,6 +413,11 @@ struct CouplingSceneParameters
   int predictor_order = 1;
   /// A step whose coupling misses its tolerance within max_iterations
   UnconvergedStep on_unconverged_step = UnconvergedStep::Stop;
+  /// The box face through the film's centre line that is a symmetry plane
+  /// (2 = ymin, 3 = ymax; -1 = none): the grid holds half the film and its
+  /// gas, the interface map mirrors the gas's load onto the film's other
+  /// half, and the gas's forces, power and work are the whole film's
+  int symmetry_face = -1;
   /// Nested: every coupling iteration solves the fluid's step to its
   /// sub-iteration tolerance. Interleaved (the seed's single loop): every
   /// coupling iteration runs `interleaved_subiterations` fluid

@@ -9,7 +9,9 @@
 #include "scene/keys.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <unistd.h>
@@ -233,6 +235,60 @@ void size_checks(const Scene& s, const std::string& where,
 /// Checks between keys, after every key has been read.
 /// A film in a fluid: a time-dependent flow, the film one plate body of the
 /// grid with the film's size, its normal along z and its clamp at min x.
+/// coupling.symmetry_plane: the film and what acts on it symmetric about
+/// the plane, the plane the film's centre line and a symmetry face
+void symmetry_plane_checks(const Scene& s, const FluidBody& film,
+                           const std::string& where,
+                           std::vector<std::string>& errors)
+{
+  const int f = s.coupling.symmetry_face;
+  const auto& g = s.fluid.grid;
+  const std::string key = fmt::format(
+      "{}: key 'coupling.symmetry_plane' = \"{}\"", where, face_names[f]);
+  if (g.cells[1] == 1)
+  {
+    errors.push_back(fmt::format(
+        "{}: a 2-D scene (fluid.grid.cells[1] = 1) has no width to halve; "
+        "allowed: \"none\", or a 3-D grid",
+        key));
+    return;
+  }
+  if (s.fluid.boundary[f].type != FluidBoundaryType::Symmetry)
+    errors.push_back(fmt::format(
+        "{}: the face's key 'fluid.boundary.{}.type' is not \"symmetry\"; "
+        "allowed: type = \"symmetry\" on the plane",
+        key, face_names[f]));
+  const double plane = f == 2 ? g.origin[1] : g.origin[1] + g.length[1];
+  const double centre = 0.5 * (film.min[1] + film.max[1]);
+  if (std::abs(centre - plane) > 1e-9 * s.film.width)
+    errors.push_back(fmt::format(
+        "{}: the film's centre line y = {:.6g} m (body '{}', (min[1] + "
+        "max[1]) / 2) is off the plane y = {:.6g} m; allowed: the film body "
+        "given whole "
+        "and centred on the plane",
+        key, centre, film.name, plane));
+  if (s.plate.model != PlateModel::Spline)
+    errors.push_back(fmt::format(
+        "{}: key 'plate.model' is \"fe\", whose mesh is not checked for "
+        "the plane's symmetry; allowed: \"spline\"",
+        key));
+  // the photostrain's shear part (6 sin t cos t, photostrain.h) bends and
+  // twists the film unsymmetrically about its centre line
+  if (s.effects.light
+      && std::abs(std::sin(2.0 * s.light.polarization_angle)) > 1e-12)
+    errors.push_back(fmt::format(
+        "{}: key 'light.polarization_angle' = {} rad twists the film (a "
+        "shear photostrain), which is not symmetric about the plane; "
+        "allowed: 0 or a multiple of pi / 2",
+        key, s.light.polarization_angle));
+  for (const FluidBody& b : s.fluid.bodies)
+    if (&b != &film)
+      errors.push_back(fmt::format(
+          "{}: body '{}' beside the film would be mirrored too; allowed: "
+          "the film as the only [[fluid.body]]",
+          key, b.name));
+}
+
 void film_in_fluid_checks(const Scene& s, const std::string& where,
                           std::vector<std::string>& errors)
 {
@@ -291,6 +347,8 @@ void film_in_fluid_checks(const Scene& s, const std::string& where,
                 : "{}: key 'film.width' = {} m but the film's plate body is {} "
                   "m wide along y (max[1] - min[1]); allowed: the same width"),
         where, s.film.width, width));
+  if (s.coupling.symmetry_face >= 0)
+    symmetry_plane_checks(s, b, where, errors);
 }
 
 void cross_checks(Draft& d, const std::string& where,
@@ -520,7 +578,14 @@ void cross_checks(Draft& d, const std::string& where,
     {
       if (c == 1 && g.cells[1] == 1)
         continue; // the span of a 2-D scene
-      const double lo = g.origin[c], hi = g.origin[c] + g.length[c];
+      double lo = g.origin[c], hi = g.origin[c] + g.length[c];
+      // the film given whole crosses its symmetry plane (checked centred
+      // on it with the film)
+      const int f = s.coupling.symmetry_face;
+      if (c == 1 && f == 2 && b.type == FluidBodyType::Plate)
+        lo = -std::numeric_limits<double>::infinity();
+      if (c == 1 && f == 3 && b.type == FluidBodyType::Plate)
+        hi = std::numeric_limits<double>::infinity();
       if (b.min[c] < lo || b.max[c] > hi || b.min[c] > b.max[c])
         errors.push_back(fmt::format(
             "{}: key 'fluid.body' (body '{}'): min[{}] = {}, max[{}] = {} m "

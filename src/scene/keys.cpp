@@ -696,6 +696,15 @@ std::vector<KeySpec> make_specs()
                       "first iterate of a step: the interface displacement "
                       "extrapolated at this order (0 last, 1 linear, 2 "
                       "quadratic)"));
+  k.push_back(enum_key<int>(
+      "coupling.symmetry_plane", symmetry_planes,
+      [](Draft& d, int f) { d.scene.coupling.symmetry_face = f; },
+      [](const Draft& d) { return d.scene.coupling.symmetry_face; },
+      "the box face through the film's centre line that is a symmetry plane "
+      "(its boundary type \"symmetry\"; the film body given whole, centred "
+      "on it): the grid holds half the film and its gas, the film's other "
+      "half takes the mirrored load, and forces, power and work are the "
+      "whole film's"));
   k.push_back(enum_key<UnconvergedStep>(
       "coupling.on_unconverged_step", unconverged_steps,
       [](Draft& d, UnconvergedStep u)

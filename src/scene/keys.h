@@ -545,6 +545,7 @@ const Choices<FluidSolverType> fluid_solvers
        {"multigrid", FluidSolverType::Multigrid},
        {"newton_krylov", FluidSolverType::NewtonKrylov}};
 const Choices<int> multigrid_cycles = {{"V", 1}, {"W", 2}};
+const Choices<int> symmetry_planes = {{"none", -1}, {"ymin", 2}, {"ymax", 3}};
 const Choices<Reconstruction> reconstructions
     = {{"van_albada", Reconstruction::VanAlbada},
        {"minmod", Reconstruction::Minmod},

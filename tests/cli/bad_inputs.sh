@@ -78,6 +78,20 @@ run loose_tolerance "'fluid.tolerance' = 2: must be a number in \(0, 1\)" "$cavi
 run boundary_typo "'fluid.boundary.zmax.type' = 'wal': must be one of \"wall\"" "$cavity" --set 'fluid.boundary.zmax.type="wal"'
 run unknown_acceleration "'coupling.acceleration' = 'newton': must be one of \"iqn-ils\"" "$air" --set 'coupling.acceleration="newton"'
 run zero_coupling_tolerance "'coupling.tolerance' = 0: must be a number in \(0, 1\)" "$air" --set coupling.tolerance=0
+# a symmetry plane the scene cannot have (the half of scenes/film_3d.toml:
+# the grid from y = 0, the film given whole, centred on the plane)
+f3d="$src/scenes/film_3d.toml"
+half=(--set "fluid.grid.breaks_y=[0.0, 0.5e-3, 4.0e-3]" --set "fluid.grid.segments_y=[4, 4]"
+      --set coupling.symmetry_plane=ymin --set fluid.boundary.ymin.type=symmetry --set output.uncertainty=)
+run symmetry_unknown_face "'coupling.symmetry_plane' = 'zmin': must be one of \"none\", \"ymin\", \"ymax\"" "$f3d" "${half[@]}" --set 'coupling.symmetry_plane="zmin"'
+run symmetry_in_2d "'coupling.symmetry_plane' = \"ymin\": a 2-D scene .* has no width to halve" "$air" --set coupling.symmetry_plane=ymin
+run symmetry_face_not_symmetric "'coupling.symmetry_plane' = \"ymin\": the face's key 'fluid.boundary.ymin.type' is not \"symmetry\"" "$f3d" "${half[@]}" --set fluid.boundary.ymin.type=farfield
+sed -e 's/^min = \[0.0, -0.5e-3, 0.0\]/min = [0.0, -0.4e-3, 0.0]/' -e 's/^max = \[5.0e-3, 0.5e-3, 0.0\]/max = [5.0e-3, 0.6e-3, 0.0]/' \
+  "$f3d" >"$work/film_3d_off_centre.toml"
+run symmetry_film_off_plane "'coupling.symmetry_plane' = \"ymin\": the film's centre line y = 0.0001 m .* is off the plane y = 0 m" "$work/film_3d_off_centre.toml" "${half[@]}"
+run symmetry_fe_plate "'coupling.symmetry_plane' = \"ymin\": key 'plate.model' is \"fe\"" "$f3d" "${half[@]}" --set 'plate.model="fe"'
+run symmetry_twisting_light "'coupling.symmetry_plane' = \"ymin\": key 'light.polarization_angle' = 0.3 rad twists the film" "$f3d" "${half[@]}" --set light.polarization_angle=0.3
+
 run no_coupling_iterations "'coupling.max_iterations' = 0: must be an integer in \[1," "$air" --set coupling.max_iterations=0
 run film_off_its_body "'film.length' = 0.0013 m but the film's plate body 'film' is 0.005 m long" "$air" --set film.length=1.3e-3
 echo "$n cases, $fails failed"

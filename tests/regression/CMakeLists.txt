@@ -67,6 +67,31 @@ set_tests_properties(regression_film_3d_mpi_same_answer PROPERTIES
   LABELS "regression;mpi" PROCESSORS 2
   ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-3;LCEFSI_KEYS=tip_amplitude_m tip_mean_m fluid_work_j photo_work_j")
 
+# A symmetry plane through the film's centre line: the half of the 3-D film
+# (coupling.symmetry_plane) gives the whole one's tip, works and forces to
+# 1e-4 (tests/regression/symmetry_same_answer.sh).
+add_test(NAME regression_film_3d_symmetry_same_answer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/symmetry_same_answer.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/film_3d_symmetry)
+set_tests_properties(regression_film_3d_symmetry_same_answer PROPERTIES
+  LABELS regression ENVIRONMENT "${LCEFSI_MPI_ENV}")
+
+# The half film on 2 ranks (the grid cut across the plane's direction) as
+# on 1, to the same tolerances, compared at 1e-3 as the whole film's.
+add_test(NAME regression_film_3d_symmetry_mpi_same_answer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_answer.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR}/scenes/film_3d.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/film_3d_symmetry_mpi
+          --set "fluid.grid.segments_x=[10, 3]" --set "fluid.grid.segments_z=[7, 7]"
+          --set "fluid.grid.breaks_y=[0.0, 0.5e-3, 4.0e-3]" --set "fluid.grid.segments_y=[3, 5]"
+          --set "fluid.grid.break_spacing=[2e-4, 5e-5, 5e-5]" --set "plate.elements=[10, 4]"
+          --set coupling.symmetry_plane=ymin --set fluid.boundary.ymin.type=symmetry
+          --set output.uncertainty= --set time.end=2.5e-3
+          --set fluid.subiteration_tolerance=1e-5 --set coupling.tolerance=1e-6)
+set_tests_properties(regression_film_3d_symmetry_mpi_same_answer PROPERTIES
+  LABELS "regression;mpi" PROCESSORS 2
+  ENVIRONMENT "${LCEFSI_MPI_ENV};LCEFSI_RTOL=1e-3;LCEFSI_KEYS=tip_amplitude_m tip_mean_m fluid_work_j fluid_work_gas_side_j photo_work_j")
+
 # The converged cavity on 2 ranks equals the 1-rank result: residual drop
 # 1e-12 so that both are converged far below the 1e-8 asked here.
 add_test(NAME regression_cavity_mpi_same_answer
