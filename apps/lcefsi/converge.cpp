@@ -202,6 +202,9 @@ struct Level
   double wall_time_s = std::numeric_limits<double>::quiet_NaN();
   int ranks = 0; ///< the MPI ranks the level ran on (results.json), 0 unknown
   std::map<std::string, double> values;
+  /// every key of the level's resolved scene but output.*, in TOML
+  /// spelling: what a run must match to carry the level's uncertainty
+  std::map<std::string, std::string> resolved;
 };
 
 void prepare_folder(const fs::path& out)
@@ -381,6 +384,9 @@ int run(const Options& o)
     std::vector<std::string> all = o.overrides;
     all.insert(all.end(), set.begin(), set.end());
     const scene::Scene s = scene::load(o.scene_file, all);
+    for (const auto& k : s.resolved)
+      if (!k.key.starts_with("output."))
+        l.resolved[k.key] = k.value;
     if (what.fluid || what.plate)
     {
       const double cells = scene::refinement_cells(s, what).first;
@@ -669,6 +675,7 @@ int run(const Options& o)
     for (const auto& [k, v] : l.set)
       set[k] = v;
     x["set"] = set;
+    x["resolved"] = l.resolved;
     lv.push_back(x);
   }
   out["levels"] = lv;

@@ -177,8 +177,10 @@ bool same_value(const std::string& a, const std::string& b)
 /// results.json "uncertainty": where output.uncertainty names a converge
 /// study and this scene's settings are one of its levels (every key the
 /// study varied or set has the level's value, no other key was set on the
-/// command line), that level's GCI and band of each quantity, with the
-/// study's date and command; else null and the reason under "not_computed"
+/// command line, and, where the study recorded each level's resolved
+/// scene, every key but output.* has the level's value), that level's GCI
+/// and band of each quantity, with the study's date and command; else null
+/// and the reason under "not_computed"
 void add_uncertainty(nlohmann::json& j, const scene::Scene& s)
 {
   using nlohmann::json;
@@ -226,8 +228,31 @@ void add_uncertainty(nlohmann::json& j, const scene::Scene& s)
     for (auto it = l["set"].begin(); it != l["set"].end(); ++it)
       want[it.key()] = it.value().get<std::string>();
     std::string mismatch;
+    if (l.contains("resolved") && l["resolved"].is_object())
+    {
+      // the study recorded every key of the level: all must match, so that
+      // an edit of the scene file after the study is seen as well
+      const json& lr = l["resolved"];
+      for (auto it = lr.begin(); it != lr.end() && mismatch.empty(); ++it)
+      {
+        const auto r = run.find(it.key());
+        const std::string value = it.value().get<std::string>();
+        if (r == run.end() || !same_value(r->second->value, value))
+          mismatch = fmt::format("{} = {} here, {} at {}", it.key(),
+                                 r == run.end() ? "-" : r->second->value, value,
+                                 name);
+      }
+      // a key the study did not have (a newer program's) only at its default
+      for (const auto& key : s.resolved)
+        if (mismatch.empty() && !key.key.starts_with("output.")
+            && !lr.contains(key.key) && key.source != scene::Source::Default)
+          mismatch = fmt::format("{} = {} here, a key {} does not have",
+                                 key.key, key.value, name);
+    }
     for (const auto& [key, value] : want)
     {
+      if (!mismatch.empty())
+        break;
       // what is written, not what is computed
       if (key == "output.field_interval" || key == "output.checkpoint_interval"
           || key == "output.checkpoint_keep" || key == "output.dir")
@@ -284,6 +309,10 @@ void add_uncertainty(nlohmann::json& j, const scene::Scene& s)
                         {"date", c.value("date", "")},
                         {"command", c.value("command", "")},
                         {"level", name},
+                        {"matched", l.contains("resolved")
+                                        ? "every key of the level's scene"
+                                        : "the keys the study set or varied "
+                                          "(it records no resolved scene)"},
                         {"quantities", q}};
     return;
   }

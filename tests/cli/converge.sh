@@ -13,7 +13,10 @@
 #     cubic B-spline elements: the observed order of modes_hz.0 is the
 #     Galerkin eigenvalue order 2(k - 1) = 4 of cubic splines within 0.3
 #     (measured 4.0), and both the finest value and the extrapolation lie
-#     within the GCI band of the exact f1.
+#     within the GCI band of the exact f1. A run at the finest level's
+#     settings carries its band; one off the levels, or at the level's
+#     settings from a scene file edited after the study (the density, which
+#     the study neither varied nor set), gets null and the key named.
 #   line_probes: a named line probe's extremes are quantities. The Re 100
 #     cavity (scenes/cavity_re100.toml) on 32, 64, 128 cells: the smallest u
 #     on the vertical centre line converges monotonically at an observed
@@ -109,20 +112,31 @@ PY
     --set film.poisson_ratio=0 --set "plate.elements=[16,4]" >/dev/null 2>&1 || fail "run at level_2"
   "$lcefsi" run "$film" --out "$work/off_level" --set output.uncertainty="$out/converge.json" \
     --set film.poisson_ratio=0 >/dev/null 2>&1 || fail "run off the levels"
+  # the same settings from a scene file edited after the study (a key the
+  # study neither varied nor set): the study recorded each level's resolved
+  # scene, and the run is no level of it
+  sed 's/^density = 1000.0/density = 1100.0/' "$film" >"$work/edited.toml"
+  "$lcefsi" run "$work/edited.toml" --out "$work/edited" --set output.uncertainty="$out/converge.json" \
+    --set film.poisson_ratio=0 --set "plate.elements=[16,4]" >/dev/null 2>&1 || fail "run of the edited scene"
   /usr/bin/python3 - "$out/converge.json" "$work" <<'PY' || fail "results.json uncertainty"
 import json, sys
 c = json.load(open(sys.argv[1]))
+assert c["levels"][2]["resolved"]["film.density"] == "1000", c["levels"][2]["resolved"].get("film.density")
+e = json.load(open(f"{sys.argv[2]}/edited/results.json"))
+assert e["uncertainty"] is None, e["uncertainty"]
+assert "film.density = 1100 here, 1000 at level_0" in e["not_computed"]["uncertainty"], e["not_computed"]
 a = json.load(open(f"{sys.argv[2]}/at_level/results.json"))
 u = a["uncertainty"]
 q = u["quantities"]["modes_hz.0"]
 assert u["level"] == "level_2" and u["date"] == c["date"] and u["command"] == c["command"], u
+assert u["matched"] == "every key of the level's scene", u["matched"]
 assert q["band"] == c["quantities"]["modes_hz.0"]["uncertainty_by_level"][2], q
 assert abs(a["modes_hz"][0] - q["value_in_study"]) <= 1e-9 * a["modes_hz"][0], (a["modes_hz"][0], q)
 b = json.load(open(f"{sys.argv[2]}/off_level/results.json"))
 assert b["uncertainty"] is None, b["uncertainty"]
 assert "no level of the study" in b["not_computed"]["uncertainty"], b["not_computed"]
 print(f"uncertainty at level_2: modes_hz.0 {a['modes_hz'][0]:.6f} +- {q['band']:.3g} Hz; off the levels: "
-      f"{b['not_computed']['uncertainty']}")
+      f"{b['not_computed']['uncertainty']}; the edited scene: {e['not_computed']['uncertainty']}")
 PY
 fi
 if [ "$mode" == line_probes ]; then
