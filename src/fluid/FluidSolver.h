@@ -503,19 +503,29 @@ private:
   }
   ac::State face_viscous_flux(int d, std::int32_t i, std::int32_t j,
                               std::int32_t k) const;
-  /// grad u on face (i-1/2, j, k) of direction d: row m = d/dx_m
-  Eigen::Matrix3d face_gradient(int d, std::int32_t i, std::int32_t j,
-                                std::int32_t k) const;
-  /// The spacing matrix X of face_gradient (rows: the centre differences
-  /// across the face and along the two other directions, mirrored at walls)
+  /// The momentum rows of face_viscous_flux on a grid without bodies: the
+  /// face of N at ghosted index g, with its weights X^-T S
+  ac::Vec3d viscous_momentum_flux(int d, std::int64_t g,
+                                  const ac::Vec3d& w) const;
+  /// The velocity differences dU of face (i-1/2, j, k) of direction d:
+  /// row l across the face (l = d) or along direction l, grad u = X^-1 dU
+  Eigen::Matrix3d face_velocity_differences(int d, std::int32_t i,
+                                            std::int32_t j,
+                                            std::int32_t k) const;
+  /// The spacing matrix X of the face's gradient, grad u = X^-1 dU (rows: the
+  /// centre differences across the face and along the two other directions,
+  /// mirrored at walls)
   Eigen::Matrix3d face_spacing(int d, const Idx3& cn) const;
-  /// X^-1 of every face of direction d that compute_residual visits (the
+  /// X^-T S of every face of direction d that compute_residual visits (the
   /// owned cells' faces, Box _face_box[d]), built by compute_residual when
-  /// the grid's metrics changed (Grid::revision): a fifth of a residual's
-  /// work was the 3 x 3 inverse and its centres, the same on every iterate
+  /// the grid's metrics changed (Grid::revision): the viscous flux
+  /// nu (X^-1 dU)^T S is nu dU^T (X^-T S), three weights of the velocity
+  /// differences a face (a fifth of a residual's work was the 3 x 3 inverse
+  /// and its centres, the same on every iterate; the product with X^-1 a
+  /// further tenth)
   void update_face_spacing();
   std::array<Box, 3> _face_box{};
-  std::array<std::vector<Eigen::Matrix3d>, 3> _face_inverse;
+  std::array<std::vector<ac::Vec3d>, 3> _face_weight;
   std::uint64_t _face_revision = 0;
   // Bodies inside the grid (blanked blocks, internal walls)
   struct WallInfo
@@ -607,8 +617,8 @@ private:
     return _bodies && _grid->ghosted().contains(c[0], c[1], c[2])
            && _blank[_grid->ghosted()(c[0], c[1], c[2])];
   }
-  /// The velocity of neighbour(c, l, dir) alone (face_gradient's inner
-  /// loop: inline, no centre)
+  /// The velocity of neighbour(c, l, dir) alone (face_velocity_differences'
+  /// inner loop: inline, no centre)
   ac::Vec3d neighbour_velocity(const Idx3& c, int l, int dir) const
   {
     Idx3 nb = c;
@@ -676,6 +686,19 @@ private:
   double _pending_dt = 0.0;
   /// the residual of Q^n the pending step's trials drop from
   double _pending_reference = 0.0;
+  /// On a fixed grid the next step's reference, the residual of Q^n at
+  /// the new time level, is the spatial part of the residual that ended
+  /// the last step (at the state that became Q^n) plus the new step's time
+  /// terms: pseudo_iterate keeps that spatial part (_r_spatial, from
+  /// compute_residual while _keep_spatial) with the state it belongs to
+  /// (_q_spatial), and solve_step adds the time terms as compute_residual
+  /// would, the same numbers without one of a step's four or five residual
+  /// evaluations
+  bool _keep_spatial = false;
+  std::vector<double> _r_spatial, _q_spatial;
+  /// The reference residual from _r_spatial where it belongs to Q^n (on
+  /// every rank) and the grid is fixed, else a negative number
+  double reference_from_last_step();
 };
 
 } // namespace lcefsi::fluid

@@ -145,6 +145,10 @@ public:
   {
     return _face[d][_ghosted(i, j, k)];
   }
+  /// @return The area vector of face(d, ...) of the ghosted cell index g
+  const Vec3& face_at(int d, std::int64_t g) const { return _face[d][g]; }
+  /// @return The volume of the ghosted cell index g
+  double volume_at(std::int64_t g) const { return _volume[g]; }
   /// @return Volume [m^3] of an owned or ghost cell
   double volume(std::int32_t i, std::int32_t j, std::int32_t k) const
   {

@@ -125,8 +125,12 @@ inline State abs_jacobian_times(const Spectrum& sp, const State& dq)
 inline void split_jacobians(const Spectrum& sp, Block& a_plus, Block& a_minus)
 {
   const double up = std::max(sp.u_hat, 0.0), um = std::min(sp.u_hat, 0.0);
-  a_plus = sp.combination(up, sp.l_plus - up, -up);
-  a_minus = sp.combination(um, -um, sp.l_minus - um);
+  // the two projectors once for both (combination() forms them anew)
+  const Block pp = sp.p_plus(), pm = sp.p_minus();
+  a_plus = (sp.area * (sp.l_plus - up)) * pp - (sp.area * up) * pm;
+  a_plus.diagonal().array() += sp.area * up;
+  a_minus = (-sp.area * um) * pp + (sp.area * (sp.l_minus - um)) * pm;
+  a_minus.diagonal().array() += sp.area * um;
 }
 
 /// @brief Upwind face flux, Eq. F7: (E(QL) + E(QR))/2 - |A(Qm)| (QR - QL)/2

@@ -79,6 +79,15 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
   std::vector<State> r(len);
   std::vector<FaceBlocks> fb(len + 1);
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  // strides along d of the ghosted and of the owned cells
+  const Box& gb = gr.ghosted();
+  const std::int64_t sg = d == 0 ? 1
+                          : d == 1
+                              ? static_cast<std::int64_t>(gb.n[0])
+                              : static_cast<std::int64_t>(gb.n[0]) * gb.n[1];
+  const std::int64_t so = d == 0   ? 1
+                          : d == 1 ? static_cast<std::int64_t>(o.n[0])
+                                   : static_cast<std::int64_t>(o.n[0]) * o.n[1];
   for (std::int32_t t2 = o.lo[e2]; t2 < o.lo[e2] + o.n[e2]; ++t2)
     for (std::int32_t t1 = o.lo[e1]; t1 < o.lo[e1] + o.n[e1]; ++t1)
     {
@@ -90,34 +99,35 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         c[e2] = t2;
         return c;
       };
-      // face blocks, faces lo .. lo + len
+      // face blocks, faces lo .. lo + len; the line's cells by their
+      // strides from its first (ghosted g0, owned o0)
+      const Idx first = cell(o.lo[d]);
+      const std::int64_t g0 = gb(first[0], first[1], first[2]);
+      const std::int64_t o0 = o(first[0], first[1], first[2]);
       for (int f = 0; f <= len; ++f)
       {
-        const Idx cn = cell(o.lo[d] + f), cp = cell(o.lo[d] + f - 1);
-        const Vec3d s = v3(gr.face(d, cn[0], cn[1], cn[2]));
+        const std::int64_t gn = g0 + f * sg, gp = gn - sg;
+        const Vec3d s = v3(gr.face_at(d, gn));
         const State qm = 0.5
-                         * (local_state(cp[0], cp[1], cp[2])
-                            + local_state(cn[0], cn[1], cn[2]));
-        fb[f].kt = grid_flux(d, cn[0], cn[1], cn[2]);
+                         * (Eigen::Map<const State>(_ql + 4 * gp)
+                            + Eigen::Map<const State>(_ql + 4 * gn));
+        fb[f].kt = _kt[d].empty() ? 0.0 : _kt[d][gn];
         ac::split_jacobians(ac::spectrum(qm, s, fb[f].kt, _p.beta), fb[f].ap,
                             fb[f].am);
-        const double vf = 0.5
-                          * (gr.volume(cp[0], cp[1], cp[2])
-                             + gr.volume(cn[0], cn[1], cn[2]));
+        const double vf = 0.5 * (gr.volume_at(gp) + gr.volume_at(gn));
         fb[f].nv = _nu * s.squaredNorm() / vf;
       }
       Block ip = Block::Identity();
       ip(0, 0) = 0.0;
       for (int t = 0; t < len; ++t)
       {
-        const Idx ci = cell(o.lo[d] + t);
-        const auto id = o(ci[0], ci[1], ci[2]);
+        const std::int64_t id = o0 + t * so;
         const FaceBlocks& lo = fb[t];
         const FaceBlocks& up = fb[t + 1];
         a[t] = -lo.ap - lo.nv * ip;
         b[t] = up.ap - lo.am + (up.nv + lo.nv) * ip;
         c[t] = up.am - up.nv * ip;
-        const double vol = gr.volume(ci[0], ci[1], ci[2]);
+        const double vol = gr.volume_at(g0 + t * sg);
         for (int q = 0; q < 4; ++q)
           b[t](q, q) += diagonal(id, vol, q);
         r[t] = State(rhs[4 * id], rhs[4 * id + 1], rhs[4 * id + 2],
@@ -179,8 +189,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
         impl::cyclic_block_thomas(a, b, c, r);
         for (int t = 0; t < len; ++t)
         {
-          const Idx ci = cell(o.lo[d] + t);
-          const auto id = 4 * o(ci[0], ci[1], ci[2]);
+          const std::int64_t id = 4 * (o0 + t * so);
           for (int q = 0; q < 4; ++q)
             x[id + q] = r[t][q];
         }
@@ -239,8 +248,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
       impl::block_thomas(a, b, c, r, static_cast<std::size_t>(len));
       for (int t = 0; t < len; ++t)
       {
-        const Idx ci = cell(o.lo[d] + t);
-        const auto id = 4 * o(ci[0], ci[1], ci[2]);
+        const std::int64_t id = 4 * (o0 + t * so);
         for (int q = 0; q < 4; ++q)
           x[id + q] = r[t][q];
       }

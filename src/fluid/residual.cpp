@@ -21,7 +21,7 @@ namespace lcefsi::fluid
 using namespace detail;
 namespace
 {
-/// The rows of face_gradient's difference matrices for face (cn - 1/2) of
+/// The rows of the face gradient's difference matrices for face (cn - 1/2) of
 /// direction d, of a vector field: across the face at(N) - at(P); along each
 /// other direction l the mean central difference over P and N, with
 /// beside(c, l, dir) for the neighbours when bodies may mirror them, at()
@@ -75,53 +75,91 @@ void FluidSolver::update_face_spacing()
   {
     if (_skip[d])
     {
-      _face_inverse[d].clear();
+      _face_weight[d].clear();
       continue;
     }
     Box& fb = _face_box[d];
     fb = o;
     fb.n[d] += 1;
-    _face_inverse[d].resize(static_cast<std::size_t>(fb.size()));
+    _face_weight[d].resize(static_cast<std::size_t>(fb.size()));
     for (std::int32_t k = fb.lo[2]; k < fb.lo[2] + fb.n[2]; ++k)
       for (std::int32_t j = fb.lo[1]; j < fb.lo[1] + fb.n[1]; ++j)
         for (std::int32_t i = fb.lo[0]; i < fb.lo[0] + fb.n[0]; ++i)
           // closed-form 3 x 3 inverse: X is a well-conditioned cell-spacing
           // matrix
-          _face_inverse[d][fb(i, j, k)] = face_spacing(d, {i, j, k}).inverse();
+          _face_weight[d][fb(i, j, k)]
+              = face_spacing(d, {i, j, k}).inverse().transpose()
+                * v3(_grid->face(d, i, j, k));
   }
 }
 
-Eigen::Matrix3d FluidSolver::face_gradient(int d, std::int32_t i,
-                                           std::int32_t j, std::int32_t k) const
+Eigen::Matrix3d FluidSolver::face_velocity_differences(int d, std::int32_t i,
+                                                       std::int32_t j,
+                                                       std::int32_t k) const
 {
-  // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u from
-  // the same differences of centres and velocities (docs/theory.md Eq. F12),
-  // exact for linear fields on any grid; flux nu S . grad u on the momentum
-  // rows. The centres' part X^-1 is cached (update_face_spacing).
-  const Idx cn = {i, j, k};
-  const Eigen::Matrix3d du = face_differences(
-      d, cn, _bodies, _skip,
+  return face_differences(
+      d, {i, j, k}, _bodies, _skip,
       [&](const Idx& c)
       { return Vec3d(local_state(c[0], c[1], c[2]).tail<3>()); },
       [&](const Idx& c, int l, int dir)
       { return neighbour_velocity(c, l, dir); });
-  // grad u (rows x_m, columns components) = X^-1 dU
-  const Box& fb = _face_box[d];
-  if (_face_revision == _grid->revision() && !_face_inverse[d].empty()
-      && fb.contains(i, j, k))
-    return _face_inverse[d][fb(i, j, k)] * du;
-  return face_spacing(d, cn).inverse() * du;
 }
 
 ac::State FluidSolver::face_viscous_flux(int d, std::int32_t i, std::int32_t j,
                                          std::int32_t k) const
 {
-  const Eigen::Matrix3d grad = face_gradient(d, i, j, k);
-  const Vec3d s = v3(_grid->face(d, i, j, k));
+  // Face (i-1/2) of direction d between P = c - e_d and N = c: grad u =
+  // X^-1 dU from the same differences of centres and velocities
+  // (docs/theory.md Eq. F12), exact for linear fields on any grid; the flux
+  // nu S . grad u on the momentum rows, = nu dU^T (X^-T S) with the weights
+  // X^-T S cached until the grid moves (update_face_spacing)
+  const Box& fb = _face_box[d];
+  const Vec3d g = _face_revision == _grid->revision()
+                          && !_face_weight[d].empty() && fb.contains(i, j, k)
+                      ? _face_weight[d][fb(i, j, k)]
+                      : Vec3d(face_spacing(d, {i, j, k}).inverse().transpose()
+                              * v3(_grid->face(d, i, j, k)));
   State f;
   f[0] = 0.0;
-  f.tail<3>() = _nu * (grad.transpose() * s);
+  if (_bodies)
+  {
+    const Eigen::Matrix3d du = face_velocity_differences(d, i, j, k);
+    f.tail<3>() = _nu * (du.transpose() * g);
+    return f;
+  }
+  f.tail<3>() = viscous_momentum_flux(d, _grid->ghosted()(i, j, k), g);
   return f;
+}
+
+Vec3d FluidSolver::viscous_momentum_flux(int d, std::int64_t g,
+                                         const Vec3d& w) const
+{
+  // no bodies: the differences of face_differences straight from the
+  // ghosted state, the same terms (a tenth of a residual's work went to
+  // building dU through its general path); g is the ghosted index of N
+  const Box& gb = _grid->ghosted();
+  const std::array<std::int64_t, 3> stride
+      = {4, 4 * static_cast<std::int64_t>(gb.n[0]),
+         4 * static_cast<std::int64_t>(gb.n[0]) * gb.n[1]};
+  const double* qn = _ql + 4 * g + 1;
+  const double* qp = qn - stride[d];
+  Vec3d v = Vec3d::Zero();
+  for (int l = 0; l < 3; ++l)
+  {
+    if (_skip[l])
+      continue;
+    Vec3d r;
+    if (l == d)
+      r = Vec3d(qn[0] - qp[0], qn[1] - qp[1], qn[2] - qp[2]);
+    else
+    {
+      const std::int64_t sl = stride[l];
+      for (int c = 0; c < 3; ++c)
+        r[c] = 0.25 * (qp[sl + c] + qn[sl + c] - qp[-sl + c] - qn[-sl + c]);
+    }
+    v += w[l] * r;
+  }
+  return _nu * v;
 }
 
 void FluidSolver::compute_residual()
@@ -140,6 +178,22 @@ void FluidSolver::compute_residual()
   const double eps_u = std::pow(1e-3 * _p.velocity_scale, 2);
   const double eps_p
       = std::pow(1e-3 * _p.velocity_scale * _p.velocity_scale, 2);
+  // the MUSCL states either side of a face from P, N and the cells beyond
+  // them (PP, NN)
+  auto reconstruct = [&](const State& qpp, const State& qp, const State& qn,
+                         const State& qnn, State& ql, State& qr)
+  {
+    ql = qp;
+    qr = qn;
+    for (int c = 0; c < 4; ++c)
+    {
+      const double eps = c == 0 ? eps_p : eps_u;
+      ql[c] += ac::increment(_p.reconstruction, qp[c] - qpp[c], qn[c] - qp[c],
+                             _p.kappa, eps);
+      qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c], qn[c] - qp[c],
+                             _p.kappa, eps);
+    }
+  };
   for (int d = 0; d < 3; ++d)
   {
     if (_skip[d])
@@ -148,30 +202,67 @@ void FluidSolver::compute_residual()
     std::array<std::int32_t, 3> hi
         = {o.lo[0] + o.n[0], o.lo[1] + o.n[1], o.lo[2] + o.n[2]};
     hi[d] += 1; // faces: one more than cells along d
+    // the faces of direction d in the order of _face_box[d] (fi), the
+    // strides of N's neighbours in the ghosted state (sd) and of P in the
+    // owned cells (so)
+    std::int64_t fi = -1;
+    const Box& gb = gr.ghosted();
+    const std::int64_t sd
+        = 4
+          * (d == 0   ? 1
+             : d == 1 ? static_cast<std::int64_t>(gb.n[0])
+                      : static_cast<std::int64_t>(gb.n[0]) * gb.n[1]);
+    const std::int64_t so
+        = 4
+          * (d == 0   ? 1
+             : d == 1 ? static_cast<std::int64_t>(o.n[0])
+                      : static_cast<std::int64_t>(o.n[0]) * o.n[1]);
+    const std::vector<Vec3d>& weights = _face_weight[d];
     for (std::int32_t k = o.lo[2]; k < hi[2]; ++k)
       for (std::int32_t j = o.lo[1]; j < hi[1]; ++j)
         for (std::int32_t i = o.lo[0]; i < hi[0]; ++i)
         {
+          ++fi;
           const Idx cn = {i, j, k};
-          const Idx cp = shifted(cn, d, -1);
           const int f = cn[d];
-          const Vec3d s = v3(gr.face(d, i, j, k));
           const bool lower = !per && f == 0, upper = !per && f == n[d];
+          if (!_bodies && !lower && !upper)
+          {
+            // an interior face of a grid without bodies: P, N, PP and NN
+            // by their strides, the face's data by its indices (the
+            // general path below, without its lookups: a tenth of the
+            // residual was index arithmetic)
+            const std::int64_t g = gb(i, j, k);
+            const double* qnp = _ql + 4 * g;
+            const State qpp = Eigen::Map<const State>(qnp - 2 * sd);
+            const State qp = Eigen::Map<const State>(qnp - sd);
+            const State qn = Eigen::Map<const State>(qnp);
+            const State qnn = Eigen::Map<const State>(qnp + sd);
+            State ql, qr;
+            reconstruct(qpp, qp, qn, qnn, ql, qr);
+            const Vec3d s = v3(gr.face_at(d, g));
+            const double kt = _kt[d].empty() ? 0.0 : _kt[d][g];
+            State flux = ac::roe_flux(ql, qr, s, kt, beta);
+            flux.tail<3>() -= viscous_momentum_flux(d, g, weights[fi]);
+            const std::int64_t id = 4 * o(i, j, k);
+            if (f > o.lo[d])
+              for (int c = 0; c < 4; ++c)
+                _r[id - so + c] += flux[c];
+            if (f < o.lo[d] + o.n[d])
+              for (int c = 0; c < 4; ++c)
+                _r[id + c] -= flux[c];
+            continue;
+          }
+          const Idx cp = shifted(cn, d, -1);
+          const Vec3d s = v3(gr.face(d, i, j, k));
           State flux;
           // the upwind flux of the MUSCL states either side of the face,
           // from P, N and the cells beyond them (PP, NN)
           auto muscl_flux = [&](const State& qpp, const State& qp,
                                 const State& qn, const State& qnn)
           {
-            State ql = qp, qr = qn;
-            for (int c = 0; c < 4; ++c)
-            {
-              const double eps = c == 0 ? eps_p : eps_u;
-              ql[c] += ac::increment(_p.reconstruction, qp[c] - qpp[c],
-                                     qn[c] - qp[c], _p.kappa, eps);
-              qr[c] -= ac::increment(_p.reconstruction, qnn[c] - qn[c],
-                                     qn[c] - qp[c], _p.kappa, eps);
-            }
+            State ql, qr;
+            reconstruct(qpp, qp, qn, qnn, ql, qr);
             return State(ac::roe_flux(ql, qr, s, grid_flux(d, i, j, k), beta)
                          - face_viscous_flux(d, i, j, k));
           };
@@ -280,9 +371,11 @@ void FluidSolver::compute_residual()
           if (blanked({i, j, k}))
             for (int c = 0; c < 4; ++c)
               _r[4 * o(i, j, k) + c] = 0.0;
+  if (_keep_spatial)
+    _r_spatial.assign(_r.begin(), _r.end());
   // physical-time term on the momentum rows (docs/theory.md Eq. F22):
   // a0 V^(n+1) Q + a1 V^n Q^n + a2 V^(n-1) Q^(n-1), the weights already
-  // divided by dt
+  // divided by dt (added as well by reference_from_last_step)
   if (_bdf[0] != 0.0)
   {
     for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)

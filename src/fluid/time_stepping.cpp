@@ -38,6 +38,10 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
   std::array<double, 4> r0{};
   const Box& o = _grid->owned();
   auto last_report = std::chrono::steady_clock::now();
+  // a time step's sub-iterations on a fixed grid keep the spatial part of
+  // their residuals: the last one's starts the next step's reference
+  _keep_spatial = _bdf[0] != 0.0 && !_grid->moving();
+  _q_spatial.clear();
   for (int it = 0;; ++it)
   {
     update_ghosts();
@@ -124,6 +128,13 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       res.converged = true;
       LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q_local, &_ql));
       _ql = nullptr;
+      if (_keep_spatial)
+      {
+        const PetscScalar* q;
+        LCEFSI_PETSC_CHECK(VecGetArrayRead(_q, &q));
+        _q_spatial.assign(q, q + _r.size());
+        LCEFSI_PETSC_CHECK(VecRestoreArrayRead(_q, &q));
+      }
       break;
     }
     if (it >= max_iterations)
@@ -171,7 +182,41 @@ FluidSolver::pseudo_iterate(double rtol, double atol, int max_iterations,
       res.work_units += work;
     }
   }
+  _keep_spatial = false;
   return res;
+}
+
+double FluidSolver::reference_from_last_step()
+{
+  // the kept residual belongs to Q^n where its state is Q^n bit for bit
+  // (a step accepted as it converged; not after a rejected trial, a
+  // pressure level fixed afterwards, a checkpoint or a state set anew),
+  // decided on every rank together
+  int mine
+      = !_grid->moving() && !_q_spatial.empty()
+        && _r_spatial.size() == _r.size()
+        && _q_spatial.size() == _q_level_n.size()
+        && std::equal(_q_spatial.begin(), _q_spatial.end(), _q_level_n.begin());
+  int all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, _grid->comm());
+  if (!all)
+    return -1.0;
+  // compute_residual's time terms at Q^n, in its order of operations
+  std::vector<double> r = _r_spatial;
+  const Grid& gr = *_grid;
+  const Box& o = gr.owned();
+  for (std::int32_t k = o.lo[2]; k < o.lo[2] + o.n[2]; ++k)
+    for (std::int32_t j = o.lo[1]; j < o.lo[1] + o.n[1]; ++j)
+      for (std::int32_t i = o.lo[0]; i < o.lo[0] + o.n[0]; ++i)
+      {
+        const auto id = 4 * o(i, j, k);
+        const double v = gr.volume(i, j, k);
+        for (int c = 1; c < 4; ++c)
+          r[id + c] += v * _bdf[0] * _q_level_n[id + c] + _bdf[1] * _qn[id + c]
+                       + _bdf[2] * _qnm1[id + c];
+      }
+  const auto r0 = residual_norms(r);
+  return *std::max_element(r0.begin(), r0.end());
 }
 
 void FluidSolver::fix_pressure_level()
@@ -354,7 +399,9 @@ StepResult FluidSolver::solve_step(double dt, const DualTimeParameters& p)
   double reference = warm ? _pending_reference : 0.0;
   const bool extrapolate
       = !warm && p.extrapolate && _step > 0 && _last_converged;
-  if ((warm && reference <= 0.0) || extrapolate)
+  if (extrapolate && !warm)
+    reference = reference_from_last_step();
+  if ((warm && reference <= 0.0) || (extrapolate && reference <= 0.0))
   {
     update_ghosts();
     LCEFSI_PETSC_CHECK(VecGetArrayRead(_q_local, &_ql));
