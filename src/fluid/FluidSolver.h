@@ -669,6 +669,10 @@ private:
   bool _bodies = false;
   std::vector<WallInfo> _wall_info;
   std::array<std::vector<std::int16_t>, 3> _wall_face;
+  /// Per direction, by the ghosted index of N: 1 where the residual's
+  /// stencil of face (N - 1/2) holds no wall face and no blanked cell (its
+  /// flux then as on a grid without bodies)
+  std::array<std::vector<std::uint8_t>, 3> _plain_face;
   std::vector<std::uint8_t> _blank;
   // dual time stepping: BDF weights over dt (0 in steady runs), V Q at the
   // two previous time levels (owned cells), time, step and last dt

@@ -110,6 +110,29 @@ void FluidSolver::build_bodies()
           }
         }
   }
+  // the faces no wall or blanked cell comes near: compute_residual's
+  // stencil of face (cn - 1/2) of direction d (P = cn - e_d, N, PP, NN
+  // along d, and P, N +- e_l for the viscous differences) as on a grid
+  // without bodies
+  for (int d = 0; d < 3; ++d)
+  {
+    _plain_face[d].assign(g.size(), 0);
+    for (std::int32_t k = g.lo[2]; k < g.lo[2] + g.n[2]; ++k)
+      for (std::int32_t j = g.lo[1]; j < g.lo[1] + g.n[1]; ++j)
+        for (std::int32_t i = g.lo[0]; i < g.lo[0] + g.n[0]; ++i)
+        {
+          const Idx cn = {i, j, k};
+          const Idx cp = shifted(cn, d, -1);
+          bool plain = wall_at(d, cn) < 0 && wall_at(d, cp) < 0
+                       && wall_at(d, shifted(cn, d, 1)) < 0 && !blanked(cn)
+                       && !blanked(cp);
+          for (int l = 0; l < 3 && plain; ++l)
+            if (l != d && !_skip[l])
+              for (const Idx& c : {cp, cn})
+                plain &= wall_at(l, c) < 0 && wall_at(l, shifted(c, l, 1)) < 0;
+          _plain_face[d][g(i, j, k)] = plain;
+        }
+  }
 }
 
 std::pair<ac::Vec3d, ac::Vec3d> FluidSolver::neighbour(const Idx3& c, int l,

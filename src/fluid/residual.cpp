@@ -226,9 +226,9 @@ void FluidSolver::compute_residual()
           const Idx cn = {i, j, k};
           const int f = cn[d];
           const bool lower = !per && f == 0, upper = !per && f == n[d];
-          if (!_bodies && !lower && !upper)
+          if (!lower && !upper && (!_bodies || _plain_face[d][gb(i, j, k)]))
           {
-            // an interior face of a grid without bodies: P, N, PP and NN
+            // an interior face no body comes near: P, N, PP and NN
             // by their strides, the face's data by its indices (the
             // general path below, without its lookups: a tenth of the
             // residual was index arithmetic)
