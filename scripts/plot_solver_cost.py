@@ -25,6 +25,7 @@ style = {
     "af_adi": ("AF-ADI alone (the paper's)", "s-", "tab:gray"),
     "multigrid": ("FAS multigrid", "o-", "tab:blue"),
     "multigrid_extrapolate": ("FAS multigrid, extrapolated start", "o:", "tab:cyan"),
+    "multigrid_one_cycle": ("FAS multigrid, extrapolated, drop 1e-1 (one cycle a step)", "o", "tab:purple"),
     "newton_krylov": ("Newton-Krylov (AF-ADI preconditioner)", "^-", "tab:green"),
     "openfoam": ("OpenFOAM v1912", "D--", "tab:red"),
 }
