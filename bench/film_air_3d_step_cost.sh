@@ -3,10 +3,14 @@
 # each step and coupling iteration saves (issue 32's goal: at most 1.5
 # multigrid cycles a coupling iteration on average): scenes/film_air_3d.toml
 # for its first 100 steps (2 ms, a light period) on 2 ranks, as shipped and
-# with each start in turn: the fluid's velocity extrapolated in time from
-# the last two steps (fluid.extrapolate), the interface predicted at second
-# order (coupling.predictor_order = 2), the interleaved loop (a few fluid
-# cycles a coupling iteration). Prints a row a variant: coupling iterations
+# with each start in turn (the shipped scene predicts the interface at
+# second order and extrapolates the fluid's velocity from the last two
+# steps, fluid.extrapolate, to a residual drop of 3e-2 a coupling
+# iteration): the drop of 1e-2 without the extrapolation (the scene before),
+# the extrapolation alone off, the interface predicted linearly
+# (predictor_order = 1), a drop of 1e-1, one pre-smoothing a cycle instead
+# of two, the interleaved loop (two fluid cycles a coupling iteration).
+# Prints a row a variant: coupling iterations
 # and multigrid cycles a step, cycles a coupling iteration, the tip at 2 ms
 # against the shipped run's, the wall time.
 # Usage: bash bench/film_air_3d_step_cost.sh [LCEFSI] [OUT]   (default out/film_air_3d_step_cost)
@@ -17,13 +21,15 @@ out=${2:-$root/out/film_air_3d_step_cost}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$out"
 short=(--set time.end=2e-3 --set output.analysis_start='"half"' --set output.field_interval=0 --set 'output.uncertainty=""')
-names=(shipped extrapolate predictor_2 interleaved_5 interleaved_2)
+names=(shipped drop_1e-2 no_extrapolation predictor_1 drop_1e-1 pre_smoothing_1 interleaved_2)
 for name in "${names[@]}"; do
   case $name in
     shipped) extra=() ;;
-    extrapolate) extra=(--set fluid.extrapolate=true) ;;
-    predictor_2) extra=(--set coupling.predictor_order=2) ;;
-    interleaved_5) extra=(--set 'coupling.loop="interleaved"' --set coupling.interleaved_subiterations=5) ;;
+    drop_1e-2) extra=(--set fluid.subiteration_tolerance=1e-2 --set fluid.extrapolate=false) ;;
+    no_extrapolation) extra=(--set fluid.extrapolate=false) ;;
+    predictor_1) extra=(--set coupling.predictor_order=1) ;;
+    drop_1e-1) extra=(--set fluid.subiteration_tolerance=1e-1) ;;
+    pre_smoothing_1) extra=(--set fluid.multigrid.pre_smoothing=1) ;;
     interleaved_2) extra=(--set 'coupling.loop="interleaved"' --set coupling.interleaved_subiterations=2) ;;
   esac
   [ -f "$out/$name/results.json" ] && continue

@@ -34,6 +34,7 @@ strengths="1e-4:1e-11,1e-3:1e-10,1e-2:1e-9"
   --set "fluid.grid.segments_z=[12,12]" --set "fluid.grid.break_spacing=[1.5e-4,3.75e-5,3.75e-5]" \
   --set "plate.elements=[12,6]" --set time.dt=3e-5 --set output.field_interval=0 \
   --set 'output.uncertainty=""' --set coupling.predictor_order=1 \
+  --set fluid.subiteration_tolerance=1e-2 --set fluid.extrapolate=false \
   --vary "film.width:fluid.grid.breaks_y:fluid.body=$widths" \
   --vary "light.surface_strain:coupling.absolute_tolerance=$strengths"
 "$lcefsi" sweep "$root/scenes/film_air.toml" --out "$out/2d" --ranks 2 --jobs 1 \

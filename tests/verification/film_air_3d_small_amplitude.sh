@@ -16,10 +16,12 @@
 set -euo pipefail
 lcefsi=$1 scene=$2 data=$3 work=$4
 rm -rf "$work"; mkdir -p "$work"
-# the study's settings (its interface predictor of the first order)
+# the study's settings (its interface predictor of the first order, the
+# fluid's drop of 1e-2 from Q^n a coupling iteration)
 common=(--set output.field_interval=0 --set 'output.uncertainty=""'
   --set light.surface_strain=1e-4 --set coupling.absolute_tolerance=1e-11
-  --set coupling.predictor_order=1)
+  --set coupling.predictor_order=1 --set fluid.subiteration_tolerance=1e-2
+  --set fluid.extrapolate=false)
 level0=(--set "fluid.grid.segments_x=[8,4]" --set "fluid.grid.segments_y=[4,4]"
   --set "fluid.grid.segments_z=[8,8]" --set "fluid.grid.break_spacing=[2.25e-4,5.625e-5,5.625e-5]"
   --set "plate.elements=[8,4]" --set time.dt=4.5e-5)
