@@ -11,9 +11,10 @@
 # width_table.md (added mass, gas Q and efficiency against L/b, with the 2-D
 # section and Sader's theory, the narrow limit, as asymptotes). A stopped
 # run resumes (finished cases are skipped). The interface predictor of the
-# first order, as the sweep was measured (the scene's second order since
-# moves its answers by less than the coupling's tolerance and halves the
-# fluid's cycles).
+# first order and the fluid's drop of 1e-2 without extrapolation, in 3-D and
+# 2-D, as the sweep was measured (the scenes' quadratic predictor, the
+# extrapolated start and the drop of 3e-2 since move their answers by less
+# than 0.3 % and cut the fluid's cycles by 2 to 5).
 # Usage: bash bench/film_width_sweep.sh [LCEFSI] [OUT]   (default out/film_width)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,7 +39,8 @@ strengths="1e-4:1e-11,1e-3:1e-10,1e-2:1e-9"
   --vary "film.width:fluid.grid.breaks_y:fluid.body=$widths" \
   --vary "light.surface_strain:coupling.absolute_tolerance=$strengths"
 "$lcefsi" sweep "$root/scenes/film_air.toml" --out "$out/2d" --ranks 2 --jobs 1 \
-  --set output.field_interval=0 --set 'output.uncertainty=""' \
+  --set output.field_interval=0 --set 'output.uncertainty=""' --set coupling.predictor_order=1 \
+  --set fluid.subiteration_tolerance=1e-2 --set fluid.extrapolate=false \
   --vary "light.surface_strain:coupling.absolute_tolerance=$strengths"
 /usr/bin/python3 "$root/scripts/plot_width_sweep.py" "$out"
 cat "$out/width_table.md"

@@ -3,7 +3,7 @@
 # 50 um LCE film lit at resonance, clamped in still air at one atmosphere and
 # coupled strongly to the gas, three ways: the film in vacuum (a second,
 # out/film_air_vacuum), the 2-D section of an infinitely wide film
-# (scenes/film_air.toml, about 75 s, out/film_air_2d) and the film as it is,
+# (scenes/film_air.toml, about 15 s, out/film_air_2d) and the film as it is,
 # in 3-D with the gas around its edges (scenes/film_air_3d.toml, about 70 s,
 # out/film_air). Then it plots the three tip histories into
 # out/film_air/tip.png, six frames of the pressure around the 3-D film over

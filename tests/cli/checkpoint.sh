@@ -70,8 +70,9 @@ kill_step=50 case_run air 1 "$air" "${aargs[@]}" --set effects.mesh_motion=asmrm
 kill_step=50 case_run air2 2 "$air" "${aargs[@]}"
 
 # stopped by SIGINT with no checkpoint interval: the run writes one at the
-# stop, and the resume gives the uninterrupted answer
-iargs=(--set "fluid.grid.cells=[20,1,20]" --set time.end=0.004 --set output.analysis_start=0
+# stop, and the resume gives the uninterrupted answer (2000 steps, about 17 s
+# here: the signal follows the first progress line, after 5 s)
+iargs=(--set "fluid.grid.cells=[20,1,20]" --set time.end=0.04 --set output.analysis_start=0
   --set output.field_interval=0)
 "$lcefsi" run "$air" --out "$work/int.full" "${iargs[@]}" >/dev/null 2>&1 || fail "SIGINT: the uninterrupted run failed"
 "$lcefsi" run "$air" --out "$work/int" "${iargs[@]}" >"$work/int.log" 2>&1 &
