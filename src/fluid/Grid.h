@@ -42,6 +42,13 @@ struct Box
     return (static_cast<std::int64_t>(k - lo[2]) * n[1] + (j - lo[1])) * n[0]
            + (i - lo[0]);
   }
+  /// The index step of one cell along direction d
+  std::int64_t stride(int d) const
+  {
+    return d == 0   ? 1
+           : d == 1 ? static_cast<std::int64_t>(n[0])
+                    : static_cast<std::int64_t>(n[0]) * n[1];
+  }
   bool contains(std::int32_t i, std::int32_t j, std::int32_t k) const
   {
     return i >= lo[0] && i < lo[0] + n[0] && j >= lo[1] && j < lo[1] + n[1]

@@ -81,13 +81,7 @@ void FluidSolver::sweep(int d, const std::vector<double>& rhs,
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
   // strides along d of the ghosted and of the owned cells
   const Box& gb = gr.ghosted();
-  const std::int64_t sg = d == 0 ? 1
-                          : d == 1
-                              ? static_cast<std::int64_t>(gb.n[0])
-                              : static_cast<std::int64_t>(gb.n[0]) * gb.n[1];
-  const std::int64_t so = d == 0   ? 1
-                          : d == 1 ? static_cast<std::int64_t>(o.n[0])
-                                   : static_cast<std::int64_t>(o.n[0]) * o.n[1];
+  const std::int64_t sg = gb.stride(d), so = o.stride(d);
   for (std::int32_t t2 = o.lo[e2]; t2 < o.lo[e2] + o.n[e2]; ++t2)
     for (std::int32_t t1 = o.lo[e1]; t1 < o.lo[e1] + o.n[e1]; ++t1)
     {

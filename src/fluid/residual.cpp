@@ -139,8 +139,7 @@ Vec3d FluidSolver::viscous_momentum_flux(int d, std::int64_t g,
   // building dU through its general path); g is the ghosted index of N
   const Box& gb = _grid->ghosted();
   const std::array<std::int64_t, 3> stride
-      = {4, 4 * static_cast<std::int64_t>(gb.n[0]),
-         4 * static_cast<std::int64_t>(gb.n[0]) * gb.n[1]};
+      = {4 * gb.stride(0), 4 * gb.stride(1), 4 * gb.stride(2)};
   const double* qn = _ql + 4 * g + 1;
   const double* qp = qn - stride[d];
   Vec3d v = Vec3d::Zero();
@@ -207,16 +206,7 @@ void FluidSolver::compute_residual()
     // owned cells (so)
     std::int64_t fi = -1;
     const Box& gb = gr.ghosted();
-    const std::int64_t sd
-        = 4
-          * (d == 0   ? 1
-             : d == 1 ? static_cast<std::int64_t>(gb.n[0])
-                      : static_cast<std::int64_t>(gb.n[0]) * gb.n[1]);
-    const std::int64_t so
-        = 4
-          * (d == 0   ? 1
-             : d == 1 ? static_cast<std::int64_t>(o.n[0])
-                      : static_cast<std::int64_t>(o.n[0]) * o.n[1]);
+    const std::int64_t sd = 4 * gb.stride(d), so = 4 * o.stride(d);
     const std::vector<Vec3d>& weights = _face_weight[d];
     for (std::int32_t k = o.lo[2]; k < hi[2]; ++k)
       for (std::int32_t j = o.lo[1]; j < hi[1]; ++j)
