@@ -1,0 +1,193 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "plate/bspline.h"
+
+#include <Eigen/Dense>
+#include <array>
+#include <functional>
+
+namespace lcefsi::plate
+{
+
+/// Section of a strip per unit width, SI units: the 2-D section of an
+/// infinitely wide film (plane strain: D = E h^3 / (12 (1 - nu^2)),
+/// A = E h / (1 - nu^2)) or a narrow one (E I, E A of its cross-section).
+struct StripSection
+{
+  /// Length L along the clamped reference axis x [m]
+  double length;
+  /// Bending stiffness D (or E I) [N m]
+  double bending_stiffness;
+  /// Axial stiffness A (or E A) [N/m]
+  double axial_stiffness;
+  /// Mass per unit reference length rho h [kg/m^2]
+  double mass_per_length;
+};
+
+/// The spontaneous (stress-free) strains of the material frame, uniform
+/// along the strip: the photostrain through Dunn's bilayer equivalent.
+/// With the photo resultants N_ph = int C eps_ph dz and M_ph = int C eps_ph
+/// z dz (z = -h/2 the lit surface): stretch = N_ph / A, curvature =
+/// -M_ph / D, so the free strip's stress resultants vanish on the arc
+/// they describe and the small-slope limit is the linear plate's
+/// M = -D w'' - M_ph.
+struct SpontaneousStrain
+{
+  /// Axial stretch eps_0 [-]
+  double stretch = 0.0;
+  /// Curvature kappa_0 [1/m], positive bending towards +z
+  double curvature = 0.0;
+};
+
+/// @brief The geometrically exact strip: a Kirchhoff rod (an extensible
+/// elastica) in the x-z plane, clamped at x = 0, free at x = L, on the
+/// cubic B-spline basis of the linear plate (paper Eqs. 11-12).
+///
+/// Unknowns: the displacement (u, w)(s) of the centreline, s in [0, L] the
+/// reference arc length: r(s) = (s + u, w). u uses the n + 3 free splines
+/// with u(0) = 0 imposed (B_0 - 4 B_{-1}, B_1 - B_{-1}, B_2 .. B_{n+1}:
+/// n + 2 functions), w the clamped basis of Eq. (11) (w = w' = 0: n + 1
+/// functions); index k < n + 2 is u's, the rest w's.
+///
+/// Strains, exact for any rotation: the stretch eps = |r'| - 1 and the
+/// curvature kappa = theta' = (x' z'' - z' x'') / |r'|^2 (theta the
+/// rotation of the tangent, derivatives along s). The strain energy
+///   U = int_0^L [A/2 (eps - eps_0)^2 + D/2 (kappa - kappa_0)^2] ds
+/// is integrated by 4-point Gauss per interval; its gradient (the
+/// internal force) and Hessian (the consistent tangent) are exact
+/// derivatives of that quadrature. The mass rho h int (u v_u + w v_w) ds
+/// is constant (no rotary inertia, as the linear plate).
+///
+/// The axial constraint stiffens coarse grids of slender strips (membrane
+/// locking): Mattiasson's tip load at PL^2/D = 10 gives w/L = 0.8067,
+/// 0.8105, 0.81061 on 16, 32, 64 intervals at L/h = 1000, but 0.81062 on
+/// 16 at L/h = 100 (the main job's film). Reduced Gauss rules (2 or 3
+/// points) for the axial energy gain less than 1e-3 there and were left
+/// out. At L/h = 10^4 Newton's backward error stalls near 1e-9.
+///
+/// @note Dense, replicated on every rank (2 N + 3 unknowns for N
+/// intervals): every rank holds the same answer.
+class ExactStrip
+{
+public:
+  using Vector = Eigen::VectorXd;
+  using Matrix = Eigen::MatrixXd;
+
+  /// @param[in] section Stiffnesses, mass and length, each > 0
+  /// @param[in] n_intervals N >= 1
+  /// @throws lcefsi::Error naming the value when one is not allowed
+  ExactStrip(const StripSection& section, int n_intervals);
+
+  /// @return Number of unknowns, 2 N + 3
+  int size() const { return _nu + _nw; }
+  /// @return Number of u's unknowns (they come first)
+  int u_size() const { return _nu; }
+  /// @return The section
+  const StripSection& section() const { return _section; }
+  /// @return Number of intervals N
+  int n_intervals() const { return _w.n_intervals(); }
+
+  /// @brief Set the spontaneous strains (default none).
+  void set_spontaneous(SpontaneousStrain e) { _spontaneous = e; }
+  /// @return The spontaneous strains
+  SpontaneousStrain spontaneous() const { return _spontaneous; }
+
+  /// @return Strain energy U(q) [J per unit width]
+  double energy(const Vector& q) const;
+  /// @brief Internal force dU/dq and, if asked, the tangent d^2U/dq^2
+  /// and the size of the terms summed into each entry (|B|^T (|N| |deps|
+  /// + |M| |dkappa|), N and M each with the spontaneous part's size
+  /// added): the scale of a normwise backward error that stays meaningful
+  /// when the force vanishes at a stress-free state.
+  void internal_force(const Vector& q, Vector& f, Matrix* tangent,
+                      Vector* magnitude = nullptr) const;
+  /// @return Mass matrix [kg per unit width], constant
+  const Matrix& mass() const { return _mass; }
+
+  /// @return Position (x, z) [m] of the centreline at s
+  std::array<double, 2> position(const Vector& q, double s) const;
+  /// @return Rotation theta [rad] of the tangent at s, continuous along
+  /// the strip from theta(0) = 0 (it may pass pi)
+  double rotation(const Vector& q, double s) const;
+  /// @return (stretch, curvature) at s
+  std::array<double, 2> strains(const Vector& q, double s) const;
+
+  /// @brief Generalised force of a dead force F = (F_x, F_z) [N per unit
+  /// width] at s: F . dr(s)/dq (constant in q).
+  Vector point_force(double s, std::array<double, 2> force) const;
+  /// @brief Adds the work-conjugate force of a moment M [N] at the free
+  /// end, M d theta(L)/dq, to f and, if asked, subtracts its derivative
+  /// M d^2 theta(L)/dq^2 from the tangent, which stays the residual's
+  /// (internal minus external; the potential -M theta(L) is conservative).
+  void end_moment(const Vector& q, double moment, Vector& f,
+                  Matrix* tangent) const;
+  /// @brief Adds the generalised force of a pressure p(s) [Pa] on the
+  /// deformed strip to f (a follower load along the normal n = (-z', x')
+  /// / |r'|, per unit current length: int p (-z', x') . dr/dq ds) and, if
+  /// asked, subtracts its derivative (not symmetric) from the tangent.
+  /// p > 0 pushes the undeformed strip towards +z, as the linear plate's.
+  void pressure_force(const Vector& q, const std::function<double(double)>& p,
+                      Vector& f, Matrix* tangent) const;
+
+  /// @return Number of Gauss points (4 per interval)
+  int n_points() const { return 4 * n_intervals(); }
+
+private:
+  /// the (u, w) basis values and derivatives at a Gauss point
+  struct Point;
+  template <class F>
+  void for_each_point(F&& f) const;
+
+  Point point(double s) const;
+
+  StripSection _section;
+  SplineBasis1D _u, _w;
+  int _nu, _nw;
+  SpontaneousStrain _spontaneous;
+  Matrix _mass;
+};
+
+/// Loads of a static solve, applied in proportion lambda = k / increments.
+struct StripLoad
+{
+  /// Moment at the free end [N]
+  double end_moment = 0.0;
+  /// Dead force (F_x, F_z) at the free end [N per unit width]
+  std::array<double, 2> tip_force{0.0, 0.0};
+  /// Spontaneous strains (the photostrain)
+  SpontaneousStrain spontaneous;
+  /// Follower pressure p(s) [Pa], if any
+  std::function<double(double)> pressure;
+};
+
+/// Newton-Raphson on the static balance, with load increments.
+struct StripStaticOptions
+{
+  /// Equal load increments from the straight strip
+  int increments = 1;
+  /// Tolerance on the normwise backward error |R| / (|f_int terms| +
+  /// |f_ext|) (infinity norms; see ExactStrip::internal_force)
+  double rtol = 1e-10;
+  /// Newton iterations per increment
+  int max_iterations = 30;
+};
+
+/// A static solution: the unknowns, the Newton iterations in all and the
+/// last backward error.
+struct StripStaticSolution
+{
+  ExactStrip::Vector q;
+  int iterations = 0;
+  double residual = 0.0;
+};
+
+/// @brief Static balance dU/dq = f_ext(q) of the strip under the load.
+/// @throws lcefsi::Divergence naming the increment, the iteration and the
+///         backward error when Newton does not converge
+/// @post The strip's spontaneous strains are the load's
+StripStaticSolution solve_static(ExactStrip& strip, const StripLoad& load,
+                                 const StripStaticOptions& options = {});
+
+} // namespace lcefsi::plate
