@@ -11,15 +11,8 @@ namespace lcefsi::plate
 {
 namespace
 {
-/// Gauss-Legendre, 4 points on [0, 1] (as the linear plate's quadrature).
-constexpr std::array<double, 4> gauss_x
-    = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-       0.9305681557970263};
-constexpr std::array<double, 4> gauss_w
-    = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-       0.1739274225687269};
 
-/// The local kinematic vector g = (x', z', x'', z'') at a point and the
+/// The local kinematic vector g = (u', w', u'', w'') at a point and the
 /// strains it gives, with their gradients and Hessians in g.
 struct Kinematics
 {

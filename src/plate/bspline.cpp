@@ -10,13 +10,6 @@ namespace lcefsi::plate
 {
 namespace
 {
-/// Gauss-Legendre, 4 points on [0, 1]: exact to degree 7.
-constexpr std::array<double, 4> gauss_x
-    = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-       0.9305681557970263};
-constexpr std::array<double, 4> gauss_w
-    = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-       0.1739274225687269};
 
 /// The four uniform cubic B-spline segments on an interval, local t in
 /// [0, 1], for the splines centred at e-1, e, e+1, e+2 (interval e).

@@ -9,6 +9,15 @@
 namespace lcefsi::plate
 {
 
+/// Gauss-Legendre, 4 points on [0, 1]: exact to degree 7 (the spline
+/// integrals of degree <= 6 exactly).
+inline constexpr std::array<double, 4> gauss_x
+    = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+       0.9305681557970263};
+inline constexpr std::array<double, 4> gauss_w
+    = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+       0.1739274225687269};
+
 /// @brief Uniform cubic B-spline basis on [0, length] with n intervals
 /// (paper Eqs. 11-12).
 ///
