@@ -188,6 +188,25 @@ Eigen::Vector4d local(const P& p, const Eigen::VectorXd& q, int nu)
 }
 } // namespace
 
+void ExactStrip::gather(const Point& p, Eigen::Matrix<double, 4, 8>& b,
+                        std::array<int, 8>& global) const
+{
+  b.setZero();
+  global.fill(0);
+  for (int i = 0; i < p.nu; ++i)
+  {
+    b(0, i) = p.u[1][i];
+    b(2, i) = p.u[2][i];
+    global[i] = p.iu[i];
+  }
+  for (int i = 0; i < p.nw; ++i)
+  {
+    b(1, p.nu + i) = p.w[1][i];
+    b(3, p.nu + i) = p.w[2][i];
+    global[p.nu + i] = _nu + p.iw[i];
+  }
+}
+
 double ExactStrip::energy(const Vector& q) const
 {
   double u = 0.0;
@@ -220,22 +239,10 @@ void ExactStrip::internal_force(const Vector& q, Vector& f, Matrix* tangent,
         const double m = D * (k.curvature - _spontaneous.curvature);
         // dW/dg and d^2W/dg^2
         const Eigen::Vector4d dw = n * k.d_stretch + m * k.d_curvature;
-        // B: dg/dq on the local unknowns (u's then w's)
         const int nl = p.nu + p.nw;
-        Eigen::Matrix<double, 4, 8> b = Eigen::Matrix<double, 4, 8>::Zero();
-        std::array<int, 8> global{};
-        for (int i = 0; i < p.nu; ++i)
-        {
-          b(0, i) = p.u[1][i];
-          b(2, i) = p.u[2][i];
-          global[i] = p.iu[i];
-        }
-        for (int i = 0; i < p.nw; ++i)
-        {
-          b(1, p.nu + i) = p.w[1][i];
-          b(3, p.nu + i) = p.w[2][i];
-          global[p.nu + i] = _nu + p.iw[i];
-        }
+        Eigen::Matrix<double, 4, 8> b;
+        std::array<int, 8> global;
+        gather(p, b, global);
         const Eigen::Matrix<double, 8, 1> fl = weight * b.transpose() * dw;
         for (int i = 0; i < nl; ++i)
           f[global[i]] += fl[i];
@@ -263,6 +270,115 @@ void ExactStrip::internal_force(const Vector& q, Vector& f, Matrix* tangent,
         for (int i = 0; i < nl; ++i)
           for (int j = 0; j < nl; ++j)
             (*tangent)(global[i], global[j]) += kl(i, j);
+      });
+}
+
+namespace
+{
+/// Gonzalez's discrete gradient of a scalar phi(g) over g0 -> g1 in the
+/// metric G: dphi(g_mid) + [phi1 - phi0 - dphi(g_mid) . dg] / |dg|_G^2 G dg
+/// (so that it dotted with dg is phi1 - phi0), and its derivative in g1.
+struct DiscreteGradient
+{
+  Eigen::Vector4d grad;
+  Eigen::Matrix4d dgrad;
+};
+DiscreteGradient discrete_gradient(double phi0, double phi1,
+                                   const Eigen::Vector4d& d_mid,
+                                   const Eigen::Matrix4d& h_mid,
+                                   const Eigen::Vector4d& d1,
+                                   const Eigen::Vector4d& dg,
+                                   const Eigen::Vector4d& metric, bool tangent)
+{
+  DiscreteGradient r{d_mid, Eigen::Matrix4d::Zero()};
+  if (tangent)
+    r.dgrad = 0.5 * h_mid;
+  const Eigen::Vector4d gdg = metric.cwiseProduct(dg);
+  const double norm2 = dg.dot(gdg);
+  // below |dg|_G ~ 1e-7 the correction is round-off
+  if (norm2 <= 1e-14)
+    return r;
+  const double e = phi1 - phi0 - d_mid.dot(dg), c = e / norm2;
+  r.grad += c * gdg;
+  if (tangent)
+  {
+    const Eigen::Vector4d dc = (d1 - d_mid - 0.5 * h_mid * dg) / norm2
+                               - 2.0 * e / (norm2 * norm2) * gdg;
+    r.dgrad += gdg * dc.transpose();
+    r.dgrad += c * metric.asDiagonal().toDenseMatrix();
+  }
+  return r;
+}
+} // namespace
+
+void ExactStrip::mean_internal_force(const Vector& q0, const Vector& q1,
+                                     Vector& f, Matrix* tangent,
+                                     Vector* magnitude) const
+{
+  f = Vector::Zero(size());
+  if (tangent)
+    *tangent = Matrix::Zero(size(), size());
+  if (magnitude)
+    *magnitude = Vector::Zero(size());
+  const double A = _section.axial_stiffness, D = _section.bending_stiffness;
+  const double h = _w.spacing();
+  const Eigen::Vector4d metric(1.0, 1.0, h * h, h * h);
+  const bool t = tangent != nullptr;
+  for_each_point(
+      [&](const Point& p, double weight)
+      {
+        const Eigen::Vector4d g0 = local(p, q0, _nu), g1 = local(p, q1, _nu);
+        const Eigen::Vector4d dg = g1 - g0;
+        const auto k0 = kinematics(g0, false), k1 = kinematics(g1, false);
+        const auto km = kinematics(0.5 * (g0 + g1), true);
+        // the stress resultants averaged over the step (W is quadratic in
+        // the strains) and the strains' discrete gradients
+        const double n
+            = A * (0.5 * (k0.stretch + k1.stretch) - _spontaneous.stretch);
+        const double m
+            = D
+              * (0.5 * (k0.curvature + k1.curvature) - _spontaneous.curvature);
+        const auto de
+            = discrete_gradient(k0.stretch, k1.stretch, km.d_stretch,
+                                km.h_stretch, k1.d_stretch, dg, metric, t);
+        const auto dk
+            = discrete_gradient(k0.curvature, k1.curvature, km.d_curvature,
+                                km.h_curvature, k1.d_curvature, dg, metric, t);
+        const Eigen::Vector4d grad = n * de.grad + m * dk.grad;
+        Eigen::Matrix<double, 4, 8> b;
+        std::array<int, 8> global;
+        gather(p, b, global);
+        const int nl = p.nu + p.nw;
+        const Eigen::Matrix<double, 8, 1> fl = weight * b.transpose() * grad;
+        for (int i = 0; i < nl; ++i)
+          f[global[i]] += fl[i];
+        if (magnitude)
+        {
+          const Eigen::Vector4d size
+              = A
+                    * (0.5 * (std::abs(k0.stretch) + std::abs(k1.stretch))
+                       + std::abs(_spontaneous.stretch))
+                    * de.grad.cwiseAbs()
+                + D
+                      * (0.5 * (std::abs(k0.curvature) + std::abs(k1.curvature))
+                         + std::abs(_spontaneous.curvature))
+                      * dk.grad.cwiseAbs();
+          const Eigen::Matrix<double, 8, 1> ml
+              = weight * b.cwiseAbs().transpose() * size;
+          for (int i = 0; i < nl; ++i)
+            (*magnitude)[global[i]] += ml[i];
+        }
+        if (tangent)
+        {
+          const Eigen::Matrix4d dgrad
+              = 0.5 * A * de.grad * k1.d_stretch.transpose() + n * de.dgrad
+                + 0.5 * D * dk.grad * k1.d_curvature.transpose() + m * dk.dgrad;
+          const Eigen::Matrix<double, 8, 8> kl
+              = weight * b.transpose() * dgrad * b;
+          for (int i = 0; i < nl; ++i)
+            for (int j = 0; j < nl; ++j)
+              (*tangent)(global[i], global[j]) += kl(i, j);
+        }
       });
 }
 

@@ -103,6 +103,21 @@ public:
   /// when the force vanishes at a stress-free state.
   void internal_force(const Vector& q, Vector& f, Matrix* tangent,
                       Vector* magnitude = nullptr) const;
+  /// @brief The mean internal force of a step q0 -> q1, a discrete
+  /// gradient of the strain energy: (q1 - q0) . f = U(q1) - U(q0) exactly,
+  /// f = dU/dq at the midpoint to second order. At each Gauss point the
+  /// stress resultants are averaged over the step, N = A ((eps0 + eps1)/2
+  /// - e_0), M = D ((kappa0 + kappa1)/2 - k_0) (W is quadratic in the
+  /// strains, as in Simo and Tarnow 1992), and each strain map eps(g),
+  /// kappa(g) of g = (u', w', u'', w'') gets Gonzalez's (1996) discrete
+  /// gradient d(g_mid) + [s(g1) - s(g0) - d(g_mid) . dg] / |dg|_G^2 G dg,
+  /// G = diag(1, 1, h^2, h^2) (h the interval) making g's parts
+  /// commensurate (the midpoint gradient alone where |dg|_G < 1e-7).
+  /// Optionally its derivative with respect to q1 (not symmetric) and the
+  /// size of its terms (as internal_force()).
+  void mean_internal_force(const Vector& q0, const Vector& q1, Vector& f,
+                           Matrix* tangent, Vector* magnitude = nullptr) const;
+
   /// @return Mass matrix [kg per unit width], constant
   const Matrix& mass() const { return _mass; }
 
@@ -141,6 +156,10 @@ private:
   void for_each_point(F&& f) const;
 
   Point point(double s) const;
+  /// B = dg/dq on a point's local unknowns (u's then w's) and their
+  /// global indices
+  void gather(const Point& p, Eigen::Matrix<double, 4, 8>& b,
+              std::array<int, 8>& global) const;
 
   StripSection _section;
   SplineBasis1D _u, _w;

@@ -23,7 +23,7 @@ target_compile_definitions(verification_tests PRIVATE
 lcefsi_add_test(NAME verification_plate LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateSpline.*:PlateModes.*)
 lcefsi_add_test(NAME verification_strip LABELS verification
-  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=StripExact.*)
+  COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=StripExact.*:StripDynamics.*)
 lcefsi_add_test(NAME verification_plate_fe LABELS verification
   COMMAND $<TARGET_FILE:verification_tests> --gtest_filter=PlateFe.*)
 lcefsi_add_test(NAME verification_plate_fe_mpi LABELS verification

@@ -11,6 +11,8 @@
 #include "common/petsc.h"
 #include "plate/ExactStrip.h"
 #include "plate/SplinePlate.h"
+#include "plate/StripDynamics.h"
+#include "time/Newmark.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -42,39 +44,77 @@ double distance(std::array<double, 2> a, std::array<double, 2> b)
 {
   return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
+
+/// The largest relative difference of two matrices over their u-u, u-w,
+/// w-u and w-w blocks (the axial blocks are 1e4 times the bending ones).
+double block_difference(const ExactStrip::Matrix& a,
+                        const ExactStrip::Matrix& b, int nu)
+{
+  const int n = a.rows(), nw = n - nu;
+  double worst = 0.0;
+  for (const auto [r, c, nr, nc] :
+       {std::array{0, 0, nu, nu}, std::array{0, nu, nu, nw},
+        std::array{nu, 0, nw, nu}, std::array{nu, nu, nw, nw}})
+    worst
+        = std::max(worst, (a.block(r, c, nr, nc) - b.block(r, c, nr, nc)).norm()
+                              / b.block(r, c, nr, nc).norm());
+  return worst;
+}
+
+/// Central differences of a vector function of q.
+template <class F>
+ExactStrip::Matrix jacobian(F&& f, const ExactStrip::Vector& q, double h)
+{
+  ExactStrip::Matrix j(q.size(), q.size());
+  for (int c = 0; c < q.size(); ++c)
+  {
+    ExactStrip::Vector qp = q, qm = q;
+    qp[c] += h;
+    qm[c] -= h;
+    j.col(c) = (f(qp) - f(qm)) / (2 * h);
+  }
+  return j;
+}
 } // namespace
 
 // The internal force is the energy's gradient and the tangent the force's
-// Jacobian, on a strongly bent, stretched, curled state: central
-// differences agree to their truncation error (h^2 ~ 1e-10 relative).
+// Jacobian, on a strongly bent, stretched, curled state; likewise the
+// loads' derivatives and the mean (discrete-gradient) force's derivative
+// in q1. Central differences (h = 1e-7 on coefficients ~1e-3) agree to
+// their truncation error in each block (the axial blocks are 1e4 times the
+// bending ones): 1e-8 asserted, 1e-7 for the mean force's (measured when
+// written: 1.4e-8, its Gonzalez correction varies faster).
 TEST(StripExact, TangentIsTheEnergysHessian)
 {
   ExactStrip strip(section(50.0), 6);
   strip.set_spontaneous({-0.01, 200.0});
+  const int nu = strip.u_size();
   ExactStrip::Vector q(strip.size());
   for (int i = 0; i < q.size(); ++i)
-    q[i] = 1e-3 * std::sin(1.7 * i + 0.3) * (i < strip.u_size() ? 0.5 : 1.5);
+    q[i] = 1e-3 * std::sin(1.7 * i + 0.3) * (i < nu ? 0.5 : 1.5);
   ExactStrip::Vector f;
   ExactStrip::Matrix k;
   strip.internal_force(q, f, &k);
   EXPECT_NEAR((k - k.transpose()).norm(), 0.0, 1e-12 * k.norm());
   const double h = 1e-7;
-  double force_error = 0.0, tangent_error = 0.0;
+  ExactStrip::Vector gradient(q.size());
   for (int j = 0; j < q.size(); ++j)
   {
-    ExactStrip::Vector qp = q, qm = q, fp, fm;
+    ExactStrip::Vector qp = q, qm = q;
     qp[j] += h;
     qm[j] -= h;
-    force_error = std::max(
-        force_error,
-        std::abs((strip.energy(qp) - strip.energy(qm)) / (2 * h) - f[j]));
-    strip.internal_force(qp, fp, nullptr);
-    strip.internal_force(qm, fm, nullptr);
-    tangent_error
-        = std::max(tangent_error, ((fp - fm) / (2 * h) - k.col(j)).norm());
+    gradient[j] = (strip.energy(qp) - strip.energy(qm)) / (2 * h);
   }
-  EXPECT_LT(force_error, 1e-6 * f.lpNorm<Eigen::Infinity>());
-  EXPECT_LT(tangent_error, 1e-6 * k.norm());
+  EXPECT_LT((gradient - f).head(nu).norm(), 1e-7 * f.head(nu).norm());
+  EXPECT_LT((gradient - f).tail(q.size() - nu).norm(),
+            1e-7 * f.tail(q.size() - nu).norm());
+  auto force = [&](const ExactStrip::Vector& x)
+  {
+    ExactStrip::Vector r;
+    strip.internal_force(x, r, nullptr);
+    return r;
+  };
+  EXPECT_LT(block_difference(jacobian(force, q, h), k, nu), 1e-8);
 
   // the loads' derivatives: the end moment's (symmetric) and the
   // follower pressure's
@@ -90,18 +130,32 @@ TEST(StripExact, TangentIsTheEnergysHessian)
   };
   ExactStrip::Matrix t;
   residual(q, &t);
-  double load_error = 0.0;
-  for (int j = 0; j < q.size(); ++j)
+  EXPECT_LT(block_difference(jacobian([&](const ExactStrip::Vector& x)
+                                      { return residual(x, nullptr); },
+                                      q, h),
+                             t, nu),
+            1e-8);
+
+  // the mean force of a step q -> q1: the energy difference exactly, its
+  // derivative in q1, and the midpoint gradient as q1 -> q
+  ExactStrip::Vector q1 = q;
+  for (int i = 0; i < q.size(); ++i)
+    q1[i] += 4e-4 * std::cos(0.9 * i);
+  ExactStrip::Vector fm;
+  ExactStrip::Matrix km;
+  strip.mean_internal_force(q, q1, fm, &km);
+  const double du = strip.energy(q1) - strip.energy(q);
+  EXPECT_NEAR((q1 - q).dot(fm), du, 1e-12 * std::abs(du));
+  auto mean = [&](const ExactStrip::Vector& x)
   {
-    ExactStrip::Vector qp = q, qm = q;
-    qp[j] += h;
-    qm[j] -= h;
-    load_error = std::max(
-        load_error,
-        ((residual(qp, nullptr) - residual(qm, nullptr)) / (2 * h) - t.col(j))
-            .norm());
-  }
-  EXPECT_LT(load_error, 1e-6 * t.norm());
+    ExactStrip::Vector r;
+    strip.mean_internal_force(q, x, r, nullptr);
+    return r;
+  };
+  EXPECT_LT(block_difference(jacobian(mean, q1, h), km, nu), 1e-7);
+  ExactStrip::Vector f_same;
+  strip.mean_internal_force(q, q, f_same, nullptr);
+  EXPECT_LT((f_same - f).norm(), 1e-12 * f.norm());
 }
 
 // An end moment M bends the strip into a circle of radius D / M
@@ -290,4 +344,201 @@ TEST(StripExact, BadInputAndDivergenceAreNamed)
     EXPECT_NE(m.find("increment 1"), std::string::npos) << m;
     EXPECT_NE(m.find("residual"), std::string::npos) << m;
   }
+}
+
+namespace
+{
+/// The strip bent by a tip force P L^2 / D = k, the start of a free swing.
+ExactStrip::Vector bent_by_tip_force(ExactStrip& strip, double k)
+{
+  const auto& s = strip.section();
+  StripLoad load;
+  load.tip_force = {0.0, k * s.bending_stiffness / (s.length * s.length)};
+  return solve_static(strip, load, {.increments = 5}).q;
+}
+
+/// Period of the first bending mode of the strip's section [s].
+double first_period(const StripSection& s)
+{
+  const double b = 1.8751040687 / s.length;
+  return 2.0 * std::numbers::pi
+         / (b * b * std::sqrt(s.bending_stiffness / s.mass_per_length));
+}
+} // namespace
+
+// A large free swing of the undamped, unloaded strip (L/h = 100, released
+// from rest under a tip force PL^2/D = 5: the tip at z = 0.71 L, its
+// rotation 1.4 rad), five periods. The energy-conserving scheme keeps the
+// energy to its Newton tolerance at 50 steps a period. The trapezoidal
+// rule and generalised-alpha (f_int at the alpha level) have no such
+// property on a nonlinear system (Simo and Tarnow 1992; Kuhl and Crisfield
+// 1999): the unresolved axial modes (155 times the first bending
+// frequency) take energy until Newton fails, and that stop names the step
+// and the residual; at 400 steps a period they hold the energy to 1e-3.
+// Measured when written (largest |E/E0 - 1|): energy-conserving 2.9e-10
+// (50 steps a period), 3.6e-10 (100), 1.3e-10 (200), 4.1e-10 (400);
+// trapezoidal: stops at step 23 (50 a period, +8 %), 81 (100, +4.9 %),
+// 273 (200, +4.1 %), 3.2e-4 at 400; generalised-alpha 0.8: stops at step
+// 8 (50), 2.3e-2 (100), 1.4e-3 (200), 4.3e-4 (400).
+TEST(StripDynamics, LargeSwingKeepsItsEnergy)
+{
+  const auto sec = section(100.0);
+  ExactStrip strip(sec, 16);
+  const ExactStrip::Vector q0 = bent_by_tip_force(strip, 5.0);
+  const ExactStrip::Vector v0 = ExactStrip::Vector::Zero(strip.size());
+  const double T = first_period(sec);
+  struct Result
+  {
+    double worst = 0.0, rise = 0.0, lowest_tip = 1.0;
+    int newton = 0;
+    std::string stop;
+  };
+  auto swing = [&](StripScheme scheme, time::NewmarkParameters p, int per)
+  {
+    p.max_iterations = 30;
+    StripDynamics d(strip, scheme, p);
+    d.initialize(q0, v0);
+    const double e0 = d.energy();
+    double previous = e0;
+    Result r;
+    for (int i = 0; i < 5 * per; ++i)
+    {
+      try
+      {
+        r.newton = std::max(r.newton, d.step(T / per));
+      }
+      catch (const Divergence& e)
+      {
+        r.stop = e.what();
+        break;
+      }
+      const double e = d.energy();
+      r.worst = std::max(r.worst, std::abs(e / e0 - 1.0));
+      r.rise = std::max(r.rise, (e - previous) / e0);
+      previous = e;
+      r.lowest_tip = std::min(r.lowest_tip, strip.position(d.q(), sec.length)[1]
+                                                / sec.length);
+    }
+    std::printf("%d steps a period: largest |E/E0 - 1| %.3e, largest rise "
+                "a step %.3e, lowest tip z/L %.4f, Newton <= %d%s%s\n",
+                per, r.worst, r.rise, r.lowest_tip, r.newton,
+                r.stop.empty() ? "" : "; stopped: ", r.stop.c_str());
+    return r;
+  };
+  const auto alpha = time::NewmarkParameters::generalized_alpha(0.8);
+  std::printf("energy-conserving\n");
+  const Result ec = swing(StripScheme::energy_conserving, {}, 50);
+  EXPECT_TRUE(ec.stop.empty()) << ec.stop;
+  EXPECT_LT(ec.worst, 1e-8);
+  // the swing passes the straight state to the mirror of its start
+  EXPECT_LT(ec.lowest_tip, -0.7);
+  for (const auto& [name, p] :
+       {std::pair{"trapezoidal", time::NewmarkParameters{}},
+        std::pair{"generalised-alpha 0.8", alpha}})
+  {
+    std::printf("%s\n", name);
+    const Result coarse = swing(StripScheme::newmark, p, 50);
+    if (!coarse.stop.empty())
+    {
+      EXPECT_NE(coarse.stop.find("step"), std::string::npos) << coarse.stop;
+      EXPECT_NE(coarse.stop.find("residual"), std::string::npos) << coarse.stop;
+    }
+    const Result fine = swing(StripScheme::newmark, p, 400);
+    EXPECT_TRUE(fine.stop.empty()) << name << ": " << fine.stop;
+    EXPECT_LT(fine.worst, 1e-3) << name;
+  }
+}
+
+// Second order in time: the straight strip struck in its first mode (the
+// tip's speed 0.5 L omega_1: a swing to about 0.45 L, smooth, with no
+// step in the axial force to ring the axial modes), the tip at t = T_1
+// against 8 times the finest step; the energy-conserving scheme at 40 ..
+// 320 steps a period, the trapezoidal rule likewise.
+TEST(StripDynamics, SecondOrderInTime)
+{
+  const auto sec = section(100.0);
+  ExactStrip strip(sec, 8);
+  const double T = first_period(sec), L = sec.length;
+  ExactStrip::Vector f;
+  ExactStrip::Matrix k;
+  const ExactStrip::Vector zero = ExactStrip::Vector::Zero(strip.size());
+  strip.internal_force(zero, f, &k);
+  const int nu = strip.u_size(), nw = strip.size() - nu;
+  Eigen::GeneralizedSelfAdjointEigenSolver<ExactStrip::Matrix> modes(
+      k.block(nu, nu, nw, nw), strip.mass().block(nu, nu, nw, nw));
+  ExactStrip::Vector v0 = zero;
+  v0.tail(nw) = modes.eigenvectors().col(0);
+  v0 *= 0.5 * L * 2.0 * std::numbers::pi / T
+        / std::abs(strip.position(v0, L)[1]);
+  for (const auto scheme :
+       {StripScheme::energy_conserving, StripScheme::newmark})
+  {
+    auto tip = [&](int steps)
+    {
+      time::NewmarkParameters p;
+      p.max_iterations = 30;
+      StripDynamics d(strip, scheme, p);
+      d.initialize(zero, v0);
+      for (int i = 0; i < steps; ++i)
+        d.step(T / steps);
+      return strip.position(d.q(), L);
+    };
+    const auto reference = tip(8 * 320);
+    test::ConvergenceTable table(
+        scheme == StripScheme::newmark
+            ? "trapezoidal: |tip - tip_ref| / L"
+            : "energy-conserving: |tip - tip_ref| / L");
+    for (const int steps : {40, 80, 160, 320})
+      table.add(steps, distance(tip(steps), reference) / L);
+    table.print();
+    EXPECT_NEAR(table.fitted_order(), 2.0, 0.3);
+  }
+}
+
+// Small amplitudes: released from a photo-bent shape of tip slope 1e-3,
+// the strip's tip history equals the linear spline plate's (nu = 0, the
+// same D and rho h, the same Newmark steps) to the linearisation error,
+// a relative O(slope^2).
+TEST(StripDynamics, SmallAmplitudeIsTheLinearPlates)
+{
+  const auto sec = section(100.0);
+  const double L = sec.length, slope = 1e-3;
+  ExactStrip strip(sec, 16);
+  StripLoad photo;
+  photo.spontaneous = {0.0, slope / L};
+  const ExactStrip::Vector q0 = solve_static(strip, photo).q;
+  strip.set_spontaneous({});
+
+  const double h = 1e-5, width = 1e-3;
+  const PlateGeometry g{L,
+                        width,
+                        h,
+                        sec.mass_per_length / h,
+                        12.0 * sec.bending_stiffness / (h * h * h),
+                        0.0,
+                        0.0};
+  SplinePlate plate(g, {16, 1});
+  auto f = plate.create_vector();
+  plate.photo_moment_load({-slope / L * sec.bending_stiffness, 0.0, 0.0}, f);
+  auto u0 = test::solve_static(plate, f.get());
+  auto zero = plate.create_vector();
+  time::Newmark linear(plate.mass(), nullptr, plate.stiffness());
+  linear.initialize(u0.vec(), zero.get(), zero.get());
+
+  StripDynamics exact(strip, StripScheme::newmark);
+  exact.initialize(q0, ExactStrip::Vector::Zero(strip.size()));
+  const double dt = first_period(sec) / 40.0;
+  const double amplitude = 0.5 * slope * L;
+  double worst = 0.0;
+  for (int i = 0; i < 120; ++i)
+  {
+    linear.step(dt, zero.get());
+    exact.step(dt);
+    worst = std::max(worst,
+                     std::abs(strip.position(exact.q(), L)[1]
+                              - plate.evaluate(linear.u(), {L, 0.5 * width})));
+  }
+  std::printf("small swing: largest tip difference %.3e of the amplitude\n",
+              worst / amplitude);
+  EXPECT_LT(worst, 10.0 * slope * slope * amplitude);
 }

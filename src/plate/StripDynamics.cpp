@@ -1,0 +1,197 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#include "plate/StripDynamics.h"
+#include "common/error.h"
+
+#include <cmath>
+
+namespace lcefsi::plate
+{
+namespace
+{
+double infinity_norm(const Eigen::VectorXd& v)
+{
+  return v.size() ? v.lpNorm<Eigen::Infinity>() : 0.0;
+}
+} // namespace
+
+StripDynamics::StripDynamics(const ExactStrip& strip, StripScheme scheme,
+                             time::NewmarkParameters p)
+    : _strip(strip), _scheme(scheme), _p(p), _mass_lu(strip.mass())
+{
+  time::validate(p);
+  const Vector zero = Vector::Zero(strip.size());
+  _q = _v = _a = _qn = _vn = _an = zero;
+}
+
+void StripDynamics::initialize(const Vector& q0, const Vector& v0,
+                               const StripExternalForce& load)
+{
+  LCEFSI_CHECK(q0.size() == _strip.size() && v0.size() == _strip.size(),
+               "strip dynamics: initial state of {} and {} values for {} "
+               "unknowns",
+               q0.size(), v0.size(), _strip.size());
+  Vector fi, fe = Vector::Zero(_strip.size());
+  _strip.internal_force(q0, fi, nullptr);
+  if (load)
+    load(q0, fe, nullptr);
+  _qn = _q = q0;
+  _vn = _v = v0;
+  _an = _a = _mass_lu.solve(fe - fi);
+  _pending = false;
+  _steps = 0;
+}
+
+int StripDynamics::solve_step(double dt, const StripExternalForce& load)
+{
+  LCEFSI_CHECK(dt > 0.0 && std::isfinite(dt),
+               "strip dynamics: time step {} s; allowed: > 0", dt);
+  const auto& m = _strip.mass();
+  const int n = _strip.size();
+  const double beta = _p.beta, gamma = _p.gamma, am = _p.alpha_m,
+               af = _p.alpha_f;
+  const bool ec = _scheme == StripScheme::energy_conserving;
+  // the predictor: constant velocity (the acceleration's predictor would
+  // carry the unresolved axial modes' accelerations into the guess)
+  Vector q1 = _qn + dt * _vn;
+  Vector fi, fe, size, r, qb, v1, a1, ab;
+  ExactStrip::Matrix k, kl;
+  auto levels = [&]
+  {
+    if (ec)
+    {
+      v1 = 2.0 / dt * (q1 - _qn) - _vn;
+      a1 = (v1 - _vn) / dt;
+      ab = a1;
+      qb = 0.5 * (_qn + q1);
+    }
+    else
+    {
+      a1 = (q1 - _qn - dt * _vn) / (beta * dt * dt) - (0.5 / beta - 1.0) * _an;
+      v1 = _vn + dt * ((1.0 - gamma) * _an + gamma * a1);
+      ab = (1.0 - am) * a1 + am * _an;
+      qb = (1.0 - af) * q1 + af * _qn;
+    }
+  };
+  // R = M a_b + f_int - f_ext at the balance level and dR/dq1 at q1
+  const double c = ec ? 2.0 / (dt * dt) : (1.0 - am) / (beta * dt * dt);
+  auto evaluate = [&](bool with_tangent)
+  {
+    levels();
+    ExactStrip::Matrix* kp = with_tangent ? &k : nullptr;
+    if (ec)
+      _strip.mean_internal_force(_qn, q1, fi, kp, &size);
+    else
+    {
+      _strip.internal_force(qb, fi, kp, &size);
+      if (kp)
+        k *= 1.0 - af;
+    }
+    fe = Vector::Zero(n);
+    if (load)
+    {
+      if (kp)
+        kl = ExactStrip::Matrix::Zero(n, n);
+      load(qb, fe, kp ? &kl : nullptr);
+      if (kp)
+        k += (ec ? 0.5 : 1.0 - af) * kl;
+    }
+    if (kp)
+      k += c * m;
+    const Vector inertia = m * ab;
+    r = inertia + fi - fe;
+    const double scale
+        = infinity_norm(inertia) + infinity_norm(size) + infinity_norm(fe);
+    return scale > 0.0 ? infinity_norm(r) / scale : 0.0;
+  };
+  _last_residual = evaluate(true);
+  for (int it = 0;; ++it)
+  {
+    if (!std::isfinite(_last_residual))
+      throw Divergence(fmt::format(
+          "strip dynamics: step {} (dt = {:.3e} s), Newton iteration {}: "
+          "the residual is not finite",
+          _steps + 1, dt, it));
+    if (_last_residual <= _p.rtol || infinity_norm(r) == 0.0)
+    {
+      _q = q1;
+      _v = v1;
+      _a = a1;
+      _pending = true;
+      return it;
+    }
+    if (it >= _p.max_iterations)
+      throw Divergence(fmt::format(
+          "strip dynamics: step {} (dt = {:.3e} s) did not converge in {} "
+          "Newton iterations: residual {:.3e} (backward error; tolerance "
+          "{:.1e}); take a smaller step",
+          _steps + 1, dt, _p.max_iterations, _last_residual, _p.rtol));
+    // Newton's direction, then backtracking on |R| (halving up to 2^-6):
+    // a full step can leave the region where the large rotation's
+    // linearisation holds
+    const Vector delta = k.partialPivLu().solve(r);
+    const Vector start = q1;
+    const double r0 = r.norm();
+    double t = 1.0;
+    // near the answer Newton's full step is kept (round-off decides there)
+    for (int halving = _last_residual < 1e-6 ? 6 : 0;; ++halving)
+    {
+      q1 = start - t * delta;
+      _last_residual = evaluate(false);
+      if (!(r.norm() > (1.0 - 1e-4 * t) * r0) || halving == 6)
+        break;
+      t *= 0.5;
+    }
+    _last_residual = evaluate(true);
+  }
+}
+
+void StripDynamics::accept_step()
+{
+  LCEFSI_CHECK(_pending, "strip dynamics: no step to accept");
+  _qn = _q;
+  _vn = _v;
+  _an = _a;
+  _pending = false;
+  ++_steps;
+}
+
+void StripDynamics::reject_step()
+{
+  _q = _qn;
+  _v = _vn;
+  _a = _an;
+  _pending = false;
+}
+
+int StripDynamics::step(double dt, const StripExternalForce& load)
+{
+  const int it = solve_step(dt, load);
+  accept_step();
+  return it;
+}
+
+StripState StripDynamics::save() const
+{
+  LCEFSI_CHECK(!_pending, "strip dynamics: save() with a trial pending");
+  return {_qn, _vn, _an, _steps};
+}
+
+void StripDynamics::restore(const StripState& s)
+{
+  LCEFSI_CHECK(s.q.size() == _strip.size(),
+               "strip dynamics: a saved state of {} unknowns for {}",
+               s.q.size(), _strip.size());
+  _q = _qn = s.q;
+  _v = _vn = s.v;
+  _a = _an = s.a;
+  _steps = s.steps;
+  _pending = false;
+}
+
+double StripDynamics::energy() const
+{
+  return 0.5 * _v.dot(_strip.mass() * _v) + _strip.energy(_q);
+}
+
+} // namespace lcefsi::plate
