@@ -50,16 +50,17 @@ namespace lcefsi::driver
 template <class Archive>
 void serialize(Archive& ar, Probes& p)
 {
-  ar(p.time, p.tip_displacement, p.tip_velocity, p.light, p.photo_moment_x,
-     p.photo_work);
+  ar(p.time, p.tip_displacement, p.tip_velocity, p.tip_x_displacement, p.light,
+     p.photo_moment_x, p.photo_work);
 }
 
 template <class Archive>
 void serialize(Archive& ar, RunResult& r)
 {
-  ar(r.modes_hz, r.light_frequency_hz, r.tip_static_m, r.damping_ratio_mode1,
-     r.not_computed, r.steps, r.newton_iterations_max, r.newton_residual_max,
-     r.plate_unknowns, r.probes, r.max_slope_rad, r.max_surface_strain);
+  ar(r.modes_hz, r.light_frequency_hz, r.tip_static_m, r.tip_static_position_m,
+     r.damping_ratio_mode1, r.not_computed, r.steps, r.newton_iterations_max,
+     r.newton_residual_max, r.plate_unknowns, r.probes, r.max_slope_rad,
+     r.max_surface_strain);
 }
 
 template <class Archive>

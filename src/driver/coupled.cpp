@@ -629,6 +629,10 @@ CoupledRunResult run_coupled(const Scene& s,
   // the grid, between them the interface map
   FluidSetup setup = fluid_setup(s);
   FilmParticipant film(s, res.film);
+  // the linear plate (check refuses the nonlinear film with a fluid; auto
+  // says why it chose the plate)
+  res.film.kinematics_reason = scene::kinematics_choice(s).reason;
+  log::info("film: {}", res.film.kinematics_reason);
   const FilmOnGrid on_grid(s, setup, film.plate());
   const coupling::InterfaceMap map(film.plate(), on_grid.surface, setup.nodes);
   res.interface_nodes = map.nodes();

@@ -5,8 +5,11 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/petsc.h"
+#include "photo/photostrain.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 namespace lcefsi::driver
 {
@@ -103,6 +106,7 @@ FilmParticipant::FilmParticipant(const Scene& s, RunResult& r)
   _light = light_schedule(s, _light_frequency_hz);
   if (_lit)
     _r.tip_static_m = static_tip(*_plate, _f_photo.vec(), _tip);
+  _r.tip_static_position_m = {_tip[0], _tip[1], _r.tip_static_m};
   _r.wall_time_s["assembly"] = assembly.seconds();
   _r.wall_time_s["modes"] = modes.seconds();
 
@@ -187,8 +191,175 @@ void FilmParticipant::record(double t)
   pr.time.push_back(t);
   pr.tip_displacement.push_back((*_at_tip)(u()));
   pr.tip_velocity.push_back((*_at_tip)(v()));
+  pr.tip_x_displacement.push_back(0.0); // no in-plane motion
   pr.light.push_back(light_at(t));
   pr.photo_moment_x.push_back(light_at(t) * _moment[0]);
+  pr.photo_work.push_back(_photo_work);
+}
+
+//---------------------------------------------------------------------------
+namespace
+{
+/// The strip section of a narrow film (plane stress), per unit width
+plate::StripSection strip_section(const Scene& s)
+{
+  const auto& f = s.film;
+  return {f.length, f.youngs_modulus * std::pow(f.thickness, 3) / 12.0,
+          f.youngs_modulus * f.thickness, f.density * f.thickness};
+}
+
+/// The free film's spontaneous stretch and curvature along x under full
+/// light: eps = (N_xx - nu N_yy) / (E h), kappa = -12 (M_xx - nu M_yy) /
+/// (E h^3) (photo::free_curvature_x), zero unlit
+plate::SpontaneousStrain full_light_strain(const Scene& s)
+{
+  if (!s.effects.light)
+    return {};
+  const auto& f = s.film;
+  const photo::Material m{f.youngs_modulus, f.poisson_ratio};
+  const auto r = photo::resultants(
+      m,
+      photo::profile_moments(f.thickness, s.light.absorption_depth,
+                             s.light.surface_strain),
+      s.light.polarization_angle);
+  return {(r.force[0] - f.poisson_ratio * r.force[1])
+              / (f.youngs_modulus * f.thickness),
+          photo::free_curvature_x(m, f.thickness, r.moment)};
+}
+} // namespace
+
+StripParticipant::StripParticipant(const Scene& s, RunResult& r)
+    : _r(r), _width(s.film.width), _thickness(s.film.thickness),
+      _damping(s.effects.structural_damping ? s.film.damping : 0.0),
+      _strip(strip_section(s), s.plate.elements[0]),
+      _full(full_light_strain(s)), _lit(s.effects.light)
+{
+  Timer assembly, modes;
+  assembly.start();
+  _r.plate_unknowns = _strip.size();
+  assembly.stop();
+  // the modes of the straight strip (its tangent there is the linear
+  // plate's)
+  modes.start();
+  {
+    plate::ExactStrip::Vector f;
+    plate::ExactStrip::Matrix k;
+    _strip.internal_force(plate::ExactStrip::Vector::Zero(_strip.size()), f,
+                          &k);
+    Eigen::GeneralizedSelfAdjointEigenSolver<plate::ExactStrip::Matrix> e(
+        k, _strip.mass(), Eigen::EigenvaluesOnly);
+    for (int i = 0; i < std::min<int>(s.plate.modes, _strip.size()); ++i)
+      _r.modes_hz.push_back(std::sqrt(std::max(e.eigenvalues()[i], 0.0))
+                            / (2.0 * std::numbers::pi));
+  }
+  modes.stop();
+  const double omega1 = 2.0 * std::numbers::pi * _r.modes_hz.at(0);
+  _r.damping_ratio_mode1 = 0.5 * _damping * omega1;
+  _r.light_frequency_hz = s.light.frequency.value_or(_r.modes_hz[0]);
+  _light = light_schedule(s, _r.light_frequency_hz);
+  // the static film under full light (load increments of at most 0.5 rad)
+  const double L = s.film.length;
+  _r.tip_static_position_m = {L, 0.5 * _width, 0.0};
+  if (_lit)
+  {
+    plate::StripLoad load;
+    load.spontaneous = _full;
+    const int increments
+        = 1 + static_cast<int>(std::abs(_full.curvature) * L / 0.5);
+    const auto st
+        = plate::solve_static(_strip, load, {.increments = increments});
+    const auto tip = _strip.position(st.q, L);
+    _r.tip_static_m = tip[1];
+    _r.tip_static_position_m = {tip[0], 0.5 * _width, tip[1]};
+  }
+  _r.wall_time_s["assembly"] = assembly.seconds();
+  _r.wall_time_s["modes"] = modes.seconds();
+
+  time::NewmarkParameters p = newmark_parameters(s);
+  const bool trapezoidal = s.time.scheme == scene::TimeScheme::Newmark
+                           && p.beta == 0.25 && p.gamma == 0.5;
+  p.max_iterations = 30;
+  _integrator = std::make_unique<plate::StripDynamics>(
+      _strip,
+      trapezoidal ? plate::StripScheme::energy_conserving
+                  : plate::StripScheme::newmark,
+      p);
+  _integrator->set_damping(_damping);
+  const double s0 = light_at(0.0);
+  _strip.set_spontaneous({s0 * _full.stretch, s0 * _full.curvature});
+  const plate::ExactStrip::Vector zero
+      = plate::ExactStrip::Vector::Zero(_strip.size());
+  _integrator->initialize(zero, zero);
+  _q_accepted = zero;
+}
+
+double StripParticipant::light_at(double t) const
+{
+  return _lit ? _light.value(t) : 0.0;
+}
+
+int StripParticipant::solve_step(double t, double dt, std::nullptr_t)
+{
+  // the light's trapezoid over the step: the photo work's (and, with the
+  // energy-conserving scheme, the exact balance's) factor
+  const double f = 0.5 * (light_at(t - dt) + light_at(t));
+  _strip.set_spontaneous({f * _full.stretch, f * _full.curvature});
+  const int it = _integrator->solve_step(dt);
+  _r.newton_iterations_max = std::max(_r.newton_iterations_max, it);
+  _r.newton_residual_max
+      = std::max(_r.newton_residual_max, _integrator->last_residual());
+  return it;
+}
+
+void StripParticipant::accept_step(double t, double dt)
+{
+  const plate::ExactStrip::Vector q0 = _q_accepted;
+  _integrator->accept_step();
+  _q_accepted = _integrator->q();
+  const auto& q1 = _integrator->q();
+  // per unit width times the width: the whole film's, as the plate's
+  _photo_work += _width * 0.5 * (light_at(t - dt) + light_at(t))
+                 * (_strip.photo_potential(q1, _full)
+                    - _strip.photo_potential(q0, _full));
+  if (_damping > 0.0)
+  {
+    plate::ExactStrip::Vector fd;
+    const plate::ExactStrip::Vector du = q1 - q0;
+    _strip.viscous_force(0.5 * (q0 + q1), du / dt, _damping, fd, nullptr);
+    _dissipation += _width * du.dot(fd);
+  }
+  const auto range = _strip.largest_rotation_and_strain(q1, _thickness);
+  _r.max_slope_rad = std::max(_r.max_slope_rad, range[0]);
+  _r.max_surface_strain = std::max(_r.max_surface_strain, range[1]);
+}
+
+double StripParticipant::energy() const
+{
+  // the elastic energy without the spontaneous strains (their work is the
+  // photo work)
+  plate::ExactStrip& strip = const_cast<plate::ExactStrip&>(_strip);
+  const plate::SpontaneousStrain e = strip.spontaneous();
+  strip.set_spontaneous({});
+  const double u = strip.energy(_integrator->q());
+  strip.set_spontaneous(e);
+  const auto& v = _integrator->v();
+  return _width * (0.5 * v.dot(_strip.mass() * v) + u);
+}
+
+void StripParticipant::record(double t)
+{
+  const double L = _strip.section().length;
+  const auto tip = _strip.position(_integrator->q(), L);
+  // the tip's velocity: r(L) is linear in q
+  const auto v_end = _strip.position(_integrator->v(), L);
+  Probes& pr = _r.probes;
+  pr.time.push_back(t);
+  pr.tip_displacement.push_back(tip[1]);
+  pr.tip_velocity.push_back(v_end[1]);
+  pr.tip_x_displacement.push_back(tip[0] - L);
+  pr.light.push_back(light_at(t));
+  pr.photo_moment_x.push_back(-light_at(t) * _strip.section().bending_stiffness
+                              * _full.curvature);
   pr.photo_work.push_back(_photo_work);
 }
 

@@ -4,6 +4,7 @@
 
 #include "coupling/InterfaceMap.h"
 #include "driver/shared.h"
+#include "plate/StripDynamics.h"
 #include "plate/modes.h"
 
 #include <memory>
@@ -156,6 +157,71 @@ private:
   double _photo_work = 0.0, _dissipation = 0.0;
   /// f_ph . u of the accepted level
   double _photo_dot = 0.0;
+};
+
+/// @brief The geometrically exact film of a scene in vacuum
+/// (film.kinematics resolved to nonlinear): the strip (plate::ExactStrip,
+/// the section of a narrow film, plane stress: E h^3 / 12 and E h per unit
+/// width, plate.elements[0] intervals) lit by the spontaneous stretch and
+/// curvature of the free film's photostrain times the light's factor, from
+/// rest; its integrator the energy-conserving scheme for time.scheme =
+/// "newmark" at beta = 1/4, gamma = 1/2 (the trapezoidal rule gains energy
+/// on the strip), Newmark's other weights or generalised-alpha as asked.
+/// Its probes, energies and checkpoints as FilmParticipant's.
+class StripParticipant
+{
+public:
+  /// @note Collective (every rank holds the whole strip)
+  StripParticipant(const Scene& scene, RunResult& r);
+  StripParticipant(const StripParticipant&) = delete;
+  StripParticipant& operator=(const StripParticipant&) = delete;
+
+  const photo::LightSchedule& light() const { return _light; }
+  double light_at(double t) const;
+  const plate::ExactStrip& strip() const { return _strip; }
+
+  /// @brief Solve the step ending at t from the accepted level under the
+  /// light's mean factor over the step
+  /// @return Newton iterations
+  int solve_step(double t, double dt, std::nullptr_t = nullptr);
+  /// @brief Keep the last solved step: its photo work, dissipation, the
+  /// film's largest rotation and strain
+  void accept_step(double t, double dt);
+  void reject_step() { _integrator->reject_step(); }
+  double last_residual() const { return _integrator->last_residual(); }
+  /// @return Kinetic plus elastic strain energy of the current level [J]
+  /// (the strip's per unit width times the film's width)
+  double energy() const;
+  /// @brief Record the probes at time t
+  void record(double t);
+
+  template <class Archive>
+  void state(Archive& ar)
+  {
+    constexpr bool reading = std::decay_t<Archive>::reading;
+    plate::StripState st;
+    if constexpr (!reading)
+      st = _integrator->save();
+    ar(st.q, st.v, st.a, st.steps, _photo_work, _dissipation);
+    if constexpr (reading)
+    {
+      _integrator->restore(st);
+      _q_accepted = st.q;
+    }
+  }
+
+private:
+  RunResult& _r;
+  double _width, _thickness, _damping;
+  plate::ExactStrip _strip;
+  plate::SpontaneousStrain _full;
+  photo::LightSchedule _light;
+  bool _lit = false;
+  std::unique_ptr<plate::StripDynamics> _integrator;
+  /// the accepted level's displacement (the photo work's and the
+  /// dissipation's start)
+  plate::ExactStrip::Vector _q_accepted;
+  double _photo_work = 0.0, _dissipation = 0.0;
 };
 
 /// @brief The fluid of a scene on its grid: the solver, the grid's mover

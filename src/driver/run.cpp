@@ -940,17 +940,15 @@ void film_statistics(const Scene& s, const photo::LightSchedule& light,
       = (work_at(t_end) - work_at(t0)) / std::round((t_end - t0) / period);
 }
 
-RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
+namespace
 {
-  LCEFSI_CHECK(s.effects.structure && !s.effects.fluid,
-               "{}: this version runs films in vacuum only "
-               "(effects.structure = true, effects.fluid = false)",
-               s.file.string());
-  RunResult r;
-  Timer total, t_time;
-  total.start();
-  // the film from rest under its light
-  FilmParticipant film(s, r);
+/// The film run's time loop on either film (FilmParticipant, the linear
+/// plate; StripParticipant, the geometrically exact strip)
+template <class Film>
+void run_film(const Scene& s, const checkpoint::Control* checkpoints,
+              Film& film, RunResult& r)
+{
+  Timer t_time;
   t_time.start();
   const double dt = s.time.dt;
   const long n_steps
@@ -979,10 +977,36 @@ RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
   }
   r.steps = static_cast<long>(r.probes.time.size()) - 1;
   t_time.stop();
-
   film_statistics(s, film.light(), r.probes, r);
-  total.stop();
   r.wall_time_s["time_integration"] = t_time.seconds();
+}
+} // namespace
+
+RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
+{
+  LCEFSI_CHECK(s.effects.structure && !s.effects.fluid,
+               "{}: this version runs films in vacuum only "
+               "(effects.structure = true, effects.fluid = false)",
+               s.file.string());
+  RunResult r;
+  Timer total;
+  total.start();
+  const scene::KinematicsChoice kc = scene::kinematics_choice(s);
+  log::info("film: {}", kc.reason);
+  // the film from rest under its light
+  if (kc.nonlinear)
+  {
+    StripParticipant film(s, r);
+    run_film(s, checkpoints, film, r);
+  }
+  else
+  {
+    FilmParticipant film(s, r);
+    run_film(s, checkpoints, film, r);
+  }
+  r.nonlinear = kc.nonlinear;
+  r.kinematics_reason = kc.reason;
+  total.stop();
   r.wall_time_s["total"] = total.seconds();
   return r;
 }

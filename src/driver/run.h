@@ -38,9 +38,11 @@ struct Probes
   std::vector<double> time;             ///< [s]
   std::vector<double> tip_displacement; ///< w [m]
   std::vector<double> tip_velocity;     ///< dw/dt [m/s]
-  std::vector<double> light;            ///< relative intensity [-]
-  std::vector<double> photo_moment_x;   ///< M_ph,xx [N]
-  std::vector<double> photo_work;       ///< cumulative photo work [J]
+  /// in-plane displacement of the tip along x [m] (0 for the linear plate)
+  std::vector<double> tip_x_displacement;
+  std::vector<double> light;          ///< relative intensity [-]
+  std::vector<double> photo_moment_x; ///< M_ph,xx [N]
+  std::vector<double> photo_work;     ///< cumulative photo work [J]
 };
 
 /// Headline numbers and cost of a run (results.json).
@@ -65,6 +67,12 @@ struct RunResult
   double tip_mean_m = 0.0;
   /// Tip displacement of the static film under full light [m]
   double tip_static_m = 0.0;
+  /// Position (x, y, z) [m] of the tip's centre of the static film under
+  /// full light (the linear plate's: (L, W/2, tip_static_m))
+  std::array<double, 3> tip_static_position_m{};
+  /// Which film ran and why (scene::kinematics_choice)
+  bool nonlinear = false;
+  std::string kinematics_reason;
   /// The linear plate's range over the run (LinearRange): the film's
   /// largest slope |dw/dx| [rad] and bending strain at its surfaces [-]
   double max_slope_rad = 0.0, max_surface_strain = 0.0;

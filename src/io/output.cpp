@@ -72,9 +72,10 @@ void write_probes(const std::filesystem::path& dir, const driver::Probes& p)
   auto csv = fmt::output_file((dir / "probes.csv").string());
   csv.print("{}\n", probes_header);
   for (std::size_t i = 0; i < p.time.size(); ++i)
-    csv.print("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", p.time[i],
+    csv.print("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", p.time[i],
               p.tip_displacement[i], p.tip_velocity[i], p.light[i],
-              p.photo_moment_x[i], p.photo_work[i]);
+              p.photo_moment_x[i], p.photo_work[i],
+              i < p.tip_x_displacement.size() ? p.tip_x_displacement[i] : 0.0);
 }
 
 /// The statistics of every named wall over the analysis window
@@ -359,6 +360,9 @@ std::string results_json(const scene::Scene& s, const driver::RunResult& r)
   j["tip_half_swing_m"] = r.tip_half_swing_m;
   j["tip_mean_m"] = r.tip_mean_m;
   j["tip_static_m"] = r.tip_static_m;
+  j["tip_static_position_m"] = r.tip_static_position_m;
+  j["film_kinematics"] = {{"model", r.nonlinear ? "nonlinear" : "linear"},
+                          {"reason", r.kinematics_reason}};
   j["max_slope_rad"] = r.max_slope_rad;
   j["max_surface_strain"] = r.max_surface_strain;
   j["period_s"] = optional(r.period_s);

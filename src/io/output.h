@@ -68,6 +68,6 @@ void prepare_output(const std::filesystem::path& dir, const std::string& label,
 /// Column header of probes.csv
 inline constexpr const char* probes_header
     = "time_s,tip_displacement_m,tip_velocity_m_s,light_intensity,"
-      "photo_moment_x_n,photo_work_j";
+      "photo_moment_x_n,photo_work_j,tip_x_displacement_m";
 
 } // namespace lcefsi::io

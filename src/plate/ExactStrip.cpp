@@ -382,6 +382,83 @@ void ExactStrip::mean_internal_force(const Vector& q0, const Vector& q1,
       });
 }
 
+void ExactStrip::viscous_force(const Vector& q, const Vector& v, double c,
+                               Vector& f, Matrix* tangent) const
+{
+  f = Vector::Zero(size());
+  if (tangent)
+    *tangent = Matrix::Zero(size(), size());
+  const double A = _section.axial_stiffness, D = _section.bending_stiffness;
+  for_each_point(
+      [&](const Point& p, double weight)
+      {
+        const auto k = kinematics(local(p, q, _nu), false);
+        Eigen::Matrix<double, 4, 8> b;
+        std::array<int, 8> global;
+        gather(p, b, global);
+        const int nl = p.nu + p.nw;
+        Eigen::Matrix<double, 8, 1> vl = Eigen::Matrix<double, 8, 1>::Zero();
+        for (int i = 0; i < nl; ++i)
+          vl[i] = v[global[i]];
+        // the strain rates and the viscous resultants
+        const Eigen::Vector4d gdot = b * vl;
+        const double n = c * A * k.d_stretch.dot(gdot);
+        const double m = c * D * k.d_curvature.dot(gdot);
+        const Eigen::Matrix<double, 8, 1> fl
+            = weight * b.transpose() * (n * k.d_stretch + m * k.d_curvature);
+        for (int i = 0; i < nl; ++i)
+          f[global[i]] += fl[i];
+        if (!tangent)
+          return;
+        const Eigen::Matrix4d km
+            = c
+              * (A * k.d_stretch * k.d_stretch.transpose()
+                 + D * k.d_curvature * k.d_curvature.transpose());
+        const Eigen::Matrix<double, 8, 8> kl = weight * b.transpose() * km * b;
+        for (int i = 0; i < nl; ++i)
+          for (int j = 0; j < nl; ++j)
+            (*tangent)(global[i], global[j]) += kl(i, j);
+      });
+}
+
+double ExactStrip::photo_potential(const Vector& q, SpontaneousStrain e) const
+{
+  double phi = 0.0;
+  const double A = _section.axial_stiffness, D = _section.bending_stiffness;
+  for_each_point(
+      [&](const Point& p, double weight)
+      {
+        const auto k = kinematics(local(p, q, _nu), false);
+        phi += weight
+               * (A * e.stretch * k.stretch + D * e.curvature * k.curvature);
+      });
+  return phi;
+}
+
+std::array<double, 2>
+ExactStrip::largest_rotation_and_strain(const Vector& q, double thickness) const
+{
+  // the rotation from the clamp by the curvature's quadrature, unwrapped
+  // as rotation() does, at every Gauss point
+  std::array<double, 2> r{0.0, 0.0};
+  double integral = 0.0;
+  const double two_pi = 2.0 * std::numbers::pi;
+  for_each_point(
+      [&](const Point& p, double weight)
+      {
+        const Eigen::Vector4d g = local(p, q, _nu);
+        const auto k = kinematics(g, false);
+        integral += weight * k.curvature;
+        const double principal = std::atan2(g[1], 1.0 + g[0]);
+        const double theta
+            = principal + two_pi * std::round((integral - principal) / two_pi);
+        r[0] = std::max(r[0], std::abs(theta));
+        r[1] = std::max(r[1], std::abs(k.stretch)
+                                  + 0.5 * thickness * std::abs(k.curvature));
+      });
+  return r;
+}
+
 std::array<double, 2> ExactStrip::position(const Vector& q, double s) const
 {
   const Point p = point(s);

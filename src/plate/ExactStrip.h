@@ -118,6 +118,27 @@ public:
   void mean_internal_force(const Vector& q0, const Vector& q1, Vector& f,
                            Matrix* tangent, Vector* magnitude = nullptr) const;
 
+  /// @brief Kelvin-Voigt viscous force of the strain rates at the state
+  /// (q, v): the resultants c A d(eps)/dt and c D d(kappa)/dt, so f =
+  /// c K_m(q) v with K_m = int B^T (A deps deps^T + D dkappa dkappa^T) B
+  /// (the material part of the tangent; at the straight state the linear
+  /// plate's damping c K). Rigid motions are not damped.
+  /// @param[out] tangent If not null: c K_m(q) (the derivative in v; the
+  ///             one in q is left out of Newton's tangent)
+  void viscous_force(const Vector& q, const Vector& v, double c, Vector& f,
+                     Matrix* tangent) const;
+
+  /// @return int (A e_0 eps(q) + D k_0 kappa(q)) ds [J per unit width]
+  /// for the spontaneous strains e: its change over a step is the work the
+  /// photostrain does on the strip at constant light (the linear plate's
+  /// f_ph . du)
+  double photo_potential(const Vector& q, SpontaneousStrain e) const;
+
+  /// @return The largest |rotation| [rad] and the largest surface strain
+  /// |eps| + |kappa| h / 2 [-] (h the thickness given) over the Gauss points
+  std::array<double, 2> largest_rotation_and_strain(const Vector& q,
+                                                    double thickness) const;
+
   /// @return Mass matrix [kg per unit width], constant
   const Matrix& mass() const { return _mass; }
 

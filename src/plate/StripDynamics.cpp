@@ -31,8 +31,13 @@ void StripDynamics::initialize(const Vector& q0, const Vector& v0,
                "strip dynamics: initial state of {} and {} values for {} "
                "unknowns",
                q0.size(), v0.size(), _strip.size());
-  Vector fi, fe = Vector::Zero(_strip.size());
+  Vector fi, fd, fe = Vector::Zero(_strip.size());
   _strip.internal_force(q0, fi, nullptr);
+  if (_damping > 0.0)
+  {
+    _strip.viscous_force(q0, v0, _damping, fd, nullptr);
+    fi += fd;
+  }
   if (load)
     load(q0, fe, nullptr);
   _qn = _q = q0;
@@ -54,8 +59,8 @@ int StripDynamics::solve_step(double dt, const StripExternalForce& load)
   // the predictor: constant velocity (the acceleration's predictor would
   // carry the unresolved axial modes' accelerations into the guess)
   Vector q1 = _qn + dt * _vn;
-  Vector fi, fe, size, r, qb, v1, a1, ab;
-  ExactStrip::Matrix k, kl;
+  Vector fi, fe, fd, size, r, qb, vb, v1, a1, ab;
+  ExactStrip::Matrix k, kl, kd;
   auto levels = [&]
   {
     if (ec)
@@ -64,6 +69,7 @@ int StripDynamics::solve_step(double dt, const StripExternalForce& load)
       a1 = (v1 - _vn) / dt;
       ab = a1;
       qb = 0.5 * (_qn + q1);
+      vb = (q1 - _qn) / dt;
     }
     else
     {
@@ -71,6 +77,7 @@ int StripDynamics::solve_step(double dt, const StripExternalForce& load)
       v1 = _vn + dt * ((1.0 - gamma) * _an + gamma * a1);
       ab = (1.0 - am) * a1 + am * _an;
       qb = (1.0 - af) * q1 + af * _qn;
+      vb = (1.0 - af) * v1 + af * _vn;
     }
   };
   // R = M a_b + f_int - f_ext at the balance level and dR/dq1 at q1
@@ -86,6 +93,14 @@ int StripDynamics::solve_step(double dt, const StripExternalForce& load)
       _strip.internal_force(qb, fi, kp, &size);
       if (kp)
         k *= 1.0 - af;
+    }
+    if (_damping > 0.0)
+    {
+      _strip.viscous_force(qb, vb, _damping, fd, kp ? &kd : nullptr);
+      fi += fd;
+      // d v_b / d q1
+      if (kp)
+        k += (ec ? 1.0 / dt : (1.0 - af) * gamma / (beta * dt)) * kd;
     }
     fe = Vector::Zero(n);
     if (load)

@@ -42,8 +42,8 @@ struct StripState
 };
 
 /// @brief Newmark, generalised-alpha or the energy-conserving scheme for
-/// M q'' + f_int(q) = f_ext(q) of an ExactStrip, with Newton on the step's
-/// residual in q_{n+1} and its consistent tangent (dense LU).
+/// M q'' + f_visc(q, q') + f_int(q) = f_ext(q) of an ExactStrip, with Newton on
+/// the step's residual in q_{n+1} and its consistent tangent (dense LU).
 ///
 /// Newton stops at the normwise backward error |R| / (|M a| + |f_int
 /// terms| + |f_ext|) <= rtol (NewmarkParameters::rtol, infinity norms).
@@ -58,6 +58,13 @@ public:
   ///            Newton tolerance and iteration limit (both schemes)
   StripDynamics(const ExactStrip& strip, StripScheme scheme,
                 time::NewmarkParameters p = {});
+
+  /// @brief Kelvin-Voigt damping of the strain rates (ExactStrip::
+  /// viscous_force) with time constant c [s] (0: undamped, the default),
+  /// evaluated at the balance level (the energy-conserving scheme: at the
+  /// midpoint with the mean velocity (q_{n+1} - q_n) / dt, so that it
+  /// only dissipates).
+  void set_damping(double c) { _damping = c; }
 
   /// @brief Set q_0, v_0 and a_0 = M^{-1} (f_ext(q_0) - f_int(q_0)).
   void initialize(const Vector& q0, const Vector& v0,
@@ -104,6 +111,7 @@ private:
   bool _pending = false;
   long _steps = 0;
   double _last_residual = 0.0;
+  double _damping = 0.0;
 };
 
 } // namespace lcefsi::plate

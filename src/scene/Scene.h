@@ -17,6 +17,14 @@ namespace lcefsi::scene
 {
 
 /// The LCE film, clamped along x = 0, free on its other edges.
+/// The film's kinematics (film.kinematics)
+enum class FilmKinematics
+{
+  Linear,    ///< the linear Kirchhoff plate (small slopes)
+  Nonlinear, ///< the geometrically exact strip (plate::ExactStrip)
+  Auto       ///< nonlinear where the static tip slope exceeds the linear range
+};
+
 struct FilmParameters
 {
   /// Length along x [m]
@@ -33,6 +41,8 @@ struct FilmParameters
   double poisson_ratio = 0.33;
   /// Kelvin-Voigt time constant [s]: c = damping * E, so Q = damping * K
   double damping = 2.5e-4;
+  /// Linear plate, geometrically exact strip, or chosen by the slope
+  FilmKinematics kinematics = FilmKinematics::Linear;
 };
 
 enum class PlateModel
@@ -543,6 +553,29 @@ std::string to_toml(const Scene& scene);
 
 /// @return Names of the enum values, as spelled in scene files
 std::string to_string(PlateModel m);
+std::string to_string(FilmKinematics k);
+
+/// The linear plate's range: the largest tip slope [rad] at which its tip
+/// is within 0.4 % of an exact arc's (photo::arc_over_linear_tip(0.2) =
+/// 0.9967)
+inline constexpr double max_linear_slope = 0.2;
+
+/// Which film a scene runs and why (film.kinematics resolved).
+struct KinematicsChoice
+{
+  bool nonlinear = false;
+  /// The static tip slope kappa L under full light [rad] (0 unlit)
+  double static_slope = 0.0;
+  /// One sentence: the key's value and, for auto, the slope against the
+  /// range or what keeps the strip out
+  std::string reason;
+};
+
+/// @brief Resolve film.kinematics: nonlinear runs the geometrically
+/// exact strip; auto runs it where the static tip slope under full light
+/// exceeds max_linear_slope and the strip can run (a spline film in
+/// vacuum), else the linear plate.
+KinematicsChoice kinematics_choice(const Scene& s);
 std::string to_string(MeshMotion m);
 std::string to_string(Coupling c);
 std::string to_string(photo::ScheduleKind k);

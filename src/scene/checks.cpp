@@ -292,6 +292,15 @@ void symmetry_plane_checks(const Scene& s, const FluidBody& film,
 void film_in_fluid_checks(const Scene& s, const std::string& where,
                           std::vector<std::string>& errors)
 {
+  if (s.film.kinematics == FilmKinematics::Nonlinear)
+    errors.push_back(fmt::format(
+        "{}: key 'film.kinematics' = \"nonlinear\" with a fluid: the "
+        "geometrically exact strip runs films in vacuum only so far (its "
+        "coupling to the gas, two displacement components through the "
+        "interface map and the mesh mover, is not built yet); allowed: "
+        "\"linear\" or \"auto\" (the linear plate in a gas), or "
+        "effects.fluid = false",
+        where));
   if (s.fluid.mode != FluidMode::Unsteady)
     errors.push_back(fmt::format(
         "{}: key 'fluid.mode' = \"steady\" with a flexible film: a coupled "
@@ -357,6 +366,13 @@ void cross_checks(Draft& d, const std::string& where,
                   std::vector<std::string>& errors)
 {
   Scene& s = d.scene;
+  if (s.film.kinematics == FilmKinematics::Nonlinear
+      && s.plate.model != PlateModel::Spline)
+    errors.push_back(fmt::format(
+        "{}: key 'film.kinematics' = \"nonlinear\" with plate.model = "
+        "\"{}\": the geometrically exact strip is a cubic-spline strip; "
+        "allowed: plate.model = \"spline\"",
+        where, to_string(s.plate.model)));
   if (s.light.mean - s.light.amplitude < 0.0)
     errors.push_back(fmt::format(
         "{}: keys 'light.mean' = {} and 'light.amplitude' = {} make the light "

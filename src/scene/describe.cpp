@@ -263,10 +263,6 @@ std::string describe_coupling(const Scene& scene)
 
 } // namespace
 
-/// The largest slope [rad] at which the linear plate's tip is within 0.4 %
-/// of an exact arc's (photo::arc_over_linear_tip(0.2) = 0.9967)
-constexpr double max_linear_slope = 0.2;
-
 std::string describe(const Scene& scene)
 {
   std::string out = fmt::format("scene {}\n", scene.file.string());
@@ -368,15 +364,25 @@ std::string describe(const Scene& scene)
       out += fmt::format("  static tip slope       = {:.4g} rad at full light "
                          "(kappa L)\n",
                          theta);
-      if (theta > max_linear_slope)
+      if (theta > max_linear_slope && !kinematics_choice(scene).nonlinear)
         out += fmt::format(
             "  warning: the static tip slope {:.3g} rad exceeds {} rad, the "
             "linear (Kirchhoff) plate's range: an exact circular arc of that "
             "slope puts the tip {:.1f} % lower than the linear plate does, "
             "and a film lit at resonance swings further; weaken the light "
-            "(light.surface_strain) or read the tip as an overestimate\n",
+            "(light.surface_strain), read the tip as an overestimate, or set "
+            "film.kinematics = \"nonlinear\" (a film in vacuum)\n",
             theta, max_linear_slope, 100.0 * (1.0 - arc));
     }
+    const KinematicsChoice kc = kinematics_choice(scene);
+    out += fmt::format("  kinematics             {}\n", kc.reason);
+    if (kc.nonlinear)
+      out += fmt::format(
+          "  strip section          plane stress (a narrow film): E h^3 / 12 "
+          "= {:.6g} N m, E h = {:.6g} N/m per unit width, the free film's "
+          "photo-curvature and stretch; {} intervals\n",
+          f.youngs_modulus * std::pow(f.thickness, 3) / 12.0,
+          f.youngs_modulus * f.thickness, scene.plate.elements[0]);
     if (f.thickness > 0.1 * std::min(f.length, f.width))
       out += fmt::format("  note: h / min(length, width) = {:.3g} > 0.1; the "
                          "Kirchhoff plate model assumes a thin film\n",

@@ -45,6 +45,16 @@ std::vector<KeySpec> make_specs()
                        non_negative,
                        "Kelvin-Voigt time constant: c = damping * E, "
                        "Q = damping * K"));
+  k.push_back(enum_key<FilmKinematics>(
+      "film.kinematics", film_kinematics,
+      [](Draft& d, FilmKinematics m) { d.scene.film.kinematics = m; },
+      [](const Draft& d) { return d.scene.film.kinematics; },
+      "linear: the Kirchhoff plate (small slopes); nonlinear: the "
+      "geometrically exact strip (any rotation, the in-plane motion and "
+      "the in-plane photostrain; the section of a wide film, plane "
+      "strain; spline plate, film in vacuum only so far); auto: nonlinear "
+      "where the static tip slope under full light exceeds the linear "
+      "plate's 0.2 rad and the strip can run, `lcefsi check` says which"));
   // [plate]
   k.push_back(enum_key<PlateModel>(
       "plate.model", plate_models,

@@ -506,6 +506,10 @@ KeySpec name_key(std::string key, Ref ref, std::string doc)
           { return "\"" + ref(const_cast<Scene&>(d.scene)) + "\""; }};
 }
 
+const Choices<FilmKinematics> film_kinematics
+    = {{"linear", FilmKinematics::Linear},
+       {"nonlinear", FilmKinematics::Nonlinear},
+       {"auto", FilmKinematics::Auto}};
 const Choices<PlateModel> plate_models
     = {{"spline", PlateModel::Spline}, {"fe", PlateModel::Fe}};
 const Choices<photo::ScheduleKind> schedules

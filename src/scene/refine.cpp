@@ -29,7 +29,10 @@ int scaled_count(int count, double factor, const std::string& key,
   return static_cast<int>(r);
 }
 
-std::string real(double v) { return fmt::format("{:.17g}", v); }
+std::string real(double v)
+{
+  return fmt::format("{:.17g}", v);
+}
 } // namespace
 
 KeyValues refinement(const Scene& s, double factor, Refinement what,
@@ -97,11 +100,10 @@ KeyValues refinement(const Scene& s, double factor, Refinement what,
   {
     kv.emplace_back("time.dt", real(s.time.dt / scale / factor));
     if (s.output.field_interval > 0)
-      kv.emplace_back("output.field_interval",
-                      std::to_string(scaled_count(s.output.field_interval,
-                                                  factor,
-                                                  "output.field_interval",
-                                                  where)));
+      kv.emplace_back(
+          "output.field_interval",
+          std::to_string(scaled_count(s.output.field_interval, factor,
+                                      "output.field_interval", where)));
     if (s.output.checkpoint_interval > 0)
       kv.emplace_back(
           "output.checkpoint_interval",

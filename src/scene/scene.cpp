@@ -488,6 +488,69 @@ std::string to_string(PlateModel m)
   return choice_name(plate_models, m);
 }
 
+std::string to_string(FilmKinematics k)
+{
+  return choice_name(film_kinematics, k);
+}
+
+KinematicsChoice kinematics_choice(const Scene& s)
+{
+  KinematicsChoice c;
+  const auto& f = s.film;
+  if (s.effects.structure && s.effects.light)
+  {
+    const auto m = photo::resultants(
+        {f.youngs_modulus, f.poisson_ratio},
+        photo::profile_moments(f.thickness, s.light.absorption_depth,
+                               s.light.surface_strain),
+        s.light.polarization_angle);
+    c.static_slope
+        = std::abs(photo::free_curvature_x({f.youngs_modulus, f.poisson_ratio},
+                                           f.thickness, m.moment)
+                   * f.length);
+  }
+  switch (f.kinematics)
+  {
+  case FilmKinematics::Linear:
+    c.reason = "film.kinematics = \"linear\": the linear Kirchhoff plate";
+    return c;
+  case FilmKinematics::Nonlinear:
+    c.nonlinear = true;
+    c.reason = "film.kinematics = \"nonlinear\": the geometrically exact "
+               "strip";
+    return c;
+  case FilmKinematics::Auto:
+    break;
+  }
+  const std::string slope = fmt::format(
+      "the static tip slope {:.3g} rad under full light", c.static_slope);
+  if (c.static_slope <= max_linear_slope)
+    c.reason = fmt::format("film.kinematics = \"auto\": the linear plate, "
+                           "{} is within its {} rad",
+                           slope, max_linear_slope);
+  else if (s.effects.fluid)
+    c.reason = fmt::format(
+        "film.kinematics = \"auto\": the linear plate although {} exceeds "
+        "its {} rad: the geometrically exact strip is not coupled to a gas "
+        "yet",
+        slope, max_linear_slope);
+  else if (s.plate.model != PlateModel::Spline)
+    c.reason = fmt::format(
+        "film.kinematics = \"auto\": the linear plate although {} exceeds "
+        "its {} rad: the geometrically exact strip is a spline strip "
+        "(plate.model = \"spline\")",
+        slope, max_linear_slope);
+  else
+  {
+    c.nonlinear = true;
+    c.reason = fmt::format("film.kinematics = \"auto\": the geometrically "
+                           "exact strip, {} exceeds the linear plate's {} "
+                           "rad",
+                           slope, max_linear_slope);
+  }
+  return c;
+}
+
 std::string to_string(FluidBoundaryType t)
 {
   return choice_name(boundary_types, t);

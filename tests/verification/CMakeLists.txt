@@ -145,3 +145,11 @@ set_property(TEST verification_plate verification_plate_fe verification_newmark
   verification_fluid_mesh_motion verification_interface_map
   verification_converge_plate_modes
   APPEND PROPERTY LABELS quick)
+# the geometrically exact film in vacuum against the exact arc and the
+# linear plate, on one and two ranks
+add_test(NAME verification_film_kinematics
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/film_kinematics.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/film_kinematics
+          ${MPIEXEC_BIN})
+set_tests_properties(verification_film_kinematics PROPERTIES
+  LABELS "verification;mpi" PROCESSORS 2 ENVIRONMENT "${LCEFSI_MPI_ENV}")
