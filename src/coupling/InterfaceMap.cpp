@@ -65,6 +65,40 @@ Eigen::VectorXd gather_all(Vec v)
                  offsets.data(), MPI_DOUBLE, comm);
   return all;
 }
+/// [A; B] of two matrices with the same columns, on A's communicator (the
+/// rows of B after A's)
+petsc::OwnedMat stack(Mat a, Mat b)
+{
+  PetscInt ma, n, mb, nb;
+  LCEFSI_PETSC_CHECK(MatGetSize(a, &ma, &n));
+  LCEFSI_PETSC_CHECK(MatGetSize(b, &mb, &nb));
+  LCEFSI_CHECK(n == nb, "interface: stacking {} and {} columns", n, nb);
+  petsc::OwnedMat s;
+  LCEFSI_PETSC_CHECK(MatCreateAIJ(
+      PetscObjectComm(reinterpret_cast<PetscObject>(a)), PETSC_DECIDE,
+      PETSC_DECIDE, ma + mb, n, 32, nullptr, 32, nullptr, s.out()));
+  LCEFSI_PETSC_CHECK(
+      MatSetOption(s, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+  for (const auto& [m, offset] : {std::pair{a, PetscInt{0}}, std::pair{b, ma}})
+  {
+    PetscInt lo, hi;
+    LCEFSI_PETSC_CHECK(MatGetOwnershipRange(m, &lo, &hi));
+    for (PetscInt r = lo; r < hi; ++r)
+    {
+      PetscInt nc;
+      const PetscInt* cols;
+      const PetscScalar* vals;
+      LCEFSI_PETSC_CHECK(MatGetRow(m, r, &nc, &cols, &vals));
+      const PetscInt row = r + offset;
+      LCEFSI_PETSC_CHECK(
+          MatSetValues(s, 1, &row, nc, cols, vals, INSERT_VALUES));
+      LCEFSI_PETSC_CHECK(MatRestoreRow(m, r, &nc, &cols, &vals));
+    }
+  }
+  LCEFSI_PETSC_CHECK(MatAssemblyBegin(s, MAT_FINAL_ASSEMBLY));
+  LCEFSI_PETSC_CHECK(MatAssemblyEnd(s, MAT_FINAL_ASSEMBLY));
+  return s;
+}
 } // namespace
 
 std::array<std::int64_t, 3> surface_node(const InterfaceSurface& s,
@@ -121,8 +155,18 @@ InterfaceMap::InterfaceMap(const plate::Plate& plate,
     pt[0] = std::clamp(pt[0], 0.0, length);
     pt[1] = std::clamp(pt[1], 0.0, width);
   }
-  _hn = build(plate, at_nodes);
+  _components = plate.moves_in_plane() ? 2 : 1;
+  _hn = build(plate, at_nodes, false);
   _hf = face_centre_map(_hn);
+  if (_components == 2)
+  {
+    LCEFSI_CHECK(!_s.mirror, "interface: a film that moves in its plane "
+                             "has no symmetry plane");
+    const petsc::OwnedMat hu = build(plate, at_nodes, true);
+    const petsc::OwnedMat hfu = face_centre_map(hu);
+    _hn = stack(_hn, hu);
+    _hf = stack(_hf, hfu);
+  }
   if (_s.mirror)
   {
     LCEFSI_CHECK(!_s.span, "interface: a 2-D interface has no width to "
@@ -131,7 +175,7 @@ InterfaceMap::InterfaceMap(const plate::Plate& plate,
     std::vector<std::array<double, 2>> mirrored = at_nodes;
     for (auto& pt : mirrored)
       pt[1] = width - pt[1];
-    const petsc::OwnedMat hn_m = build(plate, mirrored);
+    const petsc::OwnedMat hn_m = build(plate, mirrored, false);
     _hf_load = face_centre_map(hn_m);
     LCEFSI_PETSC_CHECK(MatAXPY(_hf_load, 1.0, _hf, DIFFERENT_NONZERO_PATTERN));
   }
@@ -186,10 +230,16 @@ petsc::OwnedMat InterfaceMap::face_centre_map(Mat h) const
 
 petsc::OwnedMat
 InterfaceMap::build(const plate::Plate& plate,
-                    const std::vector<std::array<double, 2>>& at) const
+                    const std::vector<std::array<double, 2>>& at,
+                    bool in_plane) const
 {
+  auto rows = [&](const std::vector<std::array<double, 2>>& p)
+  {
+    return in_plane ? plate.in_plane_evaluation_matrix(p)
+                    : plate.evaluation_matrix(p);
+  };
   if (!_s.span)
-    return plate.evaluation_matrix(at);
+    return rows(at);
   // the mean over the width: sum_q w_q H(x, y_q)
   petsc::OwnedMat h;
   std::vector<std::array<double, 2>> rule;
@@ -201,7 +251,7 @@ InterfaceMap::build(const plate::Plate& plate,
     std::vector<std::array<double, 2>> pts = at;
     for (auto& p : pts)
       p[1] = y * _width;
-    petsc::OwnedMat e = plate.evaluation_matrix(pts);
+    petsc::OwnedMat e = rows(pts);
     if (!h)
     {
       h = std::move(e);
@@ -240,6 +290,27 @@ InterfaceMap::face_normal_forces(std::span<const fluid::FaceForce> forces,
 }
 
 Eigen::VectorXd
+InterfaceMap::face_forces(std::span<const fluid::FaceForce> forces,
+                          MPI_Comm comm) const
+{
+  if (_components == 1)
+    return face_normal_forces(forces, comm);
+  const int a1 = (_s.direction + 1) % 3;
+  Eigen::VectorXd local = Eigen::VectorXd::Zero(2 * _n_faces),
+                  all(2 * _n_faces);
+  for (const auto& f : forces)
+    if (f.direction == _s.direction)
+      if (const auto row = face_row(f.face); row >= 0)
+      {
+        local[row] += f.force[_s.direction];
+        local[_n_faces + row] += f.force[a1];
+      }
+  MPI_Allreduce(local.data(), all.data(), static_cast<int>(2 * _n_faces),
+                MPI_DOUBLE, MPI_SUM, comm);
+  return all;
+}
+
+Eigen::VectorXd
 InterfaceMap::face_normal_velocities(std::span<const fluid::FaceForce> forces,
                                      MPI_Comm comm) const
 {
@@ -264,9 +335,9 @@ InterfaceMap::face_normal_velocities(std::span<const fluid::FaceForce> forces,
 
 void InterfaceMap::plate_load(const Eigen::VectorXd& face_forces, Vec f) const
 {
-  LCEFSI_CHECK(face_forces.size() == _n_faces,
-               "interface: {} face forces for {} faces", face_forces.size(),
-               _n_faces);
+  LCEFSI_CHECK(face_forces.size() == _components * _n_faces,
+               "interface: {} face forces for {} faces of {} components",
+               face_forces.size(), _n_faces, _components);
   PetscInt lo, hi;
   LCEFSI_PETSC_CHECK(VecGetOwnershipRange(_face_vec, &lo, &hi));
   {
@@ -309,14 +380,18 @@ std::function<fluid::Vec3(const fluid::Vec3&, std::int64_t, std::int64_t,
                           std::int64_t)>
 InterfaceMap::motion(const Eigen::VectorXd& node_displacements) const
 {
-  LCEFSI_CHECK(node_displacements.size() == _n_nodes,
-               "interface: {} node displacements for {} nodes",
-               node_displacements.size(), _n_nodes);
+  LCEFSI_CHECK(node_displacements.size() == unknowns(),
+               "interface: {} node displacements for {} nodes of {} "
+               "components",
+               node_displacements.size(), _n_nodes, _components);
   return [this, dn = node_displacements](const fluid::Vec3&, std::int64_t i,
                                          std::int64_t j, std::int64_t k)
   {
     fluid::Vec3 u{0.0, 0.0, 0.0};
-    u[_s.direction] = dn[node_row(i, j, k)];
+    const std::int64_t row = node_row(i, j, k);
+    u[_s.direction] = dn[row];
+    if (_components == 2)
+      u[(_s.direction + 1) % 3] = dn[_n_nodes + row];
     return u;
   };
 }

@@ -81,6 +81,14 @@ std::array<std::int64_t, 3> surface_node(const InterfaceSurface& surface,
 /// two span nodes; a face's force (over the span's width) is spread over
 /// those points by their weights, i.e. uniformly across the width.
 ///
+/// A film that moves in its plane (Plate::moves_in_plane(), the
+/// geometrically exact strip; 2-D scenes) has two components: H_n and H_f
+/// stack the normal rows and the in-plane rows (the displacement along the
+/// film's length, the grid's (d+1) mod 3 axis), the interface vector is
+/// (normal; in-plane) and the face forces are (F_d; F_(d+1)), so f =
+/// H_f^T F is the virtual work of the whole face force over the face
+/// centre's whole motion.
+///
 /// Parallel layout: H_n and H_f are PETSc matrices on the plate's
 /// communicator (rows by PETSC_DECIDE); the interface vectors handed to the
 /// fluid side (node displacements, face forces) are replicated on every
@@ -103,8 +111,13 @@ public:
   InterfaceMap(const InterfaceMap&) = delete;
   InterfaceMap& operator=(const InterfaceMap&) = delete;
 
-  /// @return Interface node rows (stations in 2-D)
+  /// @return Interface nodes (stations in 2-D)
   std::int64_t nodes() const { return _n_nodes; }
+  /// @return Displacement components a node carries: 1 (normal), or 2
+  /// (normal, in-plane) for a film that moves in its plane
+  int components() const { return _components; }
+  /// @return The interface vector's length, components() * nodes()
+  std::int64_t unknowns() const { return _components * _n_nodes; }
   /// @return Interface face rows (stations in 2-D)
   std::int64_t faces() const { return _n_faces; }
   /// @return The surface
@@ -114,10 +127,12 @@ public:
   /// are this times the grid's)
   int copies() const { return _s.mirror ? 2 : 1; }
 
-  /// @return d_n = H_n w [m] on every rank, row node_row(i, j, k)
+  /// @return d_n = H_n w [m] on every rank, row node_row(i, j, k) (and
+  /// nodes() + node_row() for the in-plane component)
   /// @note Collective on the plate's communicator
   Eigen::VectorXd node_displacements(Vec w) const;
   /// @return H_f w [m] (or of a velocity) on every rank, row face_row()
+  /// (and faces() + face_row() for the in-plane component)
   /// @note Collective on the plate's communicator
   Eigen::VectorXd face_values(Vec w) const;
 
@@ -126,6 +141,12 @@ public:
   /// @note Collective on comm
   Eigen::VectorXd face_normal_forces(std::span<const fluid::FaceForce> forces,
                                      MPI_Comm comm) const;
+  /// @return The face forces the map carries [N]: the normal components,
+  /// then (two components) those along the film's length, summed over the
+  /// ranks
+  /// @note Collective on comm
+  Eigen::VectorXd face_forces(std::span<const fluid::FaceForce> forces,
+                              MPI_Comm comm) const;
   /// @return The normal components of the faces' wall velocities [m/s]
   /// (FaceForce::velocity), row face_row(), on every rank (a face listed on
   /// two ranks counted once)
@@ -134,7 +155,7 @@ public:
   face_normal_velocities(std::span<const fluid::FaceForce> forces,
                          MPI_Comm comm) const;
   /// @brief f = H_f^T F [N] ((H_f + H_f')^T F with a symmetry plane).
-  /// @param[in] face_forces F, replicated, row face_row()
+  /// @param[in] face_forces F, replicated, as face_forces() gives them
   /// @param[out] f Plate load vector
   /// @note Collective on the plate's communicator
   void plate_load(const Eigen::VectorXd& face_forces, Vec f) const;
@@ -146,7 +167,8 @@ public:
   std::int64_t face_row(const std::array<std::int32_t, 3>& f) const;
 
   /// @return The interface node displacements as a surface motion of the
-  /// grid: (0, 0, d) along the film's normal at node (i, j, k)
+  /// grid: d along the film's normal at node (i, j, k) (and the in-plane
+  /// component along the film's length)
   std::function<fluid::Vec3(const fluid::Vec3&, std::int64_t, std::int64_t,
                             std::int64_t)>
   motion(const Eigen::VectorXd& node_displacements) const;
@@ -158,9 +180,9 @@ public:
 private:
   /// H with rows at `stations` (film frame), each the mean over the width
   /// points in 2-D
-  petsc::OwnedMat
-  build(const plate::Plate& plate,
-        const std::vector<std::array<double, 2>>& stations) const;
+  petsc::OwnedMat build(const plate::Plate& plate,
+                        const std::vector<std::array<double, 2>>& stations,
+                        bool in_plane) const;
   /// A H, A the face-centre mean of the face's corner node rows (H_f = A
   /// H_n)
   petsc::OwnedMat face_centre_map(Mat h) const;
@@ -170,6 +192,7 @@ private:
   InterfaceSurface _s;
   double _width = 0.0;
   std::int64_t _n_nodes = 0, _n_faces = 0;
+  int _components = 1;
   std::array<std::int64_t, 2> _rows{}; ///< node rows per transverse direction
   petsc::OwnedMat _hn, _hf;
   /// With a symmetry plane: H_f + H_f', the load's map

@@ -150,8 +150,7 @@ public:
   void hand_loads()
   {
     _faces = _fluid.solver().wall_face_forces(_wall);
-    _map.plate_load(_map.face_normal_forces(_faces, MPI_COMM_WORLD),
-                    _load.vec());
+    _map.plate_load(_map.face_forces(_faces, MPI_COMM_WORLD), _load.vec());
   }
   /// @brief Keep the step: the fluid's level and its histories
   void accept_step(double t)
@@ -312,7 +311,10 @@ public:
   /// @note Collective
   void step(CouplingStep& cs, const GasSide& gas, FluidParticipant& fluid)
   {
-    const Eigen::VectorXd v_film = _map.face_values(_film.v());
+    // the normal components (a film moving in its plane has its in-plane
+    // ones after them)
+    const Eigen::VectorXd v_film
+        = _map.face_values(_film.v()).head(_map.faces());
     const Eigen::VectorXd v_gas = gas.wall_velocities();
     cs.interface_velocity_mismatch = (v_gas - v_film).cwiseAbs().maxCoeff();
     cs.film_face_velocity_max = v_film.cwiseAbs().maxCoeff();
@@ -629,9 +631,9 @@ CoupledRunResult run_coupled(const Scene& s,
   // the grid, between them the interface map
   FluidSetup setup = fluid_setup(s);
   FilmParticipant film(s, res.film);
-  // the linear plate (check refuses the nonlinear film with a fluid; auto
-  // says why it chose the plate)
+  // the linear plate or, in a 2-D section, the geometrically exact strip
   res.film.kinematics_reason = scene::kinematics_choice(s).reason;
+  res.film.nonlinear = film.nonlinear();
   log::info("film: {}", res.film.kinematics_reason);
   const FilmOnGrid on_grid(s, setup, film.plate());
   const coupling::InterfaceMap map(film.plate(), on_grid.surface, setup.nodes);
@@ -655,7 +657,7 @@ CoupledRunResult run_coupled(const Scene& s,
               wrap(film.plate().create_vector()),
               wrap(film.plate().create_vector()));
   Diagnostics diag(s, film, map, on_grid.wall, res);
-  CouplingScheme scheme(s, map.nodes());
+  CouplingScheme scheme(s, map.unknowns());
   EnergyLedger ledger;
   const double energy0 = film.energy();
   const int field_interval = s.output.field_interval;

@@ -6,6 +6,7 @@
 #include "common/log.h"
 #include "common/petsc.h"
 #include "photo/photostrain.h"
+#include "plate/StripPlate.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -78,126 +79,6 @@ void keep_worst_quality(fluid::GridQuality& w, const fluid::GridQuality& q)
 }
 
 //---------------------------------------------------------------------------
-FilmParticipant::FilmParticipant(const Scene& s, RunResult& r)
-    : _r(r), _plate(make_plate(s)), _lit(s.effects.light),
-      _moment(full_light_moment(s)), _f_photo(wrap(_plate->create_vector())),
-      _f(wrap(_plate->create_vector())), _u_prev(wrap(_plate->create_vector())),
-      _du(wrap(_plate->create_vector())), _work(wrap(_plate->create_vector()))
-{
-  Timer assembly, modes;
-  assembly.start();
-  _r.plate_unknowns = _plate->size();
-  // the middle of the free edge farthest from the clamp
-  const auto tips = _plate->tip_points();
-  _tip = tips[tips.size() / 2];
-  if (_lit)
-    _plate->photo_moment_load(_moment, _f_photo.vec());
-  assembly.stop();
-  modes.start();
-  _modes = plate::natural_modes(*_plate, s.plate.modes);
-  for (const auto& m : _modes)
-    _r.modes_hz.push_back(m.frequency);
-  modes.stop();
-  _r.damping_ratio_mode1 = s.effects.structural_damping
-                               ? 0.5 * s.film.damping * _modes[0].omega
-                               : 0.0;
-  _light_frequency_hz = s.light.frequency.value_or(_modes[0].frequency);
-  _r.light_frequency_hz = _light_frequency_hz;
-  _light = light_schedule(s, _light_frequency_hz);
-  if (_lit)
-    _r.tip_static_m = static_tip(*_plate, _f_photo.vec(), _tip);
-  _r.tip_static_position_m = {_tip[0], _tip[1], _r.tip_static_m};
-  _r.wall_time_s["assembly"] = assembly.seconds();
-  _r.wall_time_s["modes"] = modes.seconds();
-
-  // Newmark from rest under the light of t = 0
-  _integrator = std::make_unique<time::Newmark>(
-      _plate->mass(), _plate->damping(), _plate->stiffness(),
-      newmark_parameters(s));
-  Vector u0 = wrap(_plate->create_vector()), v0 = wrap(_plate->create_vector());
-  LCEFSI_PETSC_CHECK(VecCopy(_f_photo.vec(), _f.vec()));
-  LCEFSI_PETSC_CHECK(VecScale(_f.vec(), light_at(0.0)));
-  _integrator->initialize(u0.vec(), v0.vec(), _f.vec());
-  accepted();
-  _at_tip = std::make_unique<PointProbe>(*_plate, _tip);
-  _range = std::make_unique<LinearRange>(*_plate, s.film.thickness);
-}
-
-void FilmParticipant::accepted()
-{
-  LCEFSI_PETSC_CHECK(VecCopy(u(), _u_prev.vec()));
-  _photo_dot = dot(_f_photo.vec(), u());
-}
-
-double FilmParticipant::light_at(double t) const
-{
-  return _lit ? _light.value(t) : 0.0;
-}
-
-int FilmParticipant::solve_step(double t, double dt, Vec load)
-{
-  LCEFSI_PETSC_CHECK(VecCopy(_f_photo.vec(), _f.vec()));
-  LCEFSI_PETSC_CHECK(VecScale(_f.vec(), light_at(t)));
-  if (load)
-    LCEFSI_PETSC_CHECK(VecAXPY(_f.vec(), 1.0, load));
-  const int it = _integrator->solve_step(dt, _f.vec());
-  _r.newton_iterations_max = std::max(_r.newton_iterations_max, it);
-  _r.newton_residual_max
-      = std::max(_r.newton_residual_max, _integrator->last_residual());
-  return it;
-}
-
-void FilmParticipant::accept_step(double t, double dt)
-{
-  _integrator->accept_step();
-  // du = u_(n+1) - u_n
-  LCEFSI_PETSC_CHECK(VecWAXPY(_du.vec(), -1.0, _u_prev.vec(), u()));
-  // the photo work, trapezoid in time: f(t) = s(t) f_ph
-  const double photo_after = dot(_f_photo.vec(), u());
-  _photo_work
-      += 0.5 * (light_at(t - dt) + light_at(t)) * (photo_after - _photo_dot);
-  // the damping's dissipation, dt v_(n+1/2) . C v_(n+1/2) with v_(n+1/2) =
-  // (u_(n+1) - u_n) / dt (average acceleration)
-  if (Mat c = _plate->damping())
-  {
-    LCEFSI_PETSC_CHECK(MatMult(c, _du.vec(), _work.vec()));
-    _dissipation += dot(_du.vec(), _work.vec()) / dt;
-  }
-  LCEFSI_PETSC_CHECK(VecCopy(u(), _u_prev.vec()));
-  _photo_dot = photo_after;
-  _range->update(u());
-  // (the maxima of a resumed run include those before its checkpoint)
-  _r.max_slope_rad = std::max(_r.max_slope_rad, _range->max_slope_rad());
-  _r.max_surface_strain
-      = std::max(_r.max_surface_strain, _range->max_surface_strain());
-}
-
-double FilmParticipant::energy() const
-{
-  LCEFSI_PETSC_CHECK(MatMult(_plate->mass(), v(), _work.vec()));
-  const double kinetic = dot(v(), _work.vec());
-  LCEFSI_PETSC_CHECK(MatMult(_plate->stiffness(), u(), _work.vec()));
-  return 0.5 * kinetic + 0.5 * dot(u(), _work.vec());
-}
-
-double FilmParticipant::step_work(Vec f_n, Vec f_n1) const
-{
-  return 0.5 * (dot(f_n, _du.vec()) + dot(f_n1, _du.vec()));
-}
-
-void FilmParticipant::record(double t)
-{
-  Probes& pr = _r.probes;
-  pr.time.push_back(t);
-  pr.tip_displacement.push_back((*_at_tip)(u()));
-  pr.tip_velocity.push_back((*_at_tip)(v()));
-  pr.tip_x_displacement.push_back(0.0); // no in-plane motion
-  pr.light.push_back(light_at(t));
-  pr.photo_moment_x.push_back(light_at(t) * _moment[0]);
-  pr.photo_work.push_back(_photo_work);
-}
-
-//---------------------------------------------------------------------------
 namespace
 {
 /// The strip section of a narrow film (plane stress), per unit width
@@ -226,40 +107,79 @@ plate::SpontaneousStrain full_light_strain(const Scene& s)
               / (f.youngs_modulus * f.thickness),
           photo::free_curvature_x(m, f.thickness, r.moment)};
 }
+/// The strip of a scene whose film.kinematics resolves to nonlinear, else
+/// null
+std::unique_ptr<plate::ExactStrip> exact_strip(const Scene& s)
+{
+  if (!scene::kinematics_choice(s).nonlinear)
+    return nullptr;
+  return std::make_unique<plate::ExactStrip>(strip_section(s),
+                                             s.plate.elements[0]);
+}
 } // namespace
 
-StripParticipant::StripParticipant(const Scene& s, RunResult& r)
-    : _r(r), _width(s.film.width), _thickness(s.film.thickness),
-      _damping(s.effects.structural_damping ? s.film.damping : 0.0),
-      _strip(strip_section(s), s.plate.elements[0]),
-      _full(full_light_strain(s)), _lit(s.effects.light)
+FilmParticipant::FilmParticipant(const Scene& s, RunResult& r)
+    : _r(r), _strip(exact_strip(s)), _full(full_light_strain(s)),
+      _width(s.film.width), _thickness(s.film.thickness),
+      _c(s.effects.structural_damping ? s.film.damping : 0.0),
+      _plate(_strip ? std::make_unique<plate::StripPlate>(*_strip, _width, _c)
+                    : make_plate(s)),
+      _lit(s.effects.light), _moment(full_light_moment(s)),
+      _f_photo(wrap(_plate->create_vector())),
+      _f(wrap(_plate->create_vector())), _u_prev(wrap(_plate->create_vector())),
+      _du(wrap(_plate->create_vector())), _work(wrap(_plate->create_vector())),
+      _su(wrap(_plate->create_vector())), _sv(wrap(_plate->create_vector())),
+      _sa(wrap(_plate->create_vector()))
 {
   Timer assembly, modes;
   assembly.start();
-  _r.plate_unknowns = _strip.size();
+  _r.plate_unknowns = _plate->size();
+  // the middle of the free edge farthest from the clamp
+  const auto tips = _plate->tip_points();
+  _tip = tips[tips.size() / 2];
+  if (_lit)
+    _plate->photo_moment_load(_moment, _f_photo.vec());
   assembly.stop();
-  // the modes of the straight strip (its tangent there is the linear
-  // plate's)
   modes.start();
-  {
-    plate::ExactStrip::Vector f;
-    plate::ExactStrip::Matrix k;
-    _strip.internal_force(plate::ExactStrip::Vector::Zero(_strip.size()), f,
-                          &k);
-    Eigen::GeneralizedSelfAdjointEigenSolver<plate::ExactStrip::Matrix> e(
-        k, _strip.mass(), Eigen::EigenvaluesOnly);
-    for (int i = 0; i < std::min<int>(s.plate.modes, _strip.size()); ++i)
-      _r.modes_hz.push_back(std::sqrt(std::max(e.eigenvalues()[i], 0.0))
-                            / (2.0 * std::numbers::pi));
-  }
+  _modes = plate::natural_modes(*_plate, s.plate.modes);
+  for (const auto& m : _modes)
+    _r.modes_hz.push_back(m.frequency);
   modes.stop();
-  const double omega1 = 2.0 * std::numbers::pi * _r.modes_hz.at(0);
-  _r.damping_ratio_mode1 = 0.5 * _damping * omega1;
-  _r.light_frequency_hz = s.light.frequency.value_or(_r.modes_hz[0]);
-  _light = light_schedule(s, _r.light_frequency_hz);
+  _r.damping_ratio_mode1 = s.effects.structural_damping
+                               ? 0.5 * s.film.damping * _modes[0].omega
+                               : 0.0;
+  _light_frequency_hz = s.light.frequency.value_or(_modes[0].frequency);
+  _r.light_frequency_hz = _light_frequency_hz;
+  _light = light_schedule(s, _light_frequency_hz);
+  _r.wall_time_s["assembly"] = assembly.seconds();
+  _r.wall_time_s["modes"] = modes.seconds();
+  _at_tip = std::make_unique<PointProbe>(*_plate, _tip);
+  if (_strip)
+  {
+    start_strip(s);
+    return;
+  }
+  if (_lit)
+    _r.tip_static_m = static_tip(*_plate, _f_photo.vec(), _tip);
+  _r.tip_static_position_m = {_tip[0], _tip[1], _r.tip_static_m};
+
+  // Newmark from rest under the light of t = 0
+  _integrator = std::make_unique<time::Newmark>(
+      _plate->mass(), _plate->damping(), _plate->stiffness(),
+      newmark_parameters(s));
+  Vector u0 = wrap(_plate->create_vector()), v0 = wrap(_plate->create_vector());
+  LCEFSI_PETSC_CHECK(VecCopy(_f_photo.vec(), _f.vec()));
+  LCEFSI_PETSC_CHECK(VecScale(_f.vec(), light_at(0.0)));
+  _integrator->initialize(u0.vec(), v0.vec(), _f.vec());
+  accepted();
+  _range = std::make_unique<LinearRange>(*_plate, s.film.thickness);
+}
+
+void FilmParticipant::start_strip(const Scene& s)
+{
   // the static film under full light (load increments of at most 0.5 rad)
   const double L = s.film.length;
-  _r.tip_static_position_m = {L, 0.5 * _width, 0.0};
+  _r.tip_static_position_m = {L, _tip[1], 0.0};
   if (_lit)
   {
     plate::StripLoad load;
@@ -267,99 +187,204 @@ StripParticipant::StripParticipant(const Scene& s, RunResult& r)
     const int increments
         = 1 + static_cast<int>(std::abs(_full.curvature) * L / 0.5);
     const auto st
-        = plate::solve_static(_strip, load, {.increments = increments});
-    const auto tip = _strip.position(st.q, L);
+        = plate::solve_static(*_strip, load, {.increments = increments});
+    const auto tip = _strip->position(st.q, L);
     _r.tip_static_m = tip[1];
-    _r.tip_static_position_m = {tip[0], 0.5 * _width, tip[1]};
+    _r.tip_static_position_m = {tip[0], _tip[1], tip[1]};
   }
-  _r.wall_time_s["assembly"] = assembly.seconds();
-  _r.wall_time_s["modes"] = modes.seconds();
-
   time::NewmarkParameters p = newmark_parameters(s);
-  const bool trapezoidal = s.time.scheme == scene::TimeScheme::Newmark
-                           && p.beta == 0.25 && p.gamma == 0.5;
+  _energy_conserving = s.time.scheme == scene::TimeScheme::Newmark
+                       && p.beta == 0.25 && p.gamma == 0.5;
+  _alpha_f = _energy_conserving ? 0.5 : p.alpha_f;
   p.max_iterations = 30;
-  _integrator = std::make_unique<plate::StripDynamics>(
-      _strip,
-      trapezoidal ? plate::StripScheme::energy_conserving
-                  : plate::StripScheme::newmark,
+  _strip_integrator = std::make_unique<plate::StripDynamics>(
+      *_strip,
+      _energy_conserving ? plate::StripScheme::energy_conserving
+                         : plate::StripScheme::newmark,
       p);
-  _integrator->set_damping(_damping);
+  _strip_integrator->set_damping(_c);
   const double s0 = light_at(0.0);
-  _strip.set_spontaneous({s0 * _full.stretch, s0 * _full.curvature});
+  _strip->set_spontaneous({s0 * _full.stretch, s0 * _full.curvature});
   const plate::ExactStrip::Vector zero
-      = plate::ExactStrip::Vector::Zero(_strip.size());
-  _integrator->initialize(zero, zero);
-  _q_accepted = zero;
+      = plate::ExactStrip::Vector::Zero(_strip->size());
+  _load_n = _load = zero;
+  _strip_integrator->initialize(zero, zero);
+  strip_accepted();
 }
 
-double StripParticipant::light_at(double t) const
+void FilmParticipant::strip_mirror()
+{
+  auto copy = [&](const plate::ExactStrip::Vector& x, Vec y)
+  {
+    const petsc::VecArray a(y);
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+      a[i] = x[i];
+  };
+  copy(_strip_integrator->q(), _su.vec());
+  copy(_strip_integrator->v(), _sv.vec());
+  copy(_strip_integrator->a(), _sa.vec());
+}
+
+void FilmParticipant::strip_accepted()
+{
+  strip_mirror();
+  _q_n = _strip_integrator->q();
+  LCEFSI_PETSC_CHECK(VecCopy(u(), _u_prev.vec()));
+}
+
+void FilmParticipant::reject_step()
+{
+  if (_strip)
+  {
+    _strip_integrator->reject_step();
+    strip_mirror();
+    return;
+  }
+  _integrator->reject_step();
+}
+
+double FilmParticipant::last_residual() const
+{
+  return _strip ? _strip_integrator->last_residual()
+                : _integrator->last_residual();
+}
+
+void FilmParticipant::accepted()
+{
+  LCEFSI_PETSC_CHECK(VecCopy(u(), _u_prev.vec()));
+  _photo_dot = dot(_f_photo.vec(), u());
+}
+
+double FilmParticipant::light_at(double t) const
 {
   return _lit ? _light.value(t) : 0.0;
 }
 
-int StripParticipant::solve_step(double t, double dt, std::nullptr_t)
+int FilmParticipant::solve_step(double t, double dt, Vec load)
 {
-  // the light's trapezoid over the step: the photo work's (and, with the
-  // energy-conserving scheme, the exact balance's) factor
-  const double f = 0.5 * (light_at(t - dt) + light_at(t));
-  _strip.set_spontaneous({f * _full.stretch, f * _full.curvature});
-  const int it = _integrator->solve_step(dt);
+  if (_strip)
+  {
+    // the light's trapezoid over the step: the photo work's (and, with
+    // the energy-conserving scheme, the exact balance's) factor
+    const double f = 0.5 * (light_at(t - dt) + light_at(t));
+    _strip->set_spontaneous({f * _full.stretch, f * _full.curvature});
+    // the load per unit width at the balance level: the trapezoid of the
+    // step's (energy-conserving), (1 - alpha_f) f_n+1 + alpha_f f_n
+    // (Newmark, generalised-alpha)
+    _load.setZero();
+    if (load)
+    {
+      const std::vector<double> l = petsc::local_values(load);
+      for (std::size_t i = 0; i < l.size(); ++i)
+        _load[static_cast<Eigen::Index>(i)] = l[i] / _width;
+    }
+    const plate::ExactStrip::Vector balance
+        = (1.0 - _alpha_f) * _load + _alpha_f * _load_n;
+    const int it = _strip_integrator->solve_step(
+        dt, [&](const plate::ExactStrip::Vector&, plate::ExactStrip::Vector& fe,
+                plate::ExactStrip::Matrix*) { fe += balance; });
+    strip_mirror();
+    _r.newton_iterations_max = std::max(_r.newton_iterations_max, it);
+    _r.newton_residual_max
+        = std::max(_r.newton_residual_max, _strip_integrator->last_residual());
+    return it;
+  }
+  LCEFSI_PETSC_CHECK(VecCopy(_f_photo.vec(), _f.vec()));
+  LCEFSI_PETSC_CHECK(VecScale(_f.vec(), light_at(t)));
+  if (load)
+    LCEFSI_PETSC_CHECK(VecAXPY(_f.vec(), 1.0, load));
+  const int it = _integrator->solve_step(dt, _f.vec());
   _r.newton_iterations_max = std::max(_r.newton_iterations_max, it);
   _r.newton_residual_max
       = std::max(_r.newton_residual_max, _integrator->last_residual());
   return it;
 }
 
-void StripParticipant::accept_step(double t, double dt)
+void FilmParticipant::accept_step(double t, double dt)
 {
-  const plate::ExactStrip::Vector q0 = _q_accepted;
-  _integrator->accept_step();
-  _q_accepted = _integrator->q();
-  const auto& q1 = _integrator->q();
-  // per unit width times the width: the whole film's, as the plate's
-  _photo_work += _width * 0.5 * (light_at(t - dt) + light_at(t))
-                 * (_strip.photo_potential(q1, _full)
-                    - _strip.photo_potential(q0, _full));
-  if (_damping > 0.0)
+  if (_strip)
   {
-    plate::ExactStrip::Vector fd;
-    const plate::ExactStrip::Vector du = q1 - q0;
-    _strip.viscous_force(0.5 * (q0 + q1), du / dt, _damping, fd, nullptr);
-    _dissipation += _width * du.dot(fd);
+    _strip_integrator->accept_step();
+    const plate::ExactStrip::Vector& q1 = _strip_integrator->q();
+    // the photo work, per unit width times the width: the whole film's
+    _photo_work += _width * 0.5 * (light_at(t - dt) + light_at(t))
+                   * (_strip->photo_potential(q1, _full)
+                      - _strip->photo_potential(_q_n, _full));
+    const plate::ExactStrip::Vector dq = q1 - _q_n;
+    if (_c > 0.0)
+    {
+      plate::ExactStrip::Vector fd;
+      _strip->viscous_force(0.5 * (_q_n + q1), dq / dt, _c, fd, nullptr);
+      _dissipation += _width * dq.dot(fd);
+    }
+    const auto range = _strip->largest_rotation_and_strain(q1, _thickness);
+    _r.max_slope_rad = std::max(_r.max_slope_rad, range[0]);
+    _r.max_surface_strain = std::max(_r.max_surface_strain, range[1]);
+    _load_n = _load;
+    // du = u_(n+1) - u_n for step_work
+    LCEFSI_PETSC_CHECK(VecWAXPY(_du.vec(), -1.0, _u_prev.vec(), u()));
+    strip_accepted();
+    return;
   }
-  const auto range = _strip.largest_rotation_and_strain(q1, _thickness);
-  _r.max_slope_rad = std::max(_r.max_slope_rad, range[0]);
-  _r.max_surface_strain = std::max(_r.max_surface_strain, range[1]);
+  _integrator->accept_step();
+  // du = u_(n+1) - u_n
+  LCEFSI_PETSC_CHECK(VecWAXPY(_du.vec(), -1.0, _u_prev.vec(), u()));
+  // the photo work, trapezoid in time: f(t) = s(t) f_ph
+  const double photo_after = dot(_f_photo.vec(), u());
+  _photo_work
+      += 0.5 * (light_at(t - dt) + light_at(t)) * (photo_after - _photo_dot);
+  // the damping's dissipation, dt v_(n+1/2) . C v_(n+1/2) with v_(n+1/2) =
+  // (u_(n+1) - u_n) / dt (average acceleration)
+  if (Mat c = _plate->damping())
+  {
+    LCEFSI_PETSC_CHECK(MatMult(c, _du.vec(), _work.vec()));
+    _dissipation += dot(_du.vec(), _work.vec()) / dt;
+  }
+  LCEFSI_PETSC_CHECK(VecCopy(u(), _u_prev.vec()));
+  _photo_dot = photo_after;
+  _range->update(u());
+  // (the maxima of a resumed run include those before its checkpoint)
+  _r.max_slope_rad = std::max(_r.max_slope_rad, _range->max_slope_rad());
+  _r.max_surface_strain
+      = std::max(_r.max_surface_strain, _range->max_surface_strain());
 }
 
-double StripParticipant::energy() const
+double FilmParticipant::energy() const
 {
-  // the elastic energy without the spontaneous strains (their work is the
-  // photo work)
-  plate::ExactStrip& strip = const_cast<plate::ExactStrip&>(_strip);
-  const plate::SpontaneousStrain e = strip.spontaneous();
-  strip.set_spontaneous({});
-  const double u = strip.energy(_integrator->q());
-  strip.set_spontaneous(e);
-  const auto& v = _integrator->v();
-  return _width * (0.5 * v.dot(_strip.mass() * v) + u);
+  if (_strip)
+  {
+    // the elastic energy without the spontaneous strains (their work is
+    // the photo work), per unit width times the width
+    const plate::SpontaneousStrain e = _strip->spontaneous();
+    _strip->set_spontaneous({});
+    const double u = _strip->energy(_strip_integrator->q());
+    _strip->set_spontaneous(e);
+    const auto& v = _strip_integrator->v();
+    return _width * (0.5 * v.dot(_strip->mass() * v) + u);
+  }
+  LCEFSI_PETSC_CHECK(MatMult(_plate->mass(), v(), _work.vec()));
+  const double kinetic = dot(v(), _work.vec());
+  LCEFSI_PETSC_CHECK(MatMult(_plate->stiffness(), u(), _work.vec()));
+  return 0.5 * kinetic + 0.5 * dot(u(), _work.vec());
 }
 
-void StripParticipant::record(double t)
+double FilmParticipant::step_work(Vec f_n, Vec f_n1) const
 {
-  const double L = _strip.section().length;
-  const auto tip = _strip.position(_integrator->q(), L);
-  // the tip's velocity: r(L) is linear in q
-  const auto v_end = _strip.position(_integrator->v(), L);
+  return 0.5 * (dot(f_n, _du.vec()) + dot(f_n1, _du.vec()));
+}
+
+void FilmParticipant::record(double t)
+{
   Probes& pr = _r.probes;
   pr.time.push_back(t);
-  pr.tip_displacement.push_back(tip[1]);
-  pr.tip_velocity.push_back(v_end[1]);
-  pr.tip_x_displacement.push_back(tip[0] - L);
+  pr.tip_displacement.push_back((*_at_tip)(u()));
+  pr.tip_velocity.push_back((*_at_tip)(v()));
+  // the strip's tip moves in its plane too; the plate's does not
+  pr.tip_x_displacement.push_back(
+      _strip ? _strip->position(_strip_integrator->q(), _tip[0])[0] - _tip[0]
+             : 0.0);
   pr.light.push_back(light_at(t));
-  pr.photo_moment_x.push_back(-light_at(t) * _strip.section().bending_stiffness
-                              * _full.curvature);
+  pr.photo_moment_x.push_back(light_at(t) * _moment[0]);
   pr.photo_work.push_back(_photo_work);
 }
 

@@ -60,6 +60,20 @@ void keep_worst_quality(fluid::GridQuality& worst, const fluid::GridQuality& q);
 /// and linear range, and the energy terms of each accepted step (the photo
 /// work's trapezoid, the work of any other load, the damping's
 /// dissipation).
+///
+/// With film.kinematics resolved to nonlinear (scene::kinematics_choice)
+/// the film is the geometrically exact strip (plate::ExactStrip: the
+/// section of a narrow film, plane stress, E h^3 / 12 and E h per unit
+/// width, plate.elements[0] intervals), lit by the free film's spontaneous
+/// stretch and curvature times the light's factor, its plate() a
+/// plate::StripPlate (the whole width's linear operators, w and the
+/// in-plane u at points, for the interface map, modes and probes), its
+/// integrator plate::StripDynamics: the energy-conserving scheme for
+/// time.scheme = "newmark" at beta = 1/4, gamma = 1/2 (the trapezoidal
+/// rule gains energy on the strip), Newmark's other weights or
+/// generalised-alpha as asked. A load vector handed to solve_step() is on
+/// the whole width, as the plate's; u(), v(), a() mirror the strip's
+/// unknowns.
 class FilmParticipant
 {
 public:
@@ -71,6 +85,8 @@ public:
   FilmParticipant& operator=(const FilmParticipant&) = delete;
 
   const plate::Plate& plate() const { return *_plate; }
+  /// @return Whether the film is the geometrically exact strip
+  bool nonlinear() const { return _strip != nullptr; }
   /// @return The film's first natural modes (plate.modes of them)
   const std::vector<plate::Mode>& modes() const { return _modes; }
   /// @return The light's frequency [Hz] (the first mode's by default)
@@ -97,13 +113,13 @@ public:
   /// @note Collective
   void accept_step(double t, double dt);
   /// @brief Back to the accepted level
-  void reject_step() { _integrator->reject_step(); }
+  void reject_step();
 
   /// @return The last solve's Newton residual
-  double last_residual() const { return _integrator->last_residual(); }
-  Vec u() const { return _integrator->u(); }
-  Vec v() const { return _integrator->v(); }
-  Vec a() const { return _integrator->a(); }
+  double last_residual() const;
+  Vec u() const { return _strip ? _su.vec() : _integrator->u(); }
+  Vec v() const { return _strip ? _sv.vec() : _integrator->v(); }
+  Vec a() const { return _strip ? _sa.vec() : _integrator->a(); }
   /// @return Kinetic plus strain energy of the accepted level [J]
   /// @note Collective
   double energy() const;
@@ -127,6 +143,19 @@ public:
   void state(Archive& ar)
   {
     constexpr bool reading = std::decay_t<Archive>::reading;
+    if (_strip)
+    {
+      plate::StripState st;
+      if constexpr (!reading)
+        st = _strip_integrator->save();
+      ar(st.q, st.v, st.a, st.steps, _load_n, _photo_work, _dissipation);
+      if constexpr (reading)
+      {
+        _strip_integrator->restore(st);
+        strip_accepted();
+      }
+      return;
+    }
     time::NewmarkState st;
     if constexpr (!reading)
       st = _integrator->save();
@@ -141,8 +170,20 @@ public:
 private:
   /// The accepted level's copies: u_n and f_ph . u_n
   void accepted();
+  /// The strip's: its q, v, a into u(), v(), a(), and q_n
+  void strip_mirror();
+  void strip_accepted();
+  /// The strip's integrator from rest under the light of t = 0, its
+  /// static tip
+  void start_strip(const Scene& s);
 
   RunResult& _r;
+  // the geometrically exact strip (nonlinear kinematics, else null), the
+  // full light's spontaneous strains, the film's width and thickness, the
+  // damping time constant
+  std::unique_ptr<plate::ExactStrip> _strip;
+  plate::SpontaneousStrain _full;
+  double _width = 0.0, _thickness = 0.0, _c = 0.0;
   std::unique_ptr<plate::Plate> _plate;
   std::vector<plate::Mode> _modes;
   double _light_frequency_hz = 0.0;
@@ -157,71 +198,15 @@ private:
   double _photo_work = 0.0, _dissipation = 0.0;
   /// f_ph . u of the accepted level
   double _photo_dot = 0.0;
-};
 
-/// @brief The geometrically exact film of a scene in vacuum
-/// (film.kinematics resolved to nonlinear): the strip (plate::ExactStrip,
-/// the section of a narrow film, plane stress: E h^3 / 12 and E h per unit
-/// width, plate.elements[0] intervals) lit by the spontaneous stretch and
-/// curvature of the free film's photostrain times the light's factor, from
-/// rest; its integrator the energy-conserving scheme for time.scheme =
-/// "newmark" at beta = 1/4, gamma = 1/2 (the trapezoidal rule gains energy
-/// on the strip), Newmark's other weights or generalised-alpha as asked.
-/// Its probes, energies and checkpoints as FilmParticipant's.
-class StripParticipant
-{
-public:
-  /// @note Collective (every rank holds the whole strip)
-  StripParticipant(const Scene& scene, RunResult& r);
-  StripParticipant(const StripParticipant&) = delete;
-  StripParticipant& operator=(const StripParticipant&) = delete;
-
-  const photo::LightSchedule& light() const { return _light; }
-  double light_at(double t) const;
-  const plate::ExactStrip& strip() const { return _strip; }
-
-  /// @brief Solve the step ending at t from the accepted level under the
-  /// light's mean factor over the step
-  /// @return Newton iterations
-  int solve_step(double t, double dt, std::nullptr_t = nullptr);
-  /// @brief Keep the last solved step: its photo work, dissipation, the
-  /// film's largest rotation and strain
-  void accept_step(double t, double dt);
-  void reject_step() { _integrator->reject_step(); }
-  double last_residual() const { return _integrator->last_residual(); }
-  /// @return Kinetic plus elastic strain energy of the current level [J]
-  /// (the strip's per unit width times the film's width)
-  double energy() const;
-  /// @brief Record the probes at time t
-  void record(double t);
-
-  template <class Archive>
-  void state(Archive& ar)
-  {
-    constexpr bool reading = std::decay_t<Archive>::reading;
-    plate::StripState st;
-    if constexpr (!reading)
-      st = _integrator->save();
-    ar(st.q, st.v, st.a, st.steps, _photo_work, _dissipation);
-    if constexpr (reading)
-    {
-      _integrator->restore(st);
-      _q_accepted = st.q;
-    }
-  }
-
-private:
-  RunResult& _r;
-  double _width, _thickness, _damping;
-  plate::ExactStrip _strip;
-  plate::SpontaneousStrain _full;
-  photo::LightSchedule _light;
-  bool _lit = false;
-  std::unique_ptr<plate::StripDynamics> _integrator;
-  /// the accepted level's displacement (the photo work's and the
-  /// dissipation's start)
-  plate::ExactStrip::Vector _q_accepted;
-  double _photo_work = 0.0, _dissipation = 0.0;
+  // the geometrically exact strip's: the mirrors of q, v, a; its
+  // integrator, the accepted q_n, the accepted step's load per unit width
+  // (the trapezoid's f_n) and the trial's
+  dolfinx::la::petsc::Vector _su, _sv, _sa;
+  std::unique_ptr<plate::StripDynamics> _strip_integrator;
+  plate::ExactStrip::Vector _q_n, _load_n, _load;
+  double _alpha_f = 0.0;
+  bool _energy_conserving = false;
 };
 
 /// @brief The fluid of a scene on its grid: the solver, the grid's mover

@@ -942,11 +942,9 @@ void film_statistics(const Scene& s, const photo::LightSchedule& light,
 
 namespace
 {
-/// The film run's time loop on either film (FilmParticipant, the linear
-/// plate; StripParticipant, the geometrically exact strip)
-template <class Film>
+/// The film run's time loop
 void run_film(const Scene& s, const checkpoint::Control* checkpoints,
-              Film& film, RunResult& r)
+              FilmParticipant& film, RunResult& r)
 {
   Timer t_time;
   t_time.start();
@@ -994,16 +992,8 @@ RunResult run(const Scene& s, const checkpoint::Control* checkpoints)
   const scene::KinematicsChoice kc = scene::kinematics_choice(s);
   log::info("film: {}", kc.reason);
   // the film from rest under its light
-  if (kc.nonlinear)
-  {
-    StripParticipant film(s, r);
-    run_film(s, checkpoints, film, r);
-  }
-  else
-  {
-    FilmParticipant film(s, r);
-    run_film(s, checkpoints, film, r);
-  }
+  FilmParticipant film(s, r);
+  run_film(s, checkpoints, film, r);
   r.nonlinear = kc.nonlinear;
   r.kinematics_reason = kc.reason;
   total.stop();

@@ -70,6 +70,18 @@ public:
   virtual petsc::OwnedMat
   evaluation_matrix(std::span<const Point> points) const = 0;
 
+  /// @brief The in-plane displacement along x at the points, as
+  /// evaluation_matrix() the normal one, for a film that moves in its plane
+  /// (the geometrically exact strip); an empty handle for a plate with no
+  /// in-plane motion (the Kirchhoff plates, the default)
+  virtual petsc::OwnedMat
+  in_plane_evaluation_matrix(std::span<const Point>) const
+  {
+    return {};
+  }
+  /// @return Whether in_plane_evaluation_matrix() has rows
+  virtual bool moves_in_plane() const { return false; }
+
   /// @return w(x, y) [m] of a plate vector w
   virtual double evaluate(Vec w, Point p) const = 0;
 

@@ -292,14 +292,21 @@ void symmetry_plane_checks(const Scene& s, const FluidBody& film,
 void film_in_fluid_checks(const Scene& s, const std::string& where,
                           std::vector<std::string>& errors)
 {
-  if (s.film.kinematics == FilmKinematics::Nonlinear)
+  if (s.film.kinematics == FilmKinematics::Nonlinear
+      && s.fluid.grid.cells[1] != 1)
     errors.push_back(fmt::format(
-        "{}: key 'film.kinematics' = \"nonlinear\" with a fluid: the "
-        "geometrically exact strip runs films in vacuum only so far (its "
-        "coupling to the gas, two displacement components through the "
-        "interface map and the mesh mover, is not built yet); allowed: "
-        "\"linear\" or \"auto\" (the linear plate in a gas), or "
-        "effects.fluid = false",
+        "{}: key 'film.kinematics' = \"nonlinear\" in a 3-D gas "
+        "(fluid.grid.cells[1] = {}): the geometrically exact film is a "
+        "strip, the section of a film; the shell that 3-D films need is not "
+        "built yet; allowed: \"linear\" or \"auto\" (the linear plate), or "
+        "a 2-D section (fluid.grid.cells[1] = 1)",
+        where, s.fluid.grid.cells[1]));
+  if (s.film.kinematics == FilmKinematics::Nonlinear
+      && s.coupling.symmetry_face >= 0)
+    errors.push_back(fmt::format(
+        "{}: key 'film.kinematics' = \"nonlinear\" with a symmetry plane: "
+        "the strip is a 2-D section; allowed: coupling.symmetry_plane = "
+        "\"none\"",
         where));
   if (s.fluid.mode != FluidMode::Unsteady)
     errors.push_back(fmt::format(

@@ -51,8 +51,9 @@ std::vector<KeySpec> make_specs()
       [](const Draft& d) { return d.scene.film.kinematics; },
       "linear: the Kirchhoff plate (small slopes); nonlinear: the "
       "geometrically exact strip (any rotation, the in-plane motion and "
-      "the in-plane photostrain; the section of a wide film, plane "
-      "strain; spline plate, film in vacuum only so far); auto: nonlinear "
+      "the in-plane photostrain; a narrow film's section, plane stress; "
+      "spline plate; films in vacuum and 2-D sections in a gas); auto: "
+      "nonlinear "
       "where the static tip slope under full light exceeds the linear "
       "plate's 0.2 rad and the strip can run, `lcefsi check` says which"));
   // [plate]

@@ -528,11 +528,11 @@ KinematicsChoice kinematics_choice(const Scene& s)
     c.reason = fmt::format("film.kinematics = \"auto\": the linear plate, "
                            "{} is within its {} rad",
                            slope, max_linear_slope);
-  else if (s.effects.fluid)
+  else if (s.effects.fluid && s.fluid.grid.cells[1] != 1)
     c.reason = fmt::format(
         "film.kinematics = \"auto\": the linear plate although {} exceeds "
-        "its {} rad: the geometrically exact strip is not coupled to a gas "
-        "yet",
+        "its {} rad: the geometrically exact film is a strip (a 2-D "
+        "section); the shell a 3-D film needs is not built yet",
         slope, max_linear_slope);
   else if (s.plate.model != PlateModel::Spline)
     c.reason = fmt::format(

@@ -153,3 +153,13 @@ add_test(NAME verification_film_kinematics
           ${MPIEXEC_BIN})
 set_tests_properties(verification_film_kinematics PROPERTIES
   LABELS "verification;mpi" PROCESSORS 2 ENVIRONMENT "${LCEFSI_MPI_ENV}")
+# the geometrically exact film in the gas (the main job's 2-D section): its
+# energy balance and conservative map, the linear plate at a weak light,
+# one against two ranks
+add_test(NAME verification_film_air_nonlinear
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/film_air_nonlinear.sh $<TARGET_FILE:lcefsi>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/film_air_nonlinear
+          ${MPIEXEC_BIN})
+set_tests_properties(verification_film_air_nonlinear PROPERTIES
+  LABELS "verification;mpi" PROCESSORS 2 TIMEOUT 600
+  ENVIRONMENT "${LCEFSI_MPI_ENV}")

@@ -1,0 +1,71 @@
+// Copyright (C) 2026 The lcefsi authors
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "plate/ExactStrip.h"
+#include "plate/Plate.h"
+
+#include <dolfinx/la/petsc.h>
+#include <optional>
+
+namespace lcefsi::plate
+{
+
+/// @brief The geometrically exact strip seen through the Plate interface,
+/// for what needs the film's linear operators and its evaluation at
+/// points: the interface map, modes, probes. A film of width W whose
+/// every section is the strip: the matrices are the strip's per unit
+/// width times W (the whole film's, as a plate's), linearised at the
+/// straight state (mass(), stiffness() the tangent there, damping() c
+/// times it); evaluation_matrix() reads w at (x, y) (the same across the
+/// width) and in_plane_evaluation_matrix() the in-plane displacement u
+/// along x. The nonlinear balance is the strip's own (ExactStrip,
+/// StripDynamics).
+class StripPlate final : public Plate
+{
+public:
+  /// @param[in] strip The strip (not owned; outlives this)
+  /// @param[in] width W [m] > 0
+  /// @param[in] damping Kelvin-Voigt time constant c [s], 0 = undamped
+  StripPlate(const ExactStrip& strip, double width, double damping);
+
+  MPI_Comm comm() const override { return PETSC_COMM_SELF; }
+  std::int64_t size() const override { return _strip.size(); }
+  Mat mass() const override { return _mass.mat(); }
+  Mat stiffness() const override { return _stiffness.mat(); }
+  Mat damping() const override { return _damping ? _damping->mat() : nullptr; }
+  petsc::OwnedVec create_vector() const override;
+  /// @brief The linearised load of a uniform photo-moment: -W M_xx
+  /// int phi_w'' dx on the w unknowns (M_yy, M_xy have no strip
+  /// counterpart)
+  void photo_moment_load(std::array<double, 3> moment, Vec f) const override;
+  /// @brief The linearised pressure load W int p phi_w dx on the w
+  /// unknowns, p read at y = W/2
+  void pressure_load(const std::function<double(Point)>& pressure,
+                     Vec f) const override;
+  petsc::OwnedMat
+  evaluation_matrix(std::span<const Point> points) const override;
+  petsc::OwnedMat
+  in_plane_evaluation_matrix(std::span<const Point> points) const override;
+  bool moves_in_plane() const override { return true; }
+  double evaluate(Vec w, Point p) const override;
+  std::array<double, 2> extent() const override
+  {
+    return {_strip.section().length, _width};
+  }
+
+  /// @return The strip
+  const ExactStrip& strip() const { return _strip; }
+  /// @return The film's width W [m]
+  double width() const { return _width; }
+
+private:
+  petsc::OwnedMat rows(std::span<const Point> points, int component) const;
+
+  const ExactStrip& _strip;
+  double _width;
+  dolfinx::la::petsc::Matrix _mass, _stiffness;
+  std::optional<dolfinx::la::petsc::Matrix> _damping;
+};
+
+} // namespace lcefsi::plate
