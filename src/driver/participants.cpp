@@ -177,6 +177,8 @@ FilmParticipant::FilmParticipant(const Scene& s, RunResult& r)
 
 void FilmParticipant::start_strip(const Scene& s)
 {
+  if (s.light.incidence == scene::LightIncidence::Beam)
+    _strip->set_beam(std::array{s.light.direction[0], s.light.direction[2]});
   // the static film under full light (load increments of at most 0.5 rad)
   const double L = s.film.length;
   _r.tip_static_position_m = {L, _tip[1], 0.0};
@@ -308,8 +310,7 @@ void FilmParticipant::accept_step(double t, double dt)
     const plate::ExactStrip::Vector& q1 = _strip_integrator->q();
     // the photo work, per unit width times the width: the whole film's
     _photo_work += _width * 0.5 * (light_at(t - dt) + light_at(t))
-                   * (_strip->photo_potential(q1, _full)
-                      - _strip->photo_potential(_q_n, _full));
+                   * _strip->photo_work(_q_n, q1, _full);
     const plate::ExactStrip::Vector dq = q1 - _q_n;
     if (_c > 0.0)
     {

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace lcefsi::plate
 {
@@ -52,6 +53,33 @@ Kinematics kinematics(const Eigen::Vector4d& g, bool second)
   h(1, 2) = h(2, 1) = -1.0 / m + 2.0 * b * b / m2;
   h(1, 3) = h(3, 1) = -2.0 * a * b / m2;
   return k;
+}
+
+/// The beam's irradiance factor on the lit surface z = -h/2 at g: max(0,
+/// -e . n_lit), n_lit = (z', -x') / |r'| its outward normal, e = (e_x,
+/// e_z) the beam's direction; 1 and no gradient without a beam
+struct Incidence
+{
+  double factor = 1.0;
+  Eigen::Vector4d gradient = Eigen::Vector4d::Zero();
+};
+Incidence incidence(const Eigen::Vector4d& g,
+                    const std::optional<std::array<double, 2>>& beam)
+{
+  Incidence r;
+  if (!beam)
+    return r;
+  const double a = 1.0 + g[0], b = g[1], ex = (*beam)[0], ez = (*beam)[1];
+  const double m = a * a + b * b, s = std::sqrt(m), c = ez * a - ex * b;
+  r.factor = c / s;
+  if (r.factor <= 0.0)
+  {
+    r.factor = 0.0;
+    return r;
+  }
+  r.gradient[0] = ez / s - c * a / (s * m);
+  r.gradient[1] = -ex / s - c * b / (s * m);
+  return r;
 }
 
 double infinity_norm(const Eigen::VectorXd& v)
@@ -214,9 +242,11 @@ double ExactStrip::energy(const Vector& q) const
   for_each_point(
       [&](const Point& p, double weight)
       {
-        const auto k = kinematics(local(p, q, _nu), false);
-        const double de = k.stretch - _spontaneous.stretch;
-        const double dk = k.curvature - _spontaneous.curvature;
+        const Eigen::Vector4d g = local(p, q, _nu);
+        const auto k = kinematics(g, false);
+        const double phi = incidence(g, _beam).factor;
+        const double de = k.stretch - phi * _spontaneous.stretch;
+        const double dk = k.curvature - phi * _spontaneous.curvature;
         u += weight * 0.5 * (A * de * de + D * dk * dk);
       });
   return u;
@@ -234,9 +264,14 @@ void ExactStrip::internal_force(const Vector& q, Vector& f, Matrix* tangent,
   for_each_point(
       [&](const Point& p, double weight)
       {
-        const auto k = kinematics(local(p, q, _nu), tangent != nullptr);
-        const double n = A * (k.stretch - _spontaneous.stretch);
-        const double m = D * (k.curvature - _spontaneous.curvature);
+        const Eigen::Vector4d g = local(p, q, _nu);
+        const auto k = kinematics(g, tangent != nullptr);
+        // the spontaneous strains, scaled by the beam's incidence
+        const Incidence in = incidence(g, _beam);
+        const double es = in.factor * _spontaneous.stretch,
+                     ks = in.factor * _spontaneous.curvature;
+        const double n = A * (k.stretch - es);
+        const double m = D * (k.curvature - ks);
         // dW/dg and d^2W/dg^2
         const Eigen::Vector4d dw = n * k.d_stretch + m * k.d_curvature;
         const int nl = p.nu + p.nw;
@@ -250,11 +285,10 @@ void ExactStrip::internal_force(const Vector& q, Vector& f, Matrix* tangent,
         {
           // the size of the terms summed: A (|eps| + |eps_0|) |deps| +
           // D (|kappa| + |kappa_0|) |dkappa|
-          const Eigen::Vector4d t
-              = A * (std::abs(k.stretch) + std::abs(_spontaneous.stretch))
-                    * k.d_stretch.cwiseAbs()
-                + D * (std::abs(k.curvature) + std::abs(_spontaneous.curvature))
-                      * k.d_curvature.cwiseAbs();
+          const Eigen::Vector4d t = A * (std::abs(k.stretch) + std::abs(es))
+                                        * k.d_stretch.cwiseAbs()
+                                    + D * (std::abs(k.curvature) + std::abs(ks))
+                                          * k.d_curvature.cwiseAbs();
           const Eigen::Matrix<double, 8, 1> ml
               = weight * b.cwiseAbs().transpose() * t;
           for (int i = 0; i < nl; ++i)
@@ -262,9 +296,17 @@ void ExactStrip::internal_force(const Vector& q, Vector& f, Matrix* tangent,
         }
         if (!tangent)
           return;
+        // the spontaneous strains are the light's, not varied: with a beam
+        // their change with the surface's tilt enters the tangent (not
+        // symmetric then)
         const Eigen::Matrix4d hw
-            = A * k.d_stretch * k.d_stretch.transpose() + n * k.h_stretch
-              + D * k.d_curvature * k.d_curvature.transpose()
+            = A * k.d_stretch
+                  * (k.d_stretch - _spontaneous.stretch * in.gradient)
+                        .transpose()
+              + n * k.h_stretch
+              + D * k.d_curvature
+                    * (k.d_curvature - _spontaneous.curvature * in.gradient)
+                          .transpose()
               + m * k.h_curvature;
         const Eigen::Matrix<double, 8, 8> kl = weight * b.transpose() * hw * b;
         for (int i = 0; i < nl; ++i)
@@ -332,12 +374,13 @@ void ExactStrip::mean_internal_force(const Vector& q0, const Vector& q1,
         const auto k0 = kinematics(g0, false), k1 = kinematics(g1, false);
         const auto km = kinematics(0.5 * (g0 + g1), true);
         // the stress resultants averaged over the step (W is quadratic in
-        // the strains) and the strains' discrete gradients
-        const double n
-            = A * (0.5 * (k0.stretch + k1.stretch) - _spontaneous.stretch);
-        const double m
-            = D
-              * (0.5 * (k0.curvature + k1.curvature) - _spontaneous.curvature);
+        // the strains) and the strains' discrete gradients; a beam's
+        // incidence at the midpoint
+        const Incidence in = incidence(0.5 * (g0 + g1), _beam);
+        const double es = in.factor * _spontaneous.stretch,
+                     ks = in.factor * _spontaneous.curvature;
+        const double n = A * (0.5 * (k0.stretch + k1.stretch) - es);
+        const double m = D * (0.5 * (k0.curvature + k1.curvature) - ks);
         const auto de
             = discrete_gradient(k0.stretch, k1.stretch, km.d_stretch,
                                 km.h_stretch, k1.d_stretch, dg, metric, t);
@@ -357,11 +400,11 @@ void ExactStrip::mean_internal_force(const Vector& q0, const Vector& q1,
           const Eigen::Vector4d size
               = A
                     * (0.5 * (std::abs(k0.stretch) + std::abs(k1.stretch))
-                       + std::abs(_spontaneous.stretch))
+                       + std::abs(es))
                     * de.grad.cwiseAbs()
                 + D
                       * (0.5 * (std::abs(k0.curvature) + std::abs(k1.curvature))
-                         + std::abs(_spontaneous.curvature))
+                         + std::abs(ks))
                       * dk.grad.cwiseAbs();
           const Eigen::Matrix<double, 8, 1> ml
               = weight * b.cwiseAbs().transpose() * size;
@@ -371,8 +414,14 @@ void ExactStrip::mean_internal_force(const Vector& q0, const Vector& q1,
         if (tangent)
         {
           const Eigen::Matrix4d dgrad
-              = 0.5 * A * de.grad * k1.d_stretch.transpose() + n * de.dgrad
-                + 0.5 * D * dk.grad * k1.d_curvature.transpose() + m * dk.dgrad;
+              = 0.5 * A * de.grad
+                    * (k1.d_stretch - _spontaneous.stretch * in.gradient)
+                          .transpose()
+                + n * de.dgrad
+                + 0.5 * D * dk.grad
+                      * (k1.d_curvature - _spontaneous.curvature * in.gradient)
+                            .transpose()
+                + m * dk.dgrad;
           const Eigen::Matrix<double, 8, 8> kl
               = weight * b.transpose() * dgrad * b;
           for (int i = 0; i < nl; ++i)
@@ -421,18 +470,22 @@ void ExactStrip::viscous_force(const Vector& q, const Vector& v, double c,
       });
 }
 
-double ExactStrip::photo_potential(const Vector& q, SpontaneousStrain e) const
+double ExactStrip::photo_work(const Vector& q0, const Vector& q1,
+                              SpontaneousStrain e) const
 {
-  double phi = 0.0;
+  double w = 0.0;
   const double A = _section.axial_stiffness, D = _section.bending_stiffness;
   for_each_point(
       [&](const Point& p, double weight)
       {
-        const auto k = kinematics(local(p, q, _nu), false);
-        phi += weight
-               * (A * e.stretch * k.stretch + D * e.curvature * k.curvature);
+        const Eigen::Vector4d g0 = local(p, q0, _nu), g1 = local(p, q1, _nu);
+        const auto k0 = kinematics(g0, false), k1 = kinematics(g1, false);
+        const double phi = incidence(0.5 * (g0 + g1), _beam).factor;
+        w += weight * phi
+             * (A * e.stretch * (k1.stretch - k0.stretch)
+                + D * e.curvature * (k1.curvature - k0.curvature));
       });
-  return phi;
+  return w;
 }
 
 std::array<double, 2>

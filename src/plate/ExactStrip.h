@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <functional>
+#include <optional>
 
 namespace lcefsi::plate
 {
@@ -93,6 +94,16 @@ public:
   void set_spontaneous(SpontaneousStrain e) { _spontaneous = e; }
   /// @return The spontaneous strains
   SpontaneousStrain spontaneous() const { return _spontaneous; }
+  /// @brief Light the strip by a beam of direction e = (e_x, e_z) (unit;
+  /// nullopt: the photostrain prescribed in the material frame, the
+  /// default): the spontaneous strains at a point are scaled by the
+  /// irradiance factor max(0, -e . n) on the deformed lit surface z =
+  /// -h/2 (n its outward normal; 1 on the straight strip under e = (0,
+  /// 1)). They are the light's, not varied: the internal force's tangent
+  /// takes their change with the tilt and is not symmetric then.
+  void set_beam(std::optional<std::array<double, 2>> e) { _beam = e; }
+  /// @return The beam, if any
+  std::optional<std::array<double, 2>> beam() const { return _beam; }
 
   /// @return Strain energy U(q) [J per unit width]
   double energy(const Vector& q) const;
@@ -128,11 +139,13 @@ public:
   void viscous_force(const Vector& q, const Vector& v, double c, Vector& f,
                      Matrix* tangent) const;
 
-  /// @return int (A e_0 eps(q) + D k_0 kappa(q)) ds [J per unit width]
-  /// for the spontaneous strains e: its change over a step is the work the
-  /// photostrain does on the strip at constant light (the linear plate's
-  /// f_ph . du)
-  double photo_potential(const Vector& q, SpontaneousStrain e) const;
+  /// @return The work [J per unit width] the spontaneous strains e (times
+  /// the beam's incidence at the step's midpoint, if a beam is set) do on
+  /// the strip over a step q0 -> q1 at constant light: int phi (A e_0
+  /// (eps1 - eps0) + D k_0 (kappa1 - kappa0)) ds (the linear plate's
+  /// f_ph . du; exactly the energy-conserving scheme's photo work)
+  double photo_work(const Vector& q0, const Vector& q1,
+                    SpontaneousStrain e) const;
 
   /// @return The largest |rotation| [rad] and the largest surface strain
   /// |eps| + |kappa| h / 2 [-] (h the thickness given) over the Gauss points
@@ -186,6 +199,7 @@ private:
   SplineBasis1D _u, _w;
   int _nu, _nw;
   SpontaneousStrain _spontaneous;
+  std::optional<std::array<double, 2>> _beam;
   Matrix _mass;
 };
 

@@ -17,6 +17,13 @@ namespace lcefsi::scene
 {
 
 /// The LCE film, clamped along x = 0, free on its other edges.
+/// Where the light's photostrain is prescribed (light.incidence)
+enum class LightIncidence
+{
+  Material, ///< in the film's frame, whatever its tilt (the seed's)
+  Beam      ///< a beam of fixed direction on the deformed lit surface
+};
+
 /// The film's kinematics (film.kinematics)
 enum class FilmKinematics
 {
@@ -94,6 +101,10 @@ struct LightParameters
   double absorption_depth = 10.0e-6;
   /// theta, polarisation angle to the nematic axis [rad]
   double polarization_angle = 0.0;
+  /// Material frame or a beam on the deformed surface
+  LightIncidence incidence = LightIncidence::Material;
+  /// The beam's direction of travel (unit after reading) [-]
+  std::array<double, 3> direction = {0.0, 0.0, 1.0};
 };
 
 struct GasParameters
@@ -554,6 +565,7 @@ std::string to_toml(const Scene& scene);
 /// @return Names of the enum values, as spelled in scene files
 std::string to_string(PlateModel m);
 std::string to_string(FilmKinematics k);
+std::string to_string(LightIncidence i);
 
 /// The linear plate's range: the largest tip slope [rad] at which its tip
 /// is within 0.4 % of an exact arc's (photo::arc_over_linear_tip(0.2) =

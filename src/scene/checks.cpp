@@ -373,6 +373,20 @@ void cross_checks(Draft& d, const std::string& where,
                   std::vector<std::string>& errors)
 {
   Scene& s = d.scene;
+  if (s.light.incidence == LightIncidence::Beam)
+  {
+    auto& e = s.light.direction;
+    const double norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (!(norm > 0.0) || std::abs(e[1]) > 1e-12 * norm)
+      errors.push_back(fmt::format(
+          "{}: key 'light.direction' = [{}, {}, {}] with light.incidence = "
+          "\"beam\"; allowed: a nonzero direction in the x-z plane (y = 0; "
+          "the strip lies in it)",
+          where, e[0], e[1], e[2]));
+    else
+      for (double& c : e)
+        c /= norm;
+  }
   if (s.film.kinematics == FilmKinematics::Nonlinear
       && s.plate.model != PlateModel::Spline)
     errors.push_back(fmt::format(

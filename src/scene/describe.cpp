@@ -376,6 +376,13 @@ std::string describe(const Scene& scene)
     }
     const KinematicsChoice kc = kinematics_choice(scene);
     out += fmt::format("  kinematics             {}\n", kc.reason);
+    if (scene.light.incidence == LightIncidence::Beam)
+      out += fmt::format(
+          "  light incidence        a beam along ({:.4g}, {:.4g}, {:.4g}) on "
+          "the deformed lit surface: the photostrain times max(0, -e . n) "
+          "(a film tilted by 43 degrees takes 0.73 of the light)\n",
+          scene.light.direction[0], scene.light.direction[1],
+          scene.light.direction[2]);
     if (kc.nonlinear)
       out += fmt::format(
           "  strip section          plane stress (a narrow film): E h^3 / 12 "

@@ -160,6 +160,20 @@ std::vector<KeySpec> make_specs()
   k.push_back(real_key("light.polarization_angle",
                        LCEFSI_REF(light.polarization_angle), "rad", any_real,
                        "theta: polarisation angle to the nematic axis"));
+  k.push_back(enum_key<LightIncidence>(
+      "light.incidence", light_incidences,
+      [](Draft& d, LightIncidence i) { d.scene.light.incidence = i; },
+      [](const Draft& d) { return d.scene.light.incidence; },
+      "material: the photostrain prescribed in the film's frame whatever "
+      "its tilt (the seed's); beam: a beam along light.direction on the "
+      "deformed lit surface (z = -h/2), the irradiance times max(0, -e . n), "
+      "then Beer-Lambert through the thickness (the geometrically exact "
+      "film only)"));
+  k.push_back(real3_key(
+      "light.direction", LCEFSI_REF(light.direction), "", any_real,
+      "beam: the light's direction of travel e (normalised; (0, 0, 1) "
+      "strikes the undeformed lit surface head-on; no y component: the "
+      "strip lies in the x-z plane)"));
   // [gas]
   k.push_back(real_key("gas.pressure", LCEFSI_REF(gas.pressure), "Pa", positive,
                        "ambient pressure p_e"));

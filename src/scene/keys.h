@@ -506,6 +506,8 @@ KeySpec name_key(std::string key, Ref ref, std::string doc)
           { return "\"" + ref(const_cast<Scene&>(d.scene)) + "\""; }};
 }
 
+const Choices<LightIncidence> light_incidences
+    = {{"material", LightIncidence::Material}, {"beam", LightIncidence::Beam}};
 const Choices<FilmKinematics> film_kinematics
     = {{"linear", FilmKinematics::Linear},
        {"nonlinear", FilmKinematics::Nonlinear},

@@ -369,6 +369,14 @@ Scene load_table(toml::table root, const std::string& name,
   apply_scale(d.scene);
   cross_checks(d, name, given, base, errors);
   resolve_effects(d, name, given, errors);
+  if (errors.empty() && d.scene.light.incidence == LightIncidence::Beam
+      && d.scene.effects.structure && !kinematics_choice(d.scene).nonlinear)
+    errors.push_back(fmt::format(
+        "{}: key 'light.incidence' = \"beam\" with the linear plate ({}): "
+        "the light on the deformed surface is the geometrically exact "
+        "film's; allowed: film.kinematics = \"nonlinear\" (or \"auto\" "
+        "where it picks the strip), or light.incidence = \"material\"",
+        name, kinematics_choice(d.scene).reason));
 
   if (!errors.empty())
   {
@@ -486,6 +494,11 @@ std::string to_toml(const Scene& scene)
 std::string to_string(PlateModel m)
 {
   return choice_name(plate_models, m);
+}
+
+std::string to_string(LightIncidence i)
+{
+  return choice_name(light_incidences, i);
 }
 
 std::string to_string(FilmKinematics k)

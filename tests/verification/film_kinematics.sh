@@ -23,7 +23,12 @@
 #  3. the strip's run on two ranks equals one rank's to the digits
 #     written;
 #  4. auto: the lit film of the paper (slope 0.73 rad) runs the strip, the
-#     weak light the plate, and results.json says which and why.
+#     weak light the plate, and results.json says which and why;
+#  5. light.incidence = "beam" along +z: the static tip on the free film's
+#     stress-free curve theta' = kappa cos(theta), theta = gd(kappa s), the
+#     stretch times cos(theta) too: x = [gd(kL) + e tanh(kL)] / k, z =
+#     [ln cosh(kL) + e (1 - sech(kL))] / k, within 1e-6 L; it is less deep
+#     than the material frame's arc (the tilted surface takes less light).
 # Usage: film_kinematics.sh LCEFSI SOURCE_DIR WORKDIR MPIEXEC
 set -u
 lcefsi=$1 src=$2 work=$3 mpiexec=$4
@@ -39,6 +44,7 @@ go linear_weak --set 'film.kinematics="linear"' --set light.surface_strain=1e-5
 go nonlinear_weak --set 'film.kinematics="nonlinear"' --set light.surface_strain=1e-5
 go auto --set 'film.kinematics="auto"'
 go auto_weak --set 'film.kinematics="auto"' --set light.surface_strain=1e-5
+go beam --set 'film.kinematics="nonlinear"' --set 'light.incidence="beam"' --set 'light.direction=[0,0,2]'
 "$mpiexec" -np 2 "$lcefsi" run "$scene" --out "$work/nonlinear_np2" "${common[@]}" \
   --set 'film.kinematics="nonlinear"' >"$work/nonlinear_np2.log" 2>&1 \
   || { cat "$work/nonlinear_np2.log"; echo "FAIL: run nonlinear on 2 ranks"; exit 1; }
@@ -91,5 +97,14 @@ check(z1 == z2 and x1 == x2, "the strip on two ranks: the same tip history to th
 au, aw = res("auto"), res("auto_weak")
 check(au["film_kinematics"]["model"] == "nonlinear" and "exceeds" in au["film_kinematics"]["reason"], f"auto at 0.73 rad: {au['film_kinematics']}")
 check(aw["film_kinematics"]["model"] == "linear" and "within" in aw["film_kinematics"]["reason"], f"auto at 7e-4 rad: {aw['film_kinematics']}")
+# 5. the beam
+bm = res("beam")
+u = kappa * L
+gd = 2.0 * math.atan(math.tanh(0.5 * u))
+beam_exact = ((gd + stretch * math.tanh(u)) / kappa, 0.5e-3,
+              (math.log(math.cosh(u)) + stretch * (1.0 - 1.0 / math.cosh(u))) / kappa)
+err = math.dist(bm["tip_static_position_m"], beam_exact) / L
+check(err < 1e-6, f"beam-lit static tip {bm['tip_static_position_m']} vs {beam_exact}: |d|/L = {err:.2e} (< 1e-6)")
+check(abs(bm["tip_static_m"]) < abs(nl["tip_static_m"]), f"the beam bends it less deep: {bm['tip_static_m']:.4e} against {nl['tip_static_m']:.4e} m")
 sys.exit(1 if fails else 0)
 PY

@@ -156,6 +156,55 @@ TEST(StripExact, TangentIsTheEnergysHessian)
   ExactStrip::Vector f_same;
   strip.mean_internal_force(q, q, f_same, nullptr);
   EXPECT_LT((f_same - f).norm(), 1e-12 * f.norm());
+
+  // lit by a beam at 0.3 rad from +z: the spontaneous strains follow the
+  // surface's tilt (not varied: no energy is the force's potential), and
+  // both tangents take that change
+  strip.set_beam(std::array{std::sin(0.3), std::cos(0.3)});
+  strip.internal_force(q, f, &k);
+  EXPECT_LT(block_difference(jacobian(force, q, h), k, nu), 1e-8);
+  strip.mean_internal_force(q, q1, fm, &km);
+  EXPECT_LT(block_difference(jacobian(mean, q1, h), km, nu), 1e-7);
+}
+
+// A uniform photostrain lit by a beam of fixed direction e = +z: the
+// spontaneous strains scale with the irradiance factor cos(theta) on the
+// tilted surface, so the free strip is stress-free where theta' = k_0
+// cos(theta): theta = gd(k_0 s), the Gudermannian, which never passes pi/2
+// (the film cannot curl past the light's direction); the tip at
+// ([gd(k L) + e tanh(k L)] / k, [ln cosh(k L) + e (1 - sech(k L))] / k)
+// with the stretch e cos(theta). Its error converges at order 4, 1e-6 on
+// the finest grid.
+TEST(StripExact, BeamLitArcIsTheGudermannian)
+{
+  const auto sec = section(500.0);
+  const double L = sec.length, e = -2e-3;
+  for (const double slope : {-0.76, -4.0})
+  {
+    const double k = slope / L, u = k * L;
+    const double gd = 2.0 * std::atan(std::tanh(0.5 * u));
+    const std::array<double, 2> exact{
+        (gd + e * std::tanh(u)) / k,
+        (std::log(std::cosh(u)) + e * (1.0 - 1.0 / std::cosh(u))) / k};
+    test::ConvergenceTable table(
+        fmt::format("beam-lit arc, k_0 L = {}: |tip - exact| / L", slope));
+    double finest = 0.0;
+    for (const int n : {8, 16, 32, 64})
+    {
+      ExactStrip strip(sec, n);
+      strip.set_beam(std::array{0.0, 1.0});
+      StripLoad load;
+      load.spontaneous = {e, k};
+      const auto sol = solve_static(strip, load, {.increments = 8});
+      finest = distance(strip.position(sol.q, L), exact) / L;
+      table.add(n, finest);
+      if (n == 64)
+        EXPECT_NEAR(strip.rotation(sol.q, L), gd, 1e-6);
+    }
+    table.print();
+    EXPECT_LT(finest, 1e-6) << "k_0 L = " << slope;
+    EXPECT_GT(table.last_rate(), 3.5) << "k_0 L = " << slope;
+  }
 }
 
 // An end moment M bends the strip into a circle of radius D / M
