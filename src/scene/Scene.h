@@ -572,6 +572,15 @@ std::string to_string(LightIncidence i);
 /// 0.9967)
 inline constexpr double max_linear_slope = 0.2;
 
+/// The largest static tip slope under full light [rad] with which the
+/// geometrically exact film in a gas has run on the single-block moving
+/// grid: measured on the main job's 2-D section (scenes/film_air.toml, 64 x
+/// 64 cells, the algebraic mover): light.surface_strain 0.015 (static
+/// slope 1.10 rad) swung to 1.06 rad and ran; 0.0175 (1.28 rad) folded a
+/// cell at step 41 after a swing of 1.14 rad, 0.02 (1.46 rad) at step 36.
+/// A scene beyond it is refused before any work (composite grids lift it).
+inline constexpr double max_slope_single_grid = 1.1;
+
 /// Which film a scene runs and why (film.kinematics resolved).
 struct KinematicsChoice
 {

@@ -371,7 +371,8 @@ std::string describe(const Scene& scene)
             "slope puts the tip {:.1f} % lower than the linear plate does, "
             "and a film lit at resonance swings further; weaken the light "
             "(light.surface_strain), read the tip as an overestimate, or set "
-            "film.kinematics = \"nonlinear\" (a film in vacuum)\n",
+            "film.kinematics = \"nonlinear\" (a film in vacuum or a 2-D "
+            "section)\n",
             theta, max_linear_slope, 100.0 * (1.0 - arc));
     }
     const KinematicsChoice kc = kinematics_choice(scene);

@@ -369,6 +369,19 @@ Scene load_table(toml::table root, const std::string& name,
   apply_scale(d.scene);
   cross_checks(d, name, given, base, errors);
   resolve_effects(d, name, given, errors);
+  if (errors.empty() && d.scene.effects.fluid && d.scene.effects.structure)
+    if (const KinematicsChoice kc = kinematics_choice(d.scene);
+        kc.nonlinear && kc.static_slope > max_slope_single_grid)
+      errors.push_back(fmt::format(
+          "{}: the film's static tip slope under full light is {:.3g} rad "
+          "(light.surface_strain = {}), beyond the {} rad with which the "
+          "geometrically exact film has run in a gas on the single-block "
+          "moving grid (the main job's section: a static slope of 1.10 rad "
+          "swung to 1.06 rad, 1.28 rad folded the grid at step 41); allowed: "
+          "a static slope <= {} rad (weaken light.surface_strain), or the "
+          "film in vacuum (effects.fluid = false)",
+          name, kc.static_slope, d.scene.light.surface_strain,
+          max_slope_single_grid, max_slope_single_grid));
   if (errors.empty() && d.scene.light.incidence == LightIncidence::Beam
       && d.scene.effects.structure && !kinematics_choice(d.scene).nonlinear)
     errors.push_back(fmt::format(

@@ -58,6 +58,7 @@ run nonlinear_fe "'film.kinematics' = \"nonlinear\" with plate.model = \"fe\".*a
 run nonlinear_in_3d_gas "'film.kinematics' = \"nonlinear\" in a 3-D gas.*allowed: \"linear\" or \"auto\"" "$src/scenes/film_air_3d.toml" --set 'film.kinematics="nonlinear"'
 run beam_on_linear_plate "'light.incidence' = \"beam\" with the linear plate.*allowed: film.kinematics = \"nonlinear\"" "$film" --set 'light.incidence="beam"'
 run beam_along_y "'light.direction' = \[0, 1, 0\] with light.incidence = \"beam\"; allowed: a nonzero direction in the x-z plane" "$film" --set 'light.incidence="beam"' --set 'film.kinematics="nonlinear"' --set 'light.direction=[0,1,0]'
+run swing_beyond_the_grid "static tip slope under full light is 1.46 rad .*beyond the 1.1 rad.*allowed: a static slope <= 1.1 rad" "$air" --set 'film.kinematics="nonlinear"' --set light.surface_strain=0.02
 run unknown_kinematics "'film.kinematics' = 'exact': must be one of \"linear\", \"nonlinear\", \"auto\"" "$film" --set 'film.kinematics="exact"'
 run negative_damping "'film.damping' = -1: must be a number >= 0" "$film" --set film.damping=-1
 run huge_strain "'light.surface_strain' = 2: must be a number in \(-1, 1\)" "$film" --set light.surface_strain=2
