@@ -292,7 +292,8 @@ public:
               const fluid::InternalWall& wall, CoupledRunResult& res)
       : _film(film), _map(map), _wall(wall), _res(res),
         _m_phi(wrap(film.plate().create_vector())),
-        _inertia_weights(wrap(film.plate().create_vector()))
+        _inertia_weights(wrap(film.plate().create_vector())),
+        _inertia_weights_x(wrap(film.plate().create_vector()))
   {
     // the first mode's modal mass weights M phi, and int rho h N_i dA: the
     // film's inertia force int rho h w'' dA = r^T a
@@ -303,6 +304,10 @@ public:
                         _inertia_weights.vec());
     LCEFSI_PETSC_CHECK(
         VecScale(_inertia_weights.vec(), s.film.density * s.film.thickness));
+    // and along x, for a film that moves in its plane (else zero)
+    LCEFSI_PETSC_CHECK(VecSet(_inertia_weights_x.vec(), 0.0));
+    plate.in_plane_load(s.film.density * s.film.thickness,
+                        _inertia_weights_x.vec());
     MPI_Comm_rank(MPI_COMM_WORLD, &_rank);
   }
 
@@ -323,8 +328,9 @@ public:
     const auto force = fluid.solver().wall_force(_wall.name).total();
     const double copies = _map.copies();
     const double inertia = dot(_inertia_weights.vec(), _film.a());
+    const double inertia_x = dot(_inertia_weights_x.vec(), _film.a());
     _res.clamp_force.push_back(
-        {copies * force[0], copies * force[2] - inertia});
+        {copies * force[0] - inertia_x, copies * force[2] - inertia});
     modal_q.push_back(dot(_m_phi.vec(), _film.u()));
     modal_g.push_back(dot(_film.modes()[0].shape.vec(), gas.load()));
   }
@@ -372,7 +378,7 @@ private:
   const coupling::InterfaceMap& _map;
   const fluid::InternalWall& _wall;
   CoupledRunResult& _res;
-  Vector _m_phi, _inertia_weights;
+  Vector _m_phi, _inertia_weights, _inertia_weights_x;
   int _rank = 0;
 };
 

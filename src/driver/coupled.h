@@ -96,8 +96,9 @@ struct CoupledRunResult
   std::optional<double> interface_velocity_mismatch;
   /// Per step: the force of the film on its clamp [N] along x and z, the
   /// gas's force on the film less the film's inertia int rho h w'' dA (the
-  /// photo-moments and the damping are internal; a Kirchhoff film has no
-  /// in-plane inertia, so along x it is the gas's force)
+  /// photo-moments and the damping are internal); along x the gas's force
+  /// less int rho h u'' dA, which only the geometrically exact film has
+  /// (the Kirchhoff plate has no in-plane motion)
   std::vector<std::array<double, 2>> clamp_force;
   /// Over the window's whole light periods: the clamp force's mean (along
   /// x, the thrust a flapper feels, positive along +x, away from the wall)

@@ -565,6 +565,21 @@ ExactStrip::Vector ExactStrip::point_force(double s,
   return f;
 }
 
+ExactStrip::Vector
+ExactStrip::distributed_force(std::array<double, 2> per_length) const
+{
+  Vector f = Vector::Zero(size());
+  for_each_point(
+      [&](const Point& p, double weight)
+      {
+        for (int k = 0; k < p.nu; ++k)
+          f[p.iu[k]] += weight * p.u[0][k] * per_length[0];
+        for (int k = 0; k < p.nw; ++k)
+          f[_nu + p.iw[k]] += weight * p.w[0][k] * per_length[1];
+      });
+  return f;
+}
+
 void ExactStrip::end_moment(const Vector& q, double moment, Vector& f,
                             Matrix* tangent) const
 {

@@ -166,6 +166,9 @@ public:
   /// @brief Generalised force of a dead force F = (F_x, F_z) [N per unit
   /// width] at s: F . dr(s)/dq (constant in q).
   Vector point_force(double s, std::array<double, 2> force) const;
+  /// @brief Generalised force of a dead load (f_x, f_z) [N/m per unit
+  /// width] uniform along the strip: int f . dr/dq ds (constant in q)
+  Vector distributed_force(std::array<double, 2> per_length) const;
   /// @brief Adds the work-conjugate force of a moment M [N] at the free
   /// end, M d theta(L)/dq, to f and, if asked, subtracts its derivative
   /// M d^2 theta(L)/dq^2 from the tangent, which stays the residual's

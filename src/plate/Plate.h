@@ -81,6 +81,10 @@ public:
   }
   /// @return Whether in_plane_evaluation_matrix() has rows
   virtual bool moves_in_plane() const { return false; }
+  /// @brief Load vector of a uniform in-plane traction t [Pa] along x on
+  /// the film, f = int t phi_u dA (zero for a plate with no in-plane
+  /// motion: f is left as it is)
+  virtual void in_plane_load(double, Vec) const {}
 
   /// @return w(x, y) [m] of a plate vector w
   virtual double evaluate(Vec w, Point p) const = 0;

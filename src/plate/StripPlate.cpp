@@ -90,6 +90,14 @@ void StripPlate::pressure_load(const std::function<double(Point)>& pressure,
     a[i] = _width * g[i];
 }
 
+void StripPlate::in_plane_load(double traction, Vec f) const
+{
+  const ExactStrip::Vector g = _strip.distributed_force({traction, 0.0});
+  const petsc::VecArray a(f);
+  for (int i = 0; i < size(); ++i)
+    a[i] = _width * g[i];
+}
+
 petsc::OwnedMat StripPlate::rows(std::span<const Point> points,
                                  int component) const
 {

@@ -48,6 +48,7 @@ public:
   petsc::OwnedMat
   in_plane_evaluation_matrix(std::span<const Point> points) const override;
   bool moves_in_plane() const override { return true; }
+  void in_plane_load(double traction, Vec f) const override;
   double evaluate(Vec w, Point p) const override;
   std::array<double, 2> extent() const override
   {
