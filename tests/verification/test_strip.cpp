@@ -207,6 +207,35 @@ TEST(StripExact, BeamLitArcIsTheGudermannian)
   }
 }
 
+// The dead loads' generalised forces are their virtual work: f . q = int
+// t . (r(s; q) - (s, 0)) ds for a uniform traction t (the clamp's in-plane
+// inertia weights), F . (r(L) - (L, 0)) for a tip force, on a random
+// state (r is linear in q); the integral by 4-point Gauss per knot
+// interval, exact for the cubic displacement.
+TEST(StripExact, DeadLoadsAreTheirVirtualWork)
+{
+  const auto sec = section(100.0);
+  ExactStrip strip(sec, 7);
+  ExactStrip::Vector q(strip.size());
+  for (int i = 0; i < q.size(); ++i)
+    q[i] = 1e-4 * std::cos(2.1 * i + 0.4);
+  const double L = sec.length, h = L / 7;
+  const std::array<double, 2> t{0.7, -1.3};
+  double work = 0.0;
+  for (int e = 0; e < 7; ++e)
+    for (int k = 0; k < 4; ++k)
+    {
+      const double x = (e + gauss_x[k]) * h;
+      const auto r = strip.position(q, x);
+      work += gauss_w[k] * h * (t[0] * (r[0] - x) + t[1] * r[1]);
+    }
+  EXPECT_NEAR(strip.distributed_force(t).dot(q), work,
+              1e-14 * std::abs(work) + 1e-20);
+  const auto tip = strip.position(q, L);
+  EXPECT_NEAR(strip.point_force(L, t).dot(q),
+              t[0] * (tip[0] - L) + t[1] * tip[1], 1e-18);
+}
+
 // An end moment M bends the strip into a circle of radius D / M
 // (stretch-free: no axial force); at ML/D = 2 pi it is a full ring, the
 // tip back on the clamp. The tip's error over L converges at the cubic
