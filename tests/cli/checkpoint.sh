@@ -6,7 +6,8 @@
 # output of the resumed run must equal the uninterrupted run's bit for bit
 # (results.json apart from wall times; HDF5 dataset by dataset). Cases: the
 # film in vacuum (also extended by --set time.end, and the checkpoints kept),
-# the cylinder in a flow and the film in air (20 x 20), on 1 rank and on 2.
+# the cylinder in a flow and the film in air (20 x 20), on 1 rank and on 2;
+# the geometrically exact film in vacuum and in air.
 # Then the refusals: a changed scene, a key other than time.end, the wrong
 # number of ranks, an earlier time.end, no checkpoint, a damaged checkpoint;
 # each refused with its reason before any work, the folder untouched.
@@ -56,6 +57,10 @@ kept=$(cat "$work/film.kept")
   || fail "film: resume --set time.end failed: $(tail -2 "$work/film.half.log")"
 same "$work/film.whole" "$work/film.half" "film extended"
 
+# the geometrically exact film in vacuum (its strip's levels and the gas
+# load's trapezoid f_n), killed after step 650
+kill_step=650 case_run strip 1 "$film" --set output.checkpoint_interval=200 --set 'film.kinematics="nonlinear"'
+
 # the cylinder: 30 steps, checkpoints every 10, killed after 15
 cargs=(--set "fluid.grid.cells=[32,1,24]" --set time.end=3 --set output.checkpoint_interval=10)
 kill_step=15 case_run cylinder 1 "$cyl" "${cargs[@]}"
@@ -68,6 +73,7 @@ aargs=(--set "fluid.grid.cells=[20,1,20]" --set time.end=0.002 --set output.anal
   --set output.field_interval=5 --set output.checkpoint_interval=20)
 kill_step=50 case_run air 1 "$air" "${aargs[@]}" --set effects.mesh_motion=asmrm
 kill_step=50 case_run air2 2 "$air" "${aargs[@]}"
+kill_step=50 case_run air_strip 2 "$air" "${aargs[@]}" --set 'film.kinematics="nonlinear"'
 
 # stopped by SIGINT with no checkpoint interval: the run writes one at the
 # stop, and the resume gives the uninterrupted answer (2000 steps, about 17 s
