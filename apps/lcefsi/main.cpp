@@ -220,6 +220,19 @@ std::string gas_load_line(const lcefsi::driver::CoupledRunResult& c)
 /// at that slope
 std::string range_line(const lcefsi::driver::RunResult& r)
 {
+  if (r.nonlinear)
+  {
+    // the geometrically exact film: no linear range to leave; its tip's
+    // way towards the clamp
+    const auto& x = r.probes.tip_x_displacement;
+    const double in = x.empty() ? 0.0 : *std::min_element(x.begin(), x.end());
+    return fmt::format(
+        "exact film            largest rotation {:.4f} rad, surface strain "
+        "{:.3e}, the tip up to {:.4g} m towards the clamp; static tip at "
+        "({:.6g}, {:.6g}) m\n",
+        r.max_slope_rad, r.max_surface_strain, -in, r.tip_static_position_m[0],
+        r.tip_static_position_m[2]);
+  }
   const double arc = lcefsi::photo::arc_over_linear_tip(r.max_slope_rad);
   return fmt::format(
       "linear range          largest slope {:.4f} rad, surface strain "

@@ -377,6 +377,12 @@ std::string describe(const Scene& scene)
     }
     const KinematicsChoice kc = kinematics_choice(scene);
     out += fmt::format("  kinematics             {}\n", kc.reason);
+    if (kc.nonlinear && e.fluid)
+      out += fmt::format(
+          "  grid limit             static slope {:.3g} rad of at most {} rad: "
+          "the single-block grid followed the exact film to a swing of 1.06 "
+          "rad on the main job's section and folded beyond\n",
+          kc.static_slope, max_slope_single_grid);
     if (scene.light.incidence == LightIncidence::Beam)
       out += fmt::format(
           "  light incidence        a beam along ({:.4g}, {:.4g}, {:.4g}) on "
