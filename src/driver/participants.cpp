@@ -356,10 +356,7 @@ double FilmParticipant::energy() const
   {
     // the elastic energy without the spontaneous strains (their work is
     // the photo work), per unit width times the width
-    const plate::SpontaneousStrain e = _strip->spontaneous();
-    _strip->set_spontaneous({});
-    const double u = _strip->energy(_strip_integrator->q());
-    _strip->set_spontaneous(e);
+    const double u = _strip->elastic_energy(_strip_integrator->q());
     const auto& v = _strip_integrator->v();
     return _width * (0.5 * v.dot(_strip->mass() * v) + u);
   }

@@ -88,16 +88,6 @@ double infinity_norm(const Eigen::VectorXd& v)
 }
 } // namespace
 
-/// The nonzero basis functions of u and w at a point: global indices and
-/// values with their first and second derivatives along s. u's raw
-/// B_{-1} enters as -4 on B_0 and -1 on B_1 (u(0) = 0).
-struct ExactStrip::Point
-{
-  int nu = 0, nw = 0;
-  std::array<int, 4> iu{}, iw{};
-  std::array<std::array<double, 4>, 3> u{}, w{};
-};
-
 ExactStrip::ExactStrip(const StripSection& section, int n_intervals)
     : _section(section), _u(section.length > 0.0 ? section.length : 1.0,
                             std::max(n_intervals, 1), false),
@@ -120,6 +110,14 @@ ExactStrip::ExactStrip(const StripSection& section, int n_intervals)
                    && std::isfinite(section.mass_per_length),
                "strip: mass per length {} kg/m^2; allowed: > 0",
                section.mass_per_length);
+  // the basis at the Gauss points, the same for every state
+  const double h = _w.spacing();
+  for (int e = 0; e < _w.n_intervals(); ++e)
+    for (int q = 0; q < 4; ++q)
+    {
+      _points.push_back(point((e + gauss_x[q]) * h));
+      _weights.push_back(gauss_w[q] * h);
+    }
   _mass = Matrix::Zero(size(), size());
   for_each_point(
       [&](const Point& p, double weight)
@@ -189,10 +187,8 @@ ExactStrip::Point ExactStrip::point(double s) const
 template <class F>
 void ExactStrip::for_each_point(F&& f) const
 {
-  const double h = _w.spacing();
-  for (int e = 0; e < _w.n_intervals(); ++e)
-    for (int q = 0; q < 4; ++q)
-      f(point((e + gauss_x[q]) * h), gauss_w[q] * h);
+  for (std::size_t i = 0; i < _points.size(); ++i)
+    f(_points[i], _weights[i]);
 }
 
 namespace
@@ -248,6 +244,20 @@ double ExactStrip::energy(const Vector& q) const
         const double de = k.stretch - phi * _spontaneous.stretch;
         const double dk = k.curvature - phi * _spontaneous.curvature;
         u += weight * 0.5 * (A * de * de + D * dk * dk);
+      });
+  return u;
+}
+
+double ExactStrip::elastic_energy(const Vector& q) const
+{
+  double u = 0.0;
+  const double A = _section.axial_stiffness, D = _section.bending_stiffness;
+  for_each_point(
+      [&](const Point& p, double weight)
+      {
+        const auto k = kinematics(local(p, q, _nu), false);
+        u += weight * 0.5
+             * (A * k.stretch * k.stretch + D * k.curvature * k.curvature);
       });
   return u;
 }

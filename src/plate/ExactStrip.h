@@ -8,6 +8,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace lcefsi::plate
 {
@@ -107,6 +108,10 @@ public:
 
   /// @return Strain energy U(q) [J per unit width]
   double energy(const Vector& q) const;
+  /// @return The elastic energy int [A/2 eps^2 + D/2 kappa^2] ds [J per
+  /// unit width], without the spontaneous strains (whose work is the photo
+  /// work)
+  double elastic_energy(const Vector& q) const;
   /// @brief Internal force dU/dq and, if asked, the tangent d^2U/dq^2
   /// and the size of the terms summed into each entry (|B|^T (|N| |deps|
   /// + |M| |dkappa|), N and M each with the spontaneous part's size
@@ -187,8 +192,15 @@ public:
   int n_points() const { return 4 * n_intervals(); }
 
 private:
-  /// the (u, w) basis values and derivatives at a Gauss point
-  struct Point;
+  /// The nonzero basis functions of u and w at a point: global indices
+  /// and values with their first and second derivatives along s. u's raw
+  /// B_{-1} enters as -4 on B_0 and -1 on B_1 (u(0) = 0).
+  struct Point
+  {
+    int nu = 0, nw = 0;
+    std::array<int, 4> iu{}, iw{};
+    std::array<std::array<double, 4>, 3> u{}, w{};
+  };
   template <class F>
   void for_each_point(F&& f) const;
 
@@ -201,6 +213,9 @@ private:
   StripSection _section;
   SplineBasis1D _u, _w;
   int _nu, _nw;
+  /// the Gauss points' basis and weights (4 per interval)
+  std::vector<Point> _points;
+  std::vector<double> _weights;
   SpontaneousStrain _spontaneous;
   std::optional<std::array<double, 2>> _beam;
   Matrix _mass;
